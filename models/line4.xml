@@ -6,6 +6,10 @@
   <option timestep="0.001" gravity="0 0 0" integrator="Euler">
     <flag contact="disable"/>
   </option>
+  <!-- formation render draws offscreen: the buffer must hold the video (default 1280x720). -->
+  <visual>
+    <global offwidth="1920" offheight="1080"/>
+  </visual>
 
   <default>
     <default class="drone">

@@ -25,7 +25,11 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
 }
 
 OsMesaContext::~OsMesaContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(context_);
+  if (context_ == nullptr) return;
+  if (OSMesaGetCurrentContext() == context_) {
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);  // unbind before destroying
+  }
+  OSMesaDestroyContext(context_);
 }
 
 void OsMesaContext::MakeCurrent() {

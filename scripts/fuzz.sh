@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [SECONDS] [libFuzzer flags...]    e.g. scripts/fuzz.sh 300 -jobs=2
 #   scripts/fuzz.sh --minimise                        merge build-fuzz/corpus into a minimal
-#                                                     tests/fuzz/corpus (then review and keep it)
+#                                                     tests/fuzz/corpus (keeps the seed_* files)
 #
 # New inputs go to build-fuzz/corpus (never into the source tree); a crash, hang or sanitizer
 # report stops the run with a non-zero status and leaves the input in build-fuzz/artifacts/.
@@ -46,10 +46,13 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 if [[ ${1:-} == --minimise ]]; then
+  # The hand-written seeds (seed_*) stay; the rest is replaced by a minimal covering set.
   fresh=$(mktemp -d)
   "$binary" -merge=1 "$fresh" tests/fuzz/corpus "$BUILD/corpus"
-  rm -f tests/fuzz/corpus/*
-  cp "$fresh"/* tests/fuzz/corpus/
+  find tests/fuzz/corpus -type f ! -name 'seed_*' -delete
+  for input in "$fresh"/*; do
+    [[ -e tests/fuzz/corpus/$(basename "$input") ]] || cp "$input" tests/fuzz/corpus/
+  done
   rm -rf "$fresh"
   echo "fuzz.sh: tests/fuzz/corpus now holds $(ls tests/fuzz/corpus | wc -l) inputs"
   exit 0

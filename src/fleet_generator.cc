@@ -17,8 +17,8 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 // The paper's initial table spans these (models/pentagon5.xml).
-constexpr double kMinInitialSpeed = 75, kMaxInitialSpeed = 100;        // m/s
-constexpr double kMinInitialHeading = 10, kMaxInitialHeading = 75;    // degrees
+constexpr double kMinInitialSpeed = 75, kMaxInitialSpeed = 100;     // m/s
+constexpr double kMinInitialHeading = 10, kMaxInitialHeading = 75;  // degrees
 constexpr double kMaxMagnitude = 1e6;  // m or m/s: beyond this a number is a typo
 
 // SplitMix64 (the same generator as the `random` delay law): portable and reproducible.
@@ -67,11 +67,20 @@ std::string XmlAttribute(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -126,7 +135,7 @@ std::vector<Eigen::Vector2d> Offsets(const GeneratorOptions& o) {
         offsets[i] = ((n - 1) / 2.0 - i) * o.radius * left;
         break;
       case FleetShape::kV: {
-        const int rank = (i + 1) / 2;              // 0 apex, 1, 1, 2, 2, ...
+        const int rank = (i + 1) / 2;             // 0 apex, 1, 1, 2, 2, ...
         const double side = i % 2 == 1 ? 1 : -1;  // odd: left arm
         const double s = rank * o.radius * std::numbers::sqrt2 / 2;
         offsets[i] = -s * ahead + side * s * left;
@@ -244,10 +253,14 @@ std::string DroneBodyXml(const DroneSpec& d, double altitude) {
   hull += "/>\n";
   std::string xml = "    <body name=\"" + n + "\" pos=\"0 0 " + Num(altitude) +
                     "\" childclass=\"drone\">\n"
-                    "      <joint name=\"" + n + "_x\" class=\"slide_x\"/>\n"
-                    "      <joint name=\"" + n + "_y\" class=\"slide_y\"/>\n"
-                    "      <joint name=\"" + n + "_yaw\" class=\"yaw\"/>\n" +
-                    hull + "      <geom class=\"nose\"/>\n";
+                    "      <joint name=\"" +
+                    n +
+                    "_x\" class=\"slide_x\"/>\n"
+                    "      <joint name=\"" +
+                    n +
+                    "_y\" class=\"slide_y\"/>\n"
+                    "      <joint name=\"" +
+                    n + "_yaw\" class=\"yaw\"/>\n" + hull + "      <geom class=\"nose\"/>\n";
   const char* corners[] = {"1.2 1.2", "-1.2 1.2", "-1.2 -1.2", "1.2 -1.2"};
   for (const char* c : corners) {
     xml += std::string("      <geom class=\"arm\" fromto=\"0 0 0 ") + c + " 0\"/>\n";
@@ -282,16 +295,19 @@ std::string FleetXml(const FleetSpec& spec) {
   }
   // The ground covers a minute of flight at the target velocity, and then some.
   const double psi = spec.target_heading_deg * kDegree;
-  const Eigen::Vector2d travel = 60 * spec.target_speed * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+  const Eigen::Vector2d travel =
+      60 * spec.target_speed * Eigen::Vector2d(std::cos(psi), std::sin(psi));
   const Eigen::Vector2d ground = start + travel / 2;
   const double ground_size = std::max(3000.0, 0.5 * travel.norm() + 1500.0);
 
   std::string xml;
   std::string comment = spec.comment;
   if (!spec.command.empty()) {
-    comment += (comment.empty() ? "" : " ") + std::string(
-        "The exact command that wrote this file is the custom text generator/command below (an "
-        "XML comment cannot hold its double dashes).");
+    comment +=
+        (comment.empty() ? "" : " ") +
+        std::string(
+            "The exact command that wrote this file is the custom text generator/command below (an "
+            "XML comment cannot hold its double dashes).");
   }
   if (!comment.empty()) xml += "<!-- " + XmlComment(comment) + " -->\n";
   xml += "<mujoco model=\"" + spec.model_name + "\">\n";
@@ -350,7 +366,8 @@ std::string FleetXml(const FleetSpec& spec) {
     xml += "    <text name=\"generator/command\" data=\"" + XmlAttribute(spec.command) + "\"/>\n";
   }
   xml += "  </custom>\n\n  <worldbody>\n";
-  xml += R"(    <light name="sun" directional="true" pos="0 0 100" dir="-0.3 -0.2 -1" castshadow="true"/>
+  xml +=
+      R"(    <light name="sun" directional="true" pos="0 0 100" dir="-0.3 -0.2 -1" castshadow="true"/>
 )";
   xml += "    <geom name=\"ground\" type=\"plane\" pos=\"" + Num(std::round(ground.x())) + " " +
          Num(std::round(ground.y())) + " 0\" size=\"" + Num(std::round(ground_size)) + " " +
@@ -360,8 +377,9 @@ std::string FleetXml(const FleetSpec& spec) {
          " m; the slide joints carry x, y from the keyframe. -->\n";
   for (const DroneSpec& d : spec.drones) xml += DroneBodyXml(d, spec.altitude);
   xml += "  </worldbody>\n\n  <actuator>\n";
-  xml += "    <!-- MuJoCo wants stateless actuators (torques) before stateful ones (thrust rates). "
-         "-->\n";
+  xml +=
+      "    <!-- MuJoCo wants stateless actuators (torques) before stateful ones (thrust rates). "
+      "-->\n";
   for (const DroneSpec& d : spec.drones) {
     xml += "    <motor name=\"" + d.name + "_torque\" class=\"torque\" joint=\"" + d.name +
            "_yaw\"/>\n";
@@ -463,19 +481,19 @@ void ValidateGeneratorOptions(const GeneratorOptions& o) {
   CheckFinite(o.start.y(), -kMaxMagnitude, false, "--start", "finite coordinates [m]");
   if (o.topology.kind == GeneratedTopology::Kind::kKnn &&
       (o.topology.k < 1 || o.topology.k > o.n - 1)) {
-    Fail("--topology", "knn:K needs 1 <= K <= n - 1 = " + std::to_string(o.n - 1) + ", got K = " +
-                           std::to_string(o.topology.k));
+    Fail("--topology", "knn:K needs 1 <= K <= n - 1 = " + std::to_string(o.n - 1) +
+                           ", got K = " + std::to_string(o.topology.k));
   }
   if (o.chords < 0 || o.chords > o.n) {
-    Fail("--chords", "expected 0 to n = " + std::to_string(o.n) + " chords, got " +
-                         std::to_string(o.chords));
+    Fail("--chords",
+         "expected 0 to n = " + std::to_string(o.n) + " chords, got " + std::to_string(o.chords));
   }
   if (o.informed.empty()) Fail("--informed", "expected at least one drone number");
   std::set<int> seen;
   for (int number : o.informed) {
     if (number < 1 || number > o.n) {
-      Fail("--informed", "drone number " + std::to_string(number) + " is outside 1.." +
-                             std::to_string(o.n));
+      Fail("--informed",
+           "drone number " + std::to_string(number) + " is outside 1.." + std::to_string(o.n));
     }
     if (!seen.insert(number).second) {
       Fail("--informed", "drone number " + std::to_string(number) + " is listed twice");
@@ -490,8 +508,7 @@ void ValidateGeneratorOptions(const GeneratorOptions& o) {
     Fail("--delay-rate-bound", "d = " + Num(o.delay_rate_bound) + " is below the rate bound " +
                                    Num(law.rate_bound()) + " of --delay " + o.delay);
   }
-  if (!o.model_name.empty() &&
-      !std::all_of(o.model_name.begin(), o.model_name.end(), [](char c) {
+  if (!o.model_name.empty() && !std::all_of(o.model_name.begin(), o.model_name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
       })) {
     Fail("--name", "expected letters, digits, '_', '-' or '.', got '" + o.model_name + "'");

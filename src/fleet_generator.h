@@ -6,8 +6,8 @@
 // lays out such a fleet from GeneratorOptions, the flags of `formation generate`:
 //
 //   shape     offsets Delta_i (centroid at 0, world frame, drawn for the target heading psi):
-//             polygon  regular n-gon of circumradius R; drone 1 at psi + 45 deg (for psi = 45:
-//                      at +y, as in pentagon5.xml), then counter-clockwise
+//             polygon  regular n-gon of circumradius R; drone 1 at world +y (as in
+//                      pentagon5.xml), then counter-clockwise
 //             line     line abreast of the course, spacing R, drone 1 on the left
 //             v        apex (drone 1) ahead, then alternately left and right arms trailing back
 //                      at 45 deg to the course, spacing R along each arm
@@ -43,8 +43,8 @@ namespace formation {
 inline constexpr int kMinGeneratedDrones = 2;
 inline constexpr int kMaxGeneratedDrones = 200;
 // The drone definition's mass split (DroneDefaultsXml): hull + 4 arms + 4 rotors = 1.5 kg.
-inline constexpr double kDefaultHullMass = 1.1;   // kg
-inline constexpr double kDroneMassWithoutHull = 0.4;  // kg
+inline constexpr double kDefaultHullMass = 1.1;        // kg
+inline constexpr double kDroneMassWithoutHull = 0.4;   // kg
 inline constexpr double kDefaultHullHalfWidth = 0.45;  // m, the hull box's x and y half-size
 
 // One drone of a fleet file.
@@ -52,26 +52,27 @@ struct DroneSpec {
   std::string name;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();    // Delta_i [m]
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // initial xi_i [m]
-  double speed = 0;        // initial forward speed [m/s]
-  double heading_deg = 0;  // initial heading [degrees from +x]
-  double hull_mass = kDefaultHullMass;            // [kg]; the drone weighs this + 0.4 kg
-  double hull_half_width = kDefaultHullHalfWidth;  // [m]; sets the yaw inertia with the mass
+  double speed = 0;                                    // initial forward speed [m/s]
+  double heading_deg = 0;                              // initial heading [degrees from +x]
+  double hull_mass = kDefaultHullMass;                 // [kg]; the drone weighs this + 0.4 kg
+  double hull_half_width = kDefaultHullHalfWidth;      // [m]; sets the yaw inertia with the mass
 };
 
 // A whole fleet file.
 struct FleetSpec {
   std::string model_name = "fleet";
   std::string comment;  // the file's leading comment ("--", which XML forbids there, is split)
-  std::string command;  // if set: the command that made the file, as <text name="generator/command">
+  std::string
+      command;  // if set: the command that made the file, as <text name="generator/command">
   std::vector<DroneSpec> drones;
-  Topology topology;    // indices into drones
+  Topology topology;               // indices into drones
   double target_speed = 50;        // |xi*| [m/s]
   double target_heading_deg = 45;  // [degrees]
   Gains gains;
   std::string delay = "sin2:0.15";
-  double delay_rate_bound = 0.5;   // d of Theorem 1
-  double sideslip_damping = 400;   // c [N s/m]
-  double altitude = 10;  // [m]
+  double delay_rate_bound = 0.5;  // d of Theorem 1
+  double sideslip_damping = 400;  // c [N s/m]
+  double altitude = 10;           // [m]
 };
 
 // The one drone definition: the <default> classes every drone body uses (models/README.md).
@@ -99,13 +100,13 @@ struct GeneratorOptions {
   std::vector<int> informed = {1};  // 1-based drone numbers
   std::uint64_t seed = 1;
   Eigen::Vector2d start = Eigen::Vector2d(0, 600);  // centre of the initial scatter [m]
-  double spread = 50;   // half-width of the initial scatter square [m]
+  double spread = 50;                               // half-width of the initial scatter square [m]
   double target_speed = 50;
   double target_heading_deg = 45;
   Gains gains;
   std::string delay = "sin2:0.15";
   double delay_rate_bound = 0.5;  // d of Theorem 1, written as formation/delay_rate_bound
-  std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
+  std::string model_name;         // empty: derived from shape and n, e.g. "polygon5"
 };
 
 // Flag parsers: InputError naming `what` and the accepted forms.

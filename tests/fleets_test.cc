@@ -5,12 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "graph.h"
@@ -121,11 +122,10 @@ TEST_P(FleetsTest, AbsurdGainsAreCaughtAsDivergence) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, FleetsTest, ::testing::ValuesIn(kFleets),
-                         [](const auto& info) {
-                           std::string name = info.param.file.substr(0, info.param.file.find('.'));
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Shipped, FleetsTest, ::testing::ValuesIn(kFleets), [](const auto& info) {
+  std::string name = info.param.file.substr(0, info.param.file.find('.'));
+  return name;
+});
 
 // Twin of ShippedGainsAreStableWithoutDelay: the check rejects the paper's printed gains.
 TEST(FleetsStabilityTest, PapersGainsOnThePentagonAreUnstable) {

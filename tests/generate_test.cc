@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <functional>
 #include <regex>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "errors.h"
 #include "model.h"
@@ -220,13 +222,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadOptions{"zero radius", [](auto& o) { o.radius = 0; }, "--radius"},
         BadOptions{"NaN radius", [](auto& o) { o.radius = NAN; }, "--radius"},
         BadOptions{"infinite radius", [](auto& o) { o.radius = INFINITY; }, "--radius"},
-        BadOptions{"knn:0", [](auto& o) { o.topology = {GeneratedTopology::Kind::kKnn, 0}; },
+        BadOptions{"knn:0",
+                   [](auto& o) {
+                     o.topology = {GeneratedTopology::Kind::kKnn, 0};
+                   },
                    "--topology"},
-        BadOptions{"knn:n", [](auto& o) { o.topology = {GeneratedTopology::Kind::kKnn, 5}; },
+        BadOptions{"knn:n",
+                   [](auto& o) {
+                     o.topology = {GeneratedTopology::Kind::kKnn, 5};
+                   },
                    "--topology"},
         BadOptions{"informed 0", [](auto& o) { o.informed = {0}; }, "--informed"},
         BadOptions{"informed n+1", [](auto& o) { o.informed = {6}; }, "--informed"},
-        BadOptions{"informed twice", [](auto& o) { o.informed = {2, 2}; }, "--informed"},
+        BadOptions{"informed twice",
+                   [](auto& o) {
+                     o.informed = {2, 2};
+                   },
+                   "--informed"},
         BadOptions{"nobody informed", [](auto& o) { o.informed = {}; }, "--informed"},
         BadOptions{"star without the hub informed reaches all, but knn:1 on a grid cannot",
                    [](auto& o) {
@@ -238,8 +250,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadOptions{"too many chords", [](auto& o) { o.chords = 6; }, "--chords"},
         BadOptions{"negative spread", [](auto& o) { o.spread = -1; }, "--spread"},
         BadOptions{"zero target speed", [](auto& o) { o.target_speed = 0; }, "--target-speed"},
-        BadOptions{"NaN heading", [](auto& o) { o.target_heading_deg = NAN; },
-                   "--target-heading"},
+        BadOptions{"NaN heading", [](auto& o) { o.target_heading_deg = NAN; }, "--target-heading"},
         BadOptions{"NaN start", [](auto& o) { o.start.x() = NAN; }, "--start"},
         BadOptions{"negative gain", [](auto& o) { o.gains.k3 = -4; }, "--gains"},
         BadOptions{"bad delay", [](auto& o) { o.delay = "sin2"; }, "--delay"},
@@ -294,8 +305,14 @@ class GenerateCliTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  // Nothing at all in the folder: no output and no temporary file.
-  bool Empty() const { return fs::is_empty(dir_); }
+  // No file anywhere under the folder: no output and no temporary file. (A folder the command
+  // created for its output may remain: render makes --out's folder before checking flags.)
+  bool Empty() const {
+    for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
+      if (!entry.is_directory()) return false;
+    }
+    return true;
+  }
   fs::path dir_;
 };
 
@@ -308,8 +325,10 @@ bool MujocoTestxmlAccepts(const fs::path& dir, const std::string& file, std::str
 }
 
 TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
-  const Outcome outcome = Formation("generate --n 6 --shape v --topology bidirectional-ring "
-                                    "--informed 1,4 --seed 3 --out " + Path("v6.xml"));
+  const Outcome outcome = Formation(
+      "generate --n 6 --shape v --topology bidirectional-ring "
+      "--informed 1,4 --seed 3 --out " +
+      Path("v6.xml"));
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const Fleet fleet = LoadFleet(Path("v6.xml"));
   EXPECT_EQ(fleet.size(), 6);
@@ -341,8 +360,9 @@ TEST_F(GenerateCliTest, MujocoTestxmlCheckRejectsABrokenFile) {
 // The shipped ring20.xml is exactly what the command recorded in it writes.
 TEST_F(GenerateCliTest, Ring20IsReproducedByItsRecordedCommand) {
   const std::string shipped = Read(FORMATION_SOURCE_DIR "/models/ring20.xml");
-  const std::regex recorded("<text name=\"generator/command\" data=\"build/formation ([^\"]*) "
-                            "--out models/ring20.xml\"/>");
+  const std::regex recorded(
+      "<text name=\"generator/command\" data=\"build/formation ([^\"]*) "
+      "--out models/ring20.xml\"/>");
   std::smatch match;
   ASSERT_TRUE(std::regex_search(shipped, match, recorded));
   const Outcome outcome = Formation(match[1].str() + " --out " + Path("ring20.xml"));
@@ -427,8 +447,7 @@ TEST_F(GenerateCliTest, UnwritableOutExitsTwoAndLeavesNothing) {
 TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
   const std::string good = Read(kPentagon);
   const size_t key_begin = good.find("<keyframe>");
-  const std::string keyframe =
-      good.substr(key_begin, good.find("</keyframe>") + 11 - key_begin);
+  const std::string keyframe = good.substr(key_begin, good.find("</keyframe>") + 11 - key_begin);
   struct Case {
     std::string from, to, expected;
   };
@@ -458,7 +477,7 @@ TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
       {"size=\"1\" data=\"0.5\"", "size=\"1\" data=\"1.5\"", "formation/delay_rate_bound"},
       {"<body name=\"d2\" pos=\"0 0 10\"", "<body name=\"d2\" pos=\"5 0 10\"",
        "body 'd2': expected pos=\"0 0 z\""},
-      {"act=\"0 0 0 0 0\"", "act=\"0 0 0 0\"", "invalid act size"},  // MuJoCo's message
+      {"act=\"0 0 0 0 0\"", "act=\"0 0 0 0\"", "invalid act size"},           // MuJoCo's message
       {"<key name=\"initial\"", "<key name=\"initial\" time=\"x\"", "line"},  // with the line
       {keyframe, "", "no <keyframe>"},
   };
@@ -467,13 +486,12 @@ TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
     ASSERT_NE(text.find(c.from), std::string::npos) << c.from;
     text.replace(text.find(c.from), c.from.size(), c.to);
     std::ofstream(Path("fleet.xml")) << text;
-    const Outcome outcome = Formation("run --duration 1 --model " + Path("fleet.xml") +
-                                      " --telemetry " + Path("o.csv") + " --summary " +
-                                      Path("o.json"));
+    const Outcome outcome =
+        Formation("run --duration 1 --model " + Path("fleet.xml") + " --telemetry " +
+                  Path("o.csv") + " --summary " + Path("o.json"));
     EXPECT_EQ(outcome.status, 2) << c.to << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(Path("fleet.xml")), std::string::npos) << outcome.output;
-    EXPECT_NE(outcome.output.find(c.expected), std::string::npos) << c.to << ": "
-                                                                  << outcome.output;
+    EXPECT_NE(outcome.output.find(c.expected), std::string::npos) << c.to << ": " << outcome.output;
     EXPECT_FALSE(fs::exists(Path("o.csv")));
     EXPECT_FALSE(fs::exists(Path("o.json")));
   }
@@ -485,25 +503,44 @@ TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
 // Twin: the untouched pentagon copy runs.
 TEST_F(GenerateCliTest, TheUntouchedCopyRuns) {
   std::ofstream(Path("fleet.xml")) << Read(kPentagon);
-  const Outcome outcome = Formation("run --duration 1 --model " + Path("fleet.xml") +
-                                    " --telemetry " + Path("o.csv") + " --summary " +
-                                    Path("o.json"));
+  const Outcome outcome =
+      Formation("run --duration 1 --model " + Path("fleet.xml") + " --telemetry " + Path("o.csv") +
+                " --summary " + Path("o.json"));
   EXPECT_EQ(outcome.status, 0) << outcome.output;
 }
 
 TEST_F(GenerateCliTest, RunFlagsOutOfRangeExitTwo) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--duration 0", "--duration"},   {"--duration -5", "--duration"},
-      {"--duration 1e9", "--duration"}, {"--duration nan", "--duration"},
-      {"--gains 1,2,3,4,5", "--gains"}, {"--gains 1,inf,3,4", "--gains"},
-      {"--gains 1,-2,3,4", "--gains"},  {"--gains ,", "--gains"},
-      {"--delay const:inf", "--delay"}, {"--delay const:-0.1", "--delay"},
+      {"--duration 0", "--duration"},        {"--duration -5", "--duration"},
+      {"--duration 1e9", "--duration"},      {"--duration nan", "--duration"},
+      {"--gains 1,2,3,4,5", "--gains"},      {"--gains 1,inf,3,4", "--gains"},
+      {"--gains 1,-2,3,4", "--gains"},       {"--gains ,", "--gains"},
+      {"--delay const:inf", "--delay"},      {"--delay const:-0.1", "--delay"},
       {"--delay random:0.1:0:1", "--delay"}, {"--delay random:0.1:1:-1", "--delay"},
-      {"--delay wobble", "--delay"},    {"--telemetry-rate -1", "--telemetry-rate"},
+      {"--delay wobble", "--delay"},         {"--telemetry-rate -1", "--telemetry-rate"},
   };
   for (const auto& [args, named] : cases) {
-    const Outcome outcome = Formation("run " + args + " --telemetry " + Path("o.csv") +
-                                      " --summary " + Path("o.json"));
+    const Outcome outcome =
+        Formation("run " + args + " --telemetry " + Path("o.csv") + " --summary " + Path("o.json"));
+    EXPECT_EQ(outcome.status, 2) << args << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(named), std::string::npos) << args << ": " << outcome.output;
+    EXPECT_TRUE(Empty()) << args;
+  }
+}
+
+// The render command's numbers are checked before anything is simulated or written.
+TEST_F(GenerateCliTest, RenderFlagsOutOfRangeExitTwo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--fps 0", "--fps"},          {"--fps -30", "--fps"},       {"--fps 1e9", "--fps"},
+      {"--fps x", "--fps"},          {"--width 0", "--width"},     {"--width 641", "--width"},
+      {"--height -2", "--height"},   {"--height 99999", "--height"},
+      {"--width 100000", "offwidth"},  // larger than the model's offscreen buffer
+      {"--duration 0", "--duration"}, {"--duration -1", "--duration"},
+      {"--duration 1e12", "--duration"},
+  };
+  for (const auto& [args, named] : cases) {
+    const Outcome outcome =
+        Formation("render --model models/ring20.xml " + args + " --out " + Path("v/x.mp4"));
     EXPECT_EQ(outcome.status, 2) << args << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(named), std::string::npos) << args << ": " << outcome.output;
     EXPECT_TRUE(Empty()) << args;

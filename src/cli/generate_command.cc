@@ -94,16 +94,15 @@ std::string CommandLine(const GeneratorOptions& o, const std::string& out) {
   std::string informed;
   for (int number : o.informed) informed += (informed.empty() ? "" : ",") + std::to_string(number);
   const Gains& k = o.gains;
-  return "build/formation generate --n " + std::to_string(o.n) + " --shape " +
-         ToString(o.shape) + " --radius " + Exact(o.radius) + " --topology " +
-         ToString(o.topology) + " --chords " + std::to_string(o.chords) + " --informed " +
-         informed + " --seed " + std::to_string(o.seed) + " --start " + Exact(o.start.x()) + "," +
-         Exact(o.start.y()) + " --spread " + Exact(o.spread) + " --target-speed " +
-         Exact(o.target_speed) + " --target-heading " + Exact(o.target_heading_deg) +
-         " --gains " + Exact(k.k1) + "," + Exact(k.k2) + "," + Exact(k.k3) + "," + Exact(k.k4) +
-         " --delay " + Quoted(o.delay) + " --delay-rate-bound " + Exact(o.delay_rate_bound) +
-         (o.model_name.empty() ? "" : " --name " + o.model_name) +
-         " --out " + Quoted(out);
+  return "build/formation generate --n " + std::to_string(o.n) + " --shape " + ToString(o.shape) +
+         " --radius " + Exact(o.radius) + " --topology " + ToString(o.topology) + " --chords " +
+         std::to_string(o.chords) + " --informed " + informed + " --seed " +
+         std::to_string(o.seed) + " --start " + Exact(o.start.x()) + "," + Exact(o.start.y()) +
+         " --spread " + Exact(o.spread) + " --target-speed " + Exact(o.target_speed) +
+         " --target-heading " + Exact(o.target_heading_deg) + " --gains " + Exact(k.k1) + "," +
+         Exact(k.k2) + "," + Exact(k.k3) + "," + Exact(k.k4) + " --delay " + Quoted(o.delay) +
+         " --delay-rate-bound " + Exact(o.delay_rate_bound) +
+         (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
 }
 
 }  // namespace
@@ -114,8 +113,7 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<GenerateFlags>();
   sub->add_option("--n", f->n, "Number of drones (2 to 200)")->required();
   sub->add_option("--shape", f->shape, "polygon | line | v | grid")->capture_default_str();
-  sub->add_option("--radius", f->radius,
-                  "Polygon circumradius; spacing of line, v and grid [m]")
+  sub->add_option("--radius", f->radius, "Polygon circumradius; spacing of line, v and grid [m]")
       ->capture_default_str();
   sub->add_option("--topology", f->topology,
                   "ring (i hears i-1) | bidirectional-ring | knn:K (nearest offsets) | star")
@@ -135,8 +133,7 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--target-heading", f->target_heading, "Heading of xi* [degrees]")
       ->capture_default_str();
   sub->add_option("--gains", f->gains, "k1,k2,k3,k4")->capture_default_str();
-  sub->add_option("--delay", f->delay,
-                  "none | const:T | sin2:PEAK[:RATE] | random:PEAK:RATE:SEED")
+  sub->add_option("--delay", f->delay, "none | const:T | sin2:PEAK[:RATE] | random:PEAK:RATE:SEED")
       ->capture_default_str();
   sub->add_option("--delay-rate-bound", f->delay_rate_bound,
                   "d of Theorem 1: a bound on |tau'|, 0 <= d < 1")
@@ -153,8 +150,7 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
     try {
       fleet = FleetFromModel(CompileMjcfString(xml, f->out), f->out);
     } catch (const InputError& error) {
-      throw std::logic_error(std::string("the generated fleet does not validate: ") +
-                             error.what());
+      throw std::logic_error(std::string("the generated fleet does not validate: ") + error.what());
     }
     WriteFileAtomically(f->out, xml, "--out");
     std::printf("%s: %d drones (%s, %s), model '%s'\n", f->out.c_str(), fleet.size(),

@@ -41,7 +41,8 @@ std::string FleetXml(const std::string& custom) {
   return R"(<mujoco model="fuzz">
   <option timestep="0.001" gravity="0 0 0"><flag contact="disable"/></option>
   <size nstack="2000" nconmax="1" njmax="1"/>
-  <custom>)" + custom + R"(</custom>
+  <custom>)" +
+         custom + R"(</custom>
   <worldbody>
     <body name="a" pos="0 0 1">
       <joint name="a_x" type="slide" axis="1 0 0"/>
@@ -72,12 +73,23 @@ std::string Escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\0': out += ' '; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\0':
+        out += ' ';
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -246,8 +258,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       custom += R"(<numeric name="formation/target_speed" size="1" data="20"/>
                    <numeric name="formation/target_heading" size="1" data="0"/>)";
       if (!lines[5].empty()) {
-        custom += "<numeric name=\"formation/gains\" size=\"4\" data=\"" + Escaped(lines[5]) +
-                  "\"/>";
+        custom +=
+            "<numeric name=\"formation/gains\" size=\"4\" data=\"" + Escaped(lines[5]) + "\"/>";
       }
       custom += text_field("formation/delay", lines[6]);
       if (!lines[7].empty()) {
