@@ -8,3 +8,8 @@ target_compile_definitions(render_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_
 # Stability analysis: T_max searches (pentagon, 20-drone ring), exact margins.
 add_executable(analysis_bench analysis_bench.cc)
 target_link_libraries(analysis_bench PRIVATE formation_analysis)
+
+# Gain design (Ipopt) vs random search at equal wall time, and the hand-picked gains.
+add_executable(design_bench design_bench.cc)
+target_link_libraries(design_bench PRIVATE formation_design CLI11::CLI11)
+target_compile_definitions(design_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

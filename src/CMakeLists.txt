@@ -17,11 +17,13 @@ target_include_directories(formation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_subdirectory(analysis)
+add_subdirectory(design)
 
 # The command line: build/formation.
 add_executable(formation
   cli/analyze_command.cc
   cli/commands.cc
+  cli/design_command.cc
   cli/flight_flags.cc
   cli/generate_command.cc
   cli/main.cc
@@ -29,6 +31,6 @@ add_executable(formation
   cli/render_command.cc
   cli/run_command.cc
 )
-target_link_libraries(formation PRIVATE formation_core formation_analysis formation_plot
+target_link_libraries(formation PRIVATE formation_core formation_analysis formation_design formation_plot
                       formation_render CLI11::CLI11)
 set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -33,8 +33,11 @@ formation_add_test(lmi_test LIBS formation_analysis)
 formation_add_test(delay_margin_test LIBS formation_analysis)
 formation_add_test(analyze_test LIBS formation_analysis)
 # Issue 5, swappable fleets: shipped fleets fly, the generator, fleet and flag validation.
-formation_add_test(fleets_test LIBS formation_core nlohmann_json::nlohmann_json)
+formation_add_test(fleets_test LIBS formation_analysis nlohmann_json::nlohmann_json)
 add_dependencies(fleets_test formation)
 formation_add_test(generate_test LIBS formation_core nlohmann_json::nlohmann_json)
 add_dependencies(generate_test formation)
 formation_add_test(physics_theory_test LIBS formation_analysis)
+# Issue 4, gain design: NLP derivatives, start point, statuses, model surgery, the command.
+formation_add_test(gain_design_test LIBS formation_design)
+add_dependencies(gain_design_test formation)

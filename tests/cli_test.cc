@@ -1,6 +1,4 @@
 // The command line as a user meets it: exit statuses, messages, files left behind.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,25 +7,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "subprocess.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-Outcome Formation(const std::string& args) {
-  const std::string command = "cd " FORMATION_SOURCE_DIR " && " FORMATION_BINARY_DIR
-                              "/formation " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using formation::testing::Formation;
+using formation::testing::Outcome;
 
 class CliTest : public ::testing::Test {
  protected:
@@ -73,6 +60,29 @@ TEST_F(CliTest, PapersGainsExitThreeWithSummary) {
   EXPECT_EQ(text.find("inf"), std::string::npos);
 }
 
+// A diverged run is still filmed up to where it stopped, and exits 3 like `run`.
+TEST_F(CliTest, RenderOfADivergedRunFilmsWhatFlewAndExitsThree) {
+  const Outcome outcome = Formation(
+      "render --gains 2,2,2.5,4 --fps 10 --width 160 --height 120 "
+      "--out " +
+      Path("bad.mp4"));
+  EXPECT_EQ(outcome.status, 3) << outcome.output;
+  ASSERT_TRUE(fs::exists(Path("bad.mp4"))) << outcome.output;
+  EXPECT_TRUE(fs::exists(Path("summary.json")));
+  std::ifstream in(Path("summary.json"));
+  const double end_s = nlohmann::json::parse(in)["end_time_s"].get<double>();
+  ASSERT_LT(end_s, 60.0);
+  FILE* probe = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                       "stream=nb_read_frames -of csv=p=0 " +
+                       Path("bad.mp4"))
+                          .c_str(),
+                      "r");
+  int frames = 0;
+  ASSERT_EQ(fscanf(probe, "%d", &frames), 1);
+  pclose(probe);
+  EXPECT_NEAR(frames, end_s * 10, 2.0);
+}
+
 TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
   const std::array<std::pair<std::string, std::string>, 8> cases{{
       {"run --gains 1,2,3", "--gains"},
@@ -95,8 +105,8 @@ TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
 
 TEST_F(CliTest, UnwritableOutputExitsTwoAndLeavesNothing) {
   std::ofstream(Path("plain_file")) << "x";
-  const Outcome outcome = Formation("run --duration 1 --telemetry " + Path("ok.csv") + " --summary " +
-                              Path("plain_file/summary.json"));
+  const Outcome outcome = Formation("run --duration 1 --telemetry " + Path("ok.csv") +
+                                    " --summary " + Path("plain_file/summary.json"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("--summary"), std::string::npos) << outcome.output;
   EXPECT_FALSE(fs::exists(Path("ok.csv")));

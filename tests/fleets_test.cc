@@ -1,22 +1,24 @@
 // Swappable fleets: every shipped fleet file flies to convergence under its own gains and delay
 // law, through the library and through `formation run --model`, with no C++ that knows it.
-#include <sys/wait.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "analysis/delay_margin.h"
+#include "analysis/delay_system.h"
+#include "analysis/lmi.h"
 #include "graph.h"
 #include "model.h"
+#include "network.h"
 #include "simulation.h"
+#include "subprocess.h"
 
 namespace formation {
 namespace {
@@ -82,6 +84,32 @@ TEST_P(FleetsTest, ShippedGainsAreStableWithoutDelay) {
   EXPECT_LT(DelayFreeAbscissa(fleet.topology, fleet.gains), -0.05);
 }
 
+// The shipped gains are certified for the fleet's own delay law: Theorem 1 at T = the law's peak
+// and the model's d (the law's rate is within d), solved by CSDP and re-checked by Eigen.
+TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
+  const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
+  const DelayLaw law = ParseDelayLaw(fleet.delay, "formation/delay");
+  ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay;
+  const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
+  const LmiSolution lmi =
+      SolveDelayLmi(system, DelayLmi::kTheorem1, law.peak(), fleet.delay_rate_bound);
+  EXPECT_TRUE(lmi.certified()) << fleet.delay << ": " << lmi.check.reason;
+}
+
+// Twin: the same check refuses a delay bound above the exact constant-delay margin, which no
+// delay-dependent certificate can reach.
+TEST_P(FleetsTest, CertificateFailsAboveTheExactMargin) {
+  const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
+  // CSDP takes 90 s to refuse the ring's 57-state LMI; the three small fleets make the point.
+  if (fleet.size() > 10) GTEST_SKIP() << "too slow for the suite";
+  const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
+  const DelayMarginResult margin = ExactDelayMargin(system);
+  ASSERT_EQ(margin.status, DelayMarginStatus::kFound);
+  const LmiSolution lmi =
+      SolveDelayLmi(system, DelayLmi::kTheorem1, 1.1 * margin.tau_s, fleet.delay_rate_bound);
+  EXPECT_FALSE(lmi.certified());
+}
+
 TEST_P(FleetsTest, FliesToConvergenceUnderItsOwnDelayLaw) {
   const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
   SimulationOptions options;
@@ -144,21 +172,8 @@ TEST(FleetsConvergenceTest, TenSecondsAreNotEnoughForTheRing) {
 }
 
 // The command line takes each file unchanged.
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-Outcome Formation(const std::string& args) {
-  const std::string command =
-      "cd " FORMATION_SOURCE_DIR " && " FORMATION_BINARY_DIR "/formation " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using testing::Formation;
+using testing::Outcome;
 
 class FleetsCliTest : public ::testing::TestWithParam<ShippedFleet> {
  protected:
@@ -195,6 +210,40 @@ TEST_P(FleetsCliTest, AbsurdGainsExitThree) {
   EXPECT_EQ(outcome.status, 3) << outcome.output;
   EXPECT_NE(outcome.output.find("diverged"), std::string::npos) << outcome.output;
   EXPECT_TRUE(Summary()["diverged"].get<bool>());
+}
+
+TEST_P(FleetsCliTest, RenderTakesTheFileUnchanged) {
+  const std::string video = (dir_ / "v.mp4").string();
+  const Outcome outcome =
+      Formation("render --model models/" + GetParam().file +
+                " --duration 1 --fps 10 --width 160 --height 120 --out " + video);
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_GT(fs::file_size(video), 0u);
+  EXPECT_EQ(Summary()["drones"].size(), static_cast<size_t>(GetParam().drones));
+}
+
+// The full analysis of the 20-drone ring costs CPU-minutes; its certificate is checked above
+// (ShippedGainsAreCertifiedForTheirOwnDelayLaw), and here the command takes the file on the
+// cheap path of an unstable gain set.
+TEST_P(FleetsCliTest, AnalyzeTakesTheFileUnchanged) {
+  const bool big = GetParam().drones > 10;
+  const Outcome outcome = Formation(
+      "analyze --json --model models/" + GetParam().file + (big ? " --gains 50,0.5,0.5,0.5" : ""),
+      /*merge_stderr=*/false);
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  const nlohmann::json report = nlohmann::json::parse(outcome.output);
+  EXPECT_EQ(report["verdict"], big ? "unstable_without_delay" : "certified_theorem1");
+}
+
+// A short design for the small fleets; for the ring, the decay search's quick refusal.
+TEST_P(FleetsCliTest, DesignTakesTheFileUnchanged) {
+  const bool big = GetParam().drones > 10;
+  const Outcome outcome = Formation("design --json --starts 1 --max-iterations 20 --model models/" +
+                                        GetParam().file + (big ? " --min-decay 5" : ""),
+                                    /*merge_stderr=*/false);
+  ASSERT_EQ(outcome.status, big ? 4 : 0) << outcome.output;
+  const nlohmann::json result = nlohmann::json::parse(outcome.output);
+  EXPECT_EQ(result["status"], big ? "constraints_infeasible" : "designed_and_certified");
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FleetsCliTest, ::testing::ValuesIn(kFleets),

@@ -1,11 +1,7 @@
 // The fleet generator (library and `formation generate`), and the command line's validation of
 // fleets and flags: exit status 2, one message naming the file or flag, no output left behind.
-#include "fleet_generator.h"
-
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -13,13 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "errors.h"
+#include "fleet_generator.h"
 #include "model.h"
+#include "subprocess.h"
 
 namespace formation {
 namespace {
@@ -274,23 +271,9 @@ TEST(GeneratorTest, FlagParsersNameTheFlag) {
 
 // ---- The command line ----------------------------------------------------------------------
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-Outcome Shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-Outcome Formation(const std::string& args) {
-  return Shell("cd " FORMATION_SOURCE_DIR " && " FORMATION_BINARY_DIR "/formation " + args);
-}
+using testing::Formation;
+using testing::Outcome;
+using testing::Shell;
 
 std::string Read(const fs::path& path) {
   std::ifstream in(path);
@@ -531,11 +514,17 @@ TEST_F(GenerateCliTest, RunFlagsOutOfRangeExitTwo) {
 // The render command's numbers are checked before anything is simulated or written.
 TEST_F(GenerateCliTest, RenderFlagsOutOfRangeExitTwo) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--fps 0", "--fps"},          {"--fps -30", "--fps"},       {"--fps 1e9", "--fps"},
-      {"--fps x", "--fps"},          {"--width 0", "--width"},     {"--width 641", "--width"},
-      {"--height -2", "--height"},   {"--height 99999", "--height"},
+      {"--fps 0", "--fps"},
+      {"--fps -30", "--fps"},
+      {"--fps 1e9", "--fps"},
+      {"--fps x", "--fps"},
+      {"--width 0", "--width"},
+      {"--width 641", "--width"},
+      {"--height -2", "--height"},
+      {"--height 99999", "--height"},
       {"--width 100000", "offwidth"},  // larger than the model's offscreen buffer
-      {"--duration 0", "--duration"}, {"--duration -1", "--duration"},
+      {"--duration 0", "--duration"},
+      {"--duration -1", "--duration"},
       {"--duration 1e12", "--duration"},
   };
   for (const auto& [args, named] : cases) {

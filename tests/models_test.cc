@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "subprocess.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -14,13 +16,10 @@ namespace fs = std::filesystem;
 std::string TestXml(const fs::path& model) {
   const fs::path dir = fs::temp_directory_path() / ("models_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);  // mujoco-testxml writes its copies into the working directory
-  const std::string command =
-      "cd '" + dir.string() + "' && mujoco-testxml '" + fs::absolute(model).string() + "' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  pclose(pipe);
+  const std::string output =
+      formation::testing::Shell("cd '" + dir.string() + "' && mujoco-testxml '" +
+                                fs::absolute(model).string() + "'")
+          .output;
   fs::remove_all(dir);
   return output;
 }

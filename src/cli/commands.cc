@@ -16,6 +16,7 @@ Commands AddCommands(CLI::App& app) {
   AddRenderCommand(app, commands);
   AddPlotCommand(app, commands);
   AddAnalyzeCommand(app, commands);
+  AddDesignCommand(app, commands);
   return commands;
 }
 

@@ -37,6 +37,7 @@ void AddGenerateCommand(CLI::App& app, Commands& commands);
 void AddRenderCommand(CLI::App& app, Commands& commands);
 void AddPlotCommand(CLI::App& app, Commands& commands);
 void AddAnalyzeCommand(CLI::App& app, Commands& commands);
+void AddDesignCommand(CLI::App& app, Commands& commands);
 
 }  // namespace formation::cli
 

@@ -39,8 +39,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--width", flags->width, "Frame width (even)")->capture_default_str();
   sub->add_option("--height", flags->height, "Frame height (even)")->capture_default_str();
   sub->add_option("--telemetry", flags->telemetry, "Telemetry CSV (default: run.csv beside --out)");
-  sub->add_option("--summary", flags->summary,
-                  "Summary JSON (default: summary.json beside --out)");
+  sub->add_option("--summary", flags->summary, "Summary JSON (default: summary.json beside --out)");
   commands.Add(sub, [flags] {
     const Fleet fleet = LoadFleet(flags->flight.model);
     const SimulationOptions options = ToSimulationOptions(flags->flight);
@@ -59,6 +58,8 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     EnsureParentDirectory(telemetry, "--telemetry");
     EnsureParentDirectory(summary, "--summary");
     const RunResult result = Simulate(fleet, options);
+    // A diverged run stops early: film what was flown, then exit 3 like `run`.
+    if (result.summary.diverged) render.duration = 0;
     ValidateRenderInput(fleet, result.telemetry, render);
     const int status = WriteRunOutputs(fleet, options, result, telemetry, summary);
     const RenderStats stats = RenderVideo(fleet, result.telemetry, render);

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Build the whole test suite with AddressSanitizer and UndefinedBehaviorSanitizer
+# (-DFORMATION_SANITIZE=ON) in build-asan/ and run it with ctest.
+#
+#   scripts/sanitize.sh [ctest arguments...]     e.g. scripts/sanitize.sh -R fleets_test
+#
+# Any report from our code fails the run (-fno-sanitize-recover=all, halt_on_error). Only
+# third-party libraries that are not instrumented (MuJoCo, CSDP, Ipopt, OSMesa, libav) get leak
+# suppressions, listed below by library; never add one for a frame of our own code.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORMATION_SANITIZE=ON
+cmake --build build-asan -j2
+
+cat > build-asan/lsan.supp <<'SUPP'
+# Third-party, uninstrumented libraries only (one line per library, with the reason).
+SUPP
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/build-asan/lsan.supp:print_suppressions=0}
+start=$(date +%s)
+ctest --test-dir build-asan --output-on-failure -j2 "$@"
+echo "sanitize.sh: tests passed under ASan+UBSan in $(( $(date +%s) - start )) s"

@@ -1,0 +1,172 @@
+// formation design: gains that maximise the certified Theorem 1 delay bound at a required decay
+// rate (Ipopt, re-certified by CSDP; src/design/gain_design.h).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "atomic_file.h"
+#include "cli/commands.h"
+#include "cli/flight_flags.h"
+#include "design/gain_design.h"
+#include "design/model_gains.h"
+#include "errors.h"
+#include "model.h"
+#include "parse.h"
+
+namespace formation::cli {
+namespace {
+
+// No certified design (constraints infeasible, Ipopt failed, not certified).
+constexpr int kExitNoDesign = 4;
+
+struct DesignFlags {
+  std::string model = kDefaultModel;
+  std::string d;  // empty: the model's formation/delay_rate_bound
+  std::string min_decay = "0.15";
+  std::string gain_bounds = "0.05:20";
+  std::string starts = "4";
+  std::string seed = "1";
+  std::string start_gains;  // empty: the model's
+  std::string max_iterations = "300";
+  std::string time_limit = "1200";
+  bool json = false;
+  bool verbose = false;
+  bool limited_memory = false;
+  std::string write_model;
+};
+
+int ParseCount(const std::string& text, const std::string& what, int min) {
+  const double value = ParseNumber(text, what);
+  if (value != std::floor(value) || value < min || value > 1e6) {
+    throw InputError(what + ": expected a whole number >= " + std::to_string(min) + ", got '" +
+                     text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+GainDesignOptions ToOptions(const DesignFlags& f, const Fleet& fleet) {
+  GainDesignOptions o;
+  o.d = f.d.empty() ? fleet.delay_rate_bound : ParseNumber(f.d, "--d");
+  if (!(o.d >= 0.0 && o.d < 1.0)) {
+    throw InputError("--d: expected 0 <= d < 1 (bound on the delay's rate), got '" + f.d + "'");
+  }
+  o.min_decay = ParseNumber(f.min_decay, "--min-decay");
+  if (!(o.min_decay >= 0.0)) {
+    throw InputError("--min-decay: expected a decay rate >= 0 [1/s], got '" + f.min_decay + "'");
+  }
+  o.bounds = ParseGainBounds(f.gain_bounds, "--gain-bounds");
+  o.starts = ParseCount(f.starts, "--starts", 1);
+  o.seed = static_cast<std::uint64_t>(ParseCount(f.seed, "--seed", 0));
+  o.start_gains = f.start_gains.empty() ? fleet.gains : ParseGains(f.start_gains, "--start-gains");
+  o.max_iterations = ParseCount(f.max_iterations, "--max-iterations", 1);
+  o.max_total_seconds = ParseNumber(f.time_limit, "--time-limit");
+  if (!(o.max_total_seconds > 0.0)) {
+    throw InputError("--time-limit: expected seconds > 0, got '" + f.time_limit + "'");
+  }
+  o.max_run_seconds = std::min(o.max_run_seconds, o.max_total_seconds);
+  o.exact_hessian = !f.limited_memory;
+  o.verbose = f.verbose;
+  return o;
+}
+
+void PrintResult(const Fleet& fleet, const GainDesignOptions& o, const GainDesignResult& r) {
+  std::printf("%s: %s (d = %g, min decay %g /s, gains in [%g, %g], %d start%s)\n",
+              fleet.name.c_str(), ToString(r.status).c_str(), o.d, o.min_decay, o.bounds.lo,
+              o.bounds.hi, o.starts, o.starts == 1 ? "" : "s");
+  if (r.status == GainDesignStatus::kDesignedAndCertified) {
+    const GainCertificate& c = r.certificate;
+    std::printf("  gains k1..k4             %s\n", FormatGainsField(r.gains).c_str());
+    std::printf("  theorem1 T_max           %.4f s (CSDP bisection at these gains)\n",
+                c.tmax.t_max_s);
+    if (c.exact_margin.status == DelayMarginStatus::kFound) {
+      std::printf("  exact constant margin    %.4f s\n", c.exact_margin.tau_s);
+    } else {
+      std::printf("  exact constant margin    none (stable for every constant delay)\n");
+    }
+    std::printf("  spectral abscissa        %.4f /s (decay rate %.4f /s)\n", c.spectral_abscissa,
+                -c.spectral_abscissa);
+  } else {
+    std::printf("  %s\n", r.message.c_str());
+  }
+  std::printf("  ipopt                    %s, %d iterations (all runs %d, %.1f s)\n",
+              r.ipopt_status.empty() ? "not run" : r.ipopt_status.c_str(), r.iterations,
+              r.total_iterations, r.ipopt_seconds);
+  std::printf("  wall time                %.1f s\n", r.wall_s);
+  std::printf("  %-5s %-28s %-28s %-10s %s\n", "start", "from", "to (rounded)", "T_max [s]",
+              "outcome");
+  for (size_t s = 0; s < r.starts.size(); ++s) {
+    const DesignStartReport& e = r.starts[s];
+    const bool has = e.outcome == "certified" || e.outcome == "not_certified";
+    char t_max[32] = "-";
+    if (has) std::snprintf(t_max, sizeof(t_max), "%.4f", e.certificate.tmax.t_max_s);
+    std::printf("  %-5zu %-28s %-28s %-10s %s\n", s, FormatGainsField(e.start).c_str(),
+                has ? FormatGainsField(e.certificate.gains).c_str() : "-", t_max,
+                e.outcome.c_str());
+  }
+}
+
+}  // namespace
+
+void AddDesignCommand(CLI::App& app, Commands& commands) {
+  auto* sub = app.add_subcommand(
+      "design", "Design gains maximising the certified delay bound at a required decay rate");
+  auto f = std::make_shared<DesignFlags>();
+  sub->add_option("--model", f->model, "Fleet MJCF file")->capture_default_str();
+  sub->add_option("--d", f->d,
+                  "Bound d on the delay's rate of Theorem 1, 0 <= d < 1 (default: the model's "
+                  "formation/delay_rate_bound)");
+  sub->add_option("--min-decay", f->min_decay,
+                  "Required delay-free decay rate [1/s]: every closed-loop eigenvalue has "
+                  "Re <= -min-decay")
+      ->capture_default_str();
+  sub->add_option("--gain-bounds", f->gain_bounds, "LO:HI bounds of every gain, 0 < LO < HI")
+      ->capture_default_str();
+  sub->add_option("--starts", f->starts, "Ipopt starts: the start gains, then seeded random ones")
+      ->capture_default_str();
+  sub->add_option("--seed", f->seed, "Seed of the random starts")->capture_default_str();
+  sub->add_option("--start-gains", f->start_gains,
+                  "k1,k2,k3,k4 of the first start (default: the model's formation/gains)");
+  sub->add_option("--max-iterations", f->max_iterations, "Ipopt iterations per run")
+      ->capture_default_str();
+  sub->add_option("--time-limit", f->time_limit, "Wall-clock limit of all Ipopt runs [s]")
+      ->capture_default_str();
+  sub->add_flag("--limited-memory", f->limited_memory,
+                "Ipopt's quasi-Newton Hessian instead of the exact one");
+  sub->add_flag("--json", f->json, "Print the result as JSON");
+  sub->add_flag("--verbose", f->verbose, "Ipopt's own output and per-start progress");
+  sub->add_option("--write-model", f->write_model,
+                  "Write a copy of the model with the designed gains in formation/gains");
+  commands.Add(sub, [f] {
+    const Fleet fleet = LoadFleet(f->model);
+    GainDesignOptions options = ToOptions(*f, fleet);
+    if (!f->write_model.empty()) EnsureParentDirectory(f->write_model, "--write-model");
+    if (f->verbose) {
+      options.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+    }
+    const GainDesignResult result = DesignGains(fleet.topology, options);
+    const bool designed = result.status == GainDesignStatus::kDesignedAndCertified;
+    if (designed && !f->write_model.empty()) {
+      WriteModelWithGains(f->model, result.gains, f->write_model, "--write-model");
+    }
+    if (f->json) {
+      nlohmann::json json = ToJson(result, options);
+      json["model"] = f->model;
+      if (designed && !f->write_model.empty()) json["written_model"] = f->write_model;
+      std::cout << json.dump(2) << std::endl;
+    } else {
+      PrintResult(fleet, options, result);
+      if (designed && !f->write_model.empty()) {
+        std::printf("  wrote %s\n", f->write_model.c_str());
+      }
+    }
+    if (!designed && !f->write_model.empty()) {
+      std::fprintf(stderr, "formation: no certified design; %s not written\n",
+                   f->write_model.c_str());
+    }
+    return designed ? kExitOk : kExitNoDesign;
+  });
+}
+
+}  // namespace formation::cli

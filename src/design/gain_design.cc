@@ -1,0 +1,374 @@
+#include "design/gain_design.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/delay_system.h"
+#include "analysis/lmi.h"
+#include "design/decay_search.h"
+#include "design/design_nlp.h"
+#include "design/ipopt_design.h"
+#include "errors.h"
+#include "parse.h"
+
+namespace formation {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Phase 1 aims this far above the designed decay rate, so that the phase-2 Lyapunov start is
+// strictly feasible.
+constexpr double kPhase1Headroom = 0.01;
+constexpr int kMaxDraws = 8;
+
+double Since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::array<double, 4> ToArray(const Gains& g) { return g.AsArray(); }
+Gains ToGains(const std::array<double, 4>& k) { return Gains{k[0], k[1], k[2], k[3]}; }
+
+std::string Describe(const Gains& g) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "(" << g.k1 << ", " << g.k2 << ", " << g.k3 << ", " << g.k4 << ")";
+  return out.str();
+}
+
+// Gains k_i = exp(U(log lo, log hi)).
+Gains RandomGains(std::mt19937_64* rng, const GainBounds& bounds) {
+  std::uniform_real_distribution<double> u(std::log(bounds.lo), std::log(bounds.hi));
+  std::array<double, 4> k{};
+  for (double& ki : k) ki = std::exp(u(*rng));
+  return ToGains(k);
+}
+
+void CheckOptions(const Topology& topology, const GainDesignOptions& o) {
+  if (topology.size() < 2) throw std::invalid_argument("DesignGains: need n >= 2 drones");
+  if (!(o.d >= 0.0 && o.d < 1.0)) throw std::invalid_argument("DesignGains: need 0 <= d < 1");
+  if (!(o.min_decay >= 0.0) || !std::isfinite(o.min_decay)) {
+    throw std::invalid_argument("DesignGains: need min_decay >= 0");
+  }
+  if (!(o.bounds.lo > 0.0 && o.bounds.lo < o.bounds.hi) || !std::isfinite(o.bounds.hi)) {
+    throw std::invalid_argument("DesignGains: need 0 < lo < hi");
+  }
+  if (o.starts < 1) throw std::invalid_argument("DesignGains: need starts >= 1");
+  if (o.significant_digits < 1 || o.significant_digits > 15) {
+    throw std::invalid_argument("DesignGains: significant_digits in [1, 15]");
+  }
+}
+
+}  // namespace
+
+std::string ToString(GainDesignStatus status) {
+  switch (status) {
+    case GainDesignStatus::kDesignedAndCertified:
+      return "designed_and_certified";
+    case GainDesignStatus::kConstraintsInfeasible:
+      return "constraints_infeasible";
+    case GainDesignStatus::kIpoptFailed:
+      return "ipopt_failed";
+    case GainDesignStatus::kNotCertified:
+      return "not_certified";
+  }
+  return "unknown";
+}
+
+GainBounds ParseGainBounds(const std::string& text, const std::string& what) {
+  const std::string expected = what + ": expected LO:HI with 0 < LO < HI, got '" + text + "'";
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos) {
+    throw InputError(expected);
+  }
+  GainBounds bounds;
+  bounds.lo = ParseNumber(text.substr(0, colon), what + " LO");
+  bounds.hi = ParseNumber(text.substr(colon + 1), what + " HI");
+  if (!(bounds.lo > 0.0) || !(bounds.lo < bounds.hi)) throw InputError(expected);
+  return bounds;
+}
+
+double RoundToSignificant(double value, int digits, double lo, double hi) {
+  if (value == 0.0 || !std::isfinite(value)) return std::clamp(value, lo, hi);
+  const double exponent = std::floor(std::log10(std::abs(value)));
+  const double scale = std::pow(10.0, digits - 1 - exponent);
+  double rounded = std::round(value * scale) / scale;
+  if (rounded < lo) rounded = std::ceil(value * scale) / scale;
+  if (rounded > hi) rounded = std::floor(value * scale) / scale;
+  return std::clamp(rounded, lo, hi);
+}
+
+GainCertificate CertifyGains(const Topology& topology, const Gains& gains, double d,
+                             double min_decay, double tolerance_s) {
+  GainCertificate c;
+  c.gains = gains;
+  const DelaySystem system = ReducedConsensusSystem(topology, gains);
+  c.spectral_abscissa = SpectralAbscissa(system);
+  c.meets_decay = -c.spectral_abscissa >= min_decay;
+  c.exact_margin = ExactDelayMargin(system);
+  if (!c.meets_decay) {
+    c.tmax.status = c.spectral_abscissa >= 0.0 ? TmaxStatus::kUnstableWithoutDelay
+                                               : TmaxStatus::kNotCertified;
+    return c;
+  }
+  TmaxOptions options;
+  options.tolerance_s = tolerance_s;
+  if (c.exact_margin.status == DelayMarginStatus::kFound) {
+    options.upper_bound_s = c.exact_margin.tau_s;
+  }
+  c.tmax = FindTmax(system, DelayLmi::kTheorem1, d, options);
+  return c;
+}
+
+GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& o) {
+  CheckOptions(topology, o);
+  const auto start_time = Clock::now();
+  auto log = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
+  const GainLinearSystem system = ReducedGainLinearSystem(topology);
+  const int m = system.size();
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(m, m);
+  const double sigma = o.min_decay + o.decay_margin;  // designed decay rate
+
+  DesignNlpConfig phase2_config;
+  phase2_config.d = o.d;
+  phase2_config.gamma = sigma;
+  phase2_config.gain_lo = o.bounds.lo;
+  phase2_config.gain_hi = o.bounds.hi;
+  phase2_config.epsilon = o.epsilon;
+  const DesignNlp phase2(system, phase2_config);
+
+  IpoptRunOptions ipopt;
+  ipopt.max_iterations = o.max_iterations;
+  ipopt.exact_hessian = o.exact_hessian;
+  ipopt.verbose = o.verbose;
+  ipopt.stall_iterations = o.stall_iterations;
+
+  GainDesignResult result;
+  std::mt19937_64 rng(o.seed);
+  bool any_phase2 = false, any_candidate = false;
+  for (int s = 0; s < o.starts; ++s) {
+    DesignStartReport report;
+    const double elapsed = Since(start_time);
+    if (elapsed >= o.max_total_seconds) {
+      report.outcome = "skipped";
+      result.starts.push_back(report);
+      continue;
+    }
+    // Start 0: the given gains. The others: random draws; a draw whose decay search is stuck
+    // short of the rate (a local minimum of the spectral abscissa, often on the box's boundary)
+    // is replaced by a new draw, up to kMaxDraws times.
+    const int draws = s == 0 ? 1 : kMaxDraws;
+    std::array<double, 4> k{};
+    bool reached = false;
+    for (int draw = 0; draw < draws && !reached; ++draw) {
+      Gains start = s == 0 ? o.start_gains : RandomGains(&rng, o.bounds);
+      for (double* ki : {&start.k1, &start.k2, &start.k3, &start.k4}) {
+        *ki = std::clamp(*ki, o.bounds.lo, o.bounds.hi);
+      }
+      report.start = start;
+      report.draws = draw + 1;
+      k = ToArray(start);
+      report.start_decay = -SpectralAbscissa({system.A, system.DelayedMatrix(k)});
+      log("start " + std::to_string(s) + ": gains " + Describe(start) + ", decay rate " +
+          std::to_string(report.start_decay));
+      reached = report.start_decay >= sigma;
+      if (reached) break;
+      // Phase 1: reach the decay rate (with headroom for the phase-2 Lyapunov start).
+      report.phase1 = true;
+      const DecaySearchResult search =
+          SearchDecayRate(system, k, sigma + kPhase1Headroom, o.bounds.lo, o.bounds.hi);
+      report.phase1_evaluations += search.evaluations;
+      report.phase1_decay = search.decay_rate;
+      log("  phase 1 (decay search): " + std::to_string(search.evaluations) +
+          " evaluations, decay rate " + std::to_string(search.decay_rate));
+      reached = search.decay_rate >= sigma;
+      if (reached) k = search.k;
+    }
+    if (!reached) {
+      report.outcome = "decay_infeasible";
+      result.starts.push_back(report);
+      continue;
+    }
+
+    // Phase 2 start point: CSDP's Theorem 1 solution at a certified T0.
+    const DelaySystem start_system{system.A, system.DelayedMatrix(k)};
+    const DelayMarginResult margin = ExactDelayMargin(start_system);
+    double t0 = margin.status == DelayMarginStatus::kFound
+                    ? 0.8 * margin.tau_s
+                    : 1.0 / (start_system.A.norm() + start_system.B.norm());
+    LmiSolution lmi;
+    bool found = false;
+    for (int attempt = 0; attempt < 8 && !found; ++attempt, t0 *= 0.6) {
+      lmi = SolveDelayLmi(start_system, DelayLmi::kTheorem1, t0, o.d);
+      found = lmi.certified() && lmi.margin > 10.0 * o.epsilon;
+      if (found) break;
+    }
+    if (!found) {
+      report.outcome = "no_start_point";
+      log("  no Theorem 1 start point found");
+      result.starts.push_back(report);
+      continue;
+    }
+    report.start_t_s = t0;
+    std::vector<double> x0;
+    const Eigen::MatrixXd acl = start_system.A + start_system.B + sigma * eye;
+    phase2.InitialPoint(k, t0, lmi.matrices.P, lmi.matrices.Q, lmi.matrices.R / t0,
+                        SolveLyapunov(acl, eye), &x0);
+    ipopt.max_seconds = std::max(1e-3, std::min(o.max_run_seconds,
+                                                o.max_total_seconds - Since(start_time)));
+    const IpoptRunResult run = RunIpopt(phase2, x0, ipopt);
+    any_phase2 = true;
+    report.ipopt_status = run.status;
+    report.stalled = run.stalled;
+    report.timed_out = run.timed_out;
+    report.iterations = run.iterations;
+    report.ipopt_seconds = run.seconds;
+    result.total_iterations += run.iterations;
+    result.ipopt_seconds += run.seconds;
+    // Ipopt's point; when it stopped early, its best near-feasible point.
+    const std::vector<double>& x =
+        (run.succeeded || run.best_feasible_x.empty()) ? run.x : run.best_feasible_x;
+    if (x.empty()) {
+      report.outcome = "ipopt_failed";
+      result.starts.push_back(report);
+      log("  phase 2: " + run.status + " without an iterate");
+      continue;
+    }
+    report.ipopt_t_s = x[4];
+    any_candidate = true;
+    std::array<double, 4> designed = phase2.Gains(x.data());
+    for (double& ki : designed) {
+      ki = RoundToSignificant(ki, o.significant_digits, o.bounds.lo, o.bounds.hi);
+    }
+    report.certificate =
+        CertifyGains(topology, ToGains(designed), o.d, o.min_decay, o.certify_tolerance_s);
+    report.outcome = report.certificate.certified() ? "certified" : "not_certified";
+    log("  phase 2 (T): " + run.status + (run.stalled ? " (stalled)" : "") + ", " +
+        std::to_string(run.iterations) + " iterations, " + std::to_string(run.seconds) +
+        " s, Ipopt T " + std::to_string(x[4]) + "; rounded " + Describe(ToGains(designed)) +
+        ": certified T_max " + std::to_string(report.certificate.tmax.t_max_s) + " s, decay " +
+        std::to_string(-report.certificate.spectral_abscissa));
+    result.starts.push_back(report);
+  }
+
+  // The best certified start.
+  for (int s = 0; s < static_cast<int>(result.starts.size()); ++s) {
+    const DesignStartReport& r = result.starts[s];
+    if (!r.certificate.certified()) continue;
+    if (result.best_start < 0 ||
+        r.certificate.tmax.t_max_s > result.starts[result.best_start].certificate.tmax.t_max_s) {
+      result.best_start = s;
+    }
+  }
+  bool all_decay_infeasible = true;
+  for (const DesignStartReport& r : result.starts) {
+    if (r.outcome != "decay_infeasible" && r.outcome != "skipped") all_decay_infeasible = false;
+  }
+  std::ostringstream message;
+  if (result.best_start >= 0) {
+    const DesignStartReport& best = result.starts[result.best_start];
+    result.status = GainDesignStatus::kDesignedAndCertified;
+    result.gains = best.certificate.gains;
+    result.certificate = best.certificate;
+    result.ipopt_status = best.ipopt_status;
+    result.iterations = best.iterations;
+    message << "certified T_max " << best.certificate.tmax.t_max_s << " s at decay rate "
+            << -best.certificate.spectral_abscissa << " /s (start " << result.best_start << ")";
+  } else if (all_decay_infeasible) {
+    result.status = GainDesignStatus::kConstraintsInfeasible;
+    message << "no start reached the decay rate " << sigma << " /s (min-decay " << o.min_decay
+            << " + margin " << o.decay_margin << ") with gains in [" << o.bounds.lo << ", "
+            << o.bounds.hi << "]";
+  } else if (any_candidate) {
+    result.status = GainDesignStatus::kNotCertified;
+    message << "Ipopt returned gains, but none certified a T_max > 0 at decay rate >= "
+            << o.min_decay << " /s";
+  } else {
+    result.status = GainDesignStatus::kIpoptFailed;
+    message << (any_phase2 ? "Ipopt failed on every start" : "no start reached Ipopt's phase 2");
+  }
+  if (result.best_start < 0) {  // the last Ipopt run's status, if any
+    for (const DesignStartReport& r : result.starts) {
+      if (!r.ipopt_status.empty()) result.ipopt_status = r.ipopt_status;
+    }
+  }
+  result.message = message.str();
+  result.wall_s = Since(start_time);
+  return result;
+}
+
+namespace {
+
+nlohmann::json GainsJson(const Gains& g) { return {g.k1, g.k2, g.k3, g.k4}; }
+
+std::string StopReason(const DesignStartReport& s) {
+  if (s.ipopt_status.empty()) return "";
+  if (s.stalled) return "objective_stalled";
+  if (s.timed_out) return "time_limit";
+  return "ipopt";
+}
+
+nlohmann::json MarginJson(const DelayMarginResult& m) {
+  if (m.status == DelayMarginStatus::kFound) return m.tau_s;
+  if (m.status == DelayMarginStatus::kUnstableWithoutDelay) return 0.0;
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const GainDesignResult& r, const GainDesignOptions& o) {
+  nlohmann::json j;
+  const bool ok = r.status == GainDesignStatus::kDesignedAndCertified;
+  j["status"] = ToString(r.status);
+  j["message"] = r.message;
+  j["gains"] = ok ? GainsJson(r.gains) : nlohmann::json(nullptr);
+  j["theorem1_tmax_s"] = ok ? r.certificate.tmax.t_max_s : 0.0;
+  j["spectral_abscissa"] = ok ? nlohmann::json(r.certificate.spectral_abscissa) : nullptr;
+  j["decay_rate"] = ok ? nlohmann::json(-r.certificate.spectral_abscissa) : nullptr;
+  j["exact_margin_s"] = ok ? MarginJson(r.certificate.exact_margin) : nullptr;
+  j["ipopt_status"] = r.ipopt_status;
+  j["stop_reason"] = r.best_start >= 0 ? StopReason(r.starts[r.best_start]) : "";
+  j["iterations"] = r.iterations;
+  j["total_iterations"] = r.total_iterations;
+  j["ipopt_seconds"] = r.ipopt_seconds;
+  j["wall_s"] = r.wall_s;
+  j["d"] = o.d;
+  j["min_decay"] = o.min_decay;
+  j["gain_bounds"] = {o.bounds.lo, o.bounds.hi};
+  j["best_start"] = r.best_start;
+  nlohmann::json starts = nlohmann::json::array();
+  for (const DesignStartReport& s : r.starts) {
+    nlohmann::json e;
+    e["start_gains"] = GainsJson(s.start);
+    e["start_decay_rate"] = s.start_decay;
+    e["draws"] = s.draws;
+    e["phase1"] = s.phase1;
+    if (s.phase1) {
+      e["phase1_evaluations"] = s.phase1_evaluations;
+      e["phase1_decay_rate"] = s.phase1_decay;
+    }
+    e["start_t_s"] = s.start_t_s;
+    e["ipopt_status"] = s.ipopt_status;
+    e["stop_reason"] = StopReason(s);
+    e["iterations"] = s.iterations;
+    e["ipopt_seconds"] = s.ipopt_seconds;
+    e["ipopt_t_s"] = s.ipopt_t_s;
+    e["outcome"] = s.outcome;
+    if (s.outcome == "certified" || s.outcome == "not_certified") {
+      e["gains"] = GainsJson(s.certificate.gains);
+      e["theorem1_tmax_s"] = s.certificate.tmax.t_max_s;
+      e["spectral_abscissa"] = s.certificate.spectral_abscissa;
+      e["exact_margin_s"] = MarginJson(s.certificate.exact_margin);
+    }
+    starts.push_back(e);
+  }
+  j["starts"] = starts;
+  return j;
+}
+
+}  // namespace formation

@@ -1,0 +1,176 @@
+#include "design/model_gains.h"
+
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "atomic_file.h"
+#include "errors.h"
+
+namespace formation {
+namespace {
+
+struct Attribute {
+  std::string name;
+  size_t value_begin = 0, value_end = 0;  // the value's span (without quotes)
+};
+
+struct Tag {
+  std::string name;  // "numeric", "/custom", ...
+  size_t begin = 0;  // '<'
+  size_t end = 0;    // '>'
+  bool self_closing = false;
+  std::vector<Attribute> attributes;
+  const Attribute* Find(const std::string& attribute) const {
+    for (const Attribute& a : attributes) {
+      if (a.name == attribute) return &a;
+    }
+    return nullptr;
+  }
+};
+
+bool IsNameChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == ':' ||
+         c == '.';
+}
+
+// Every element tag of the text, outside comments, CDATA, processing instructions and DOCTYPE.
+std::vector<Tag> ScanTags(const std::string& text, const std::string& source) {
+  std::vector<Tag> tags;
+  size_t pos = 0;
+  auto skip_to = [&](const char* terminator, const char* what) {
+    const size_t end = text.find(terminator, pos);
+    if (end == std::string::npos) throw InputError(source + ": unterminated " + what);
+    pos = end + std::string(terminator).size();
+  };
+  while ((pos = text.find('<', pos)) != std::string::npos) {
+    if (text.compare(pos, 4, "<!--") == 0) {
+      skip_to("-->", "XML comment");
+      continue;
+    }
+    if (text.compare(pos, 9, "<![CDATA[") == 0) {
+      skip_to("]]>", "CDATA section");
+      continue;
+    }
+    if (text.compare(pos, 2, "<?") == 0) {
+      skip_to("?>", "processing instruction");
+      continue;
+    }
+    if (text.compare(pos, 2, "<!") == 0) {
+      skip_to(">", "declaration");
+      continue;
+    }
+    Tag tag;
+    tag.begin = pos;
+    size_t i = pos + 1;
+    if (i < text.size() && text[i] == '/') ++i;  // a closing tag
+    while (i < text.size() && IsNameChar(text[i])) ++i;
+    tag.name = text.substr(pos + 1, i - pos - 1);
+    for (;;) {
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= text.size()) throw InputError(source + ": unterminated tag <" + tag.name);
+      if (text[i] == '>') break;
+      if (text[i] == '/' && i + 1 < text.size() && text[i + 1] == '>') {
+        tag.self_closing = true;
+        ++i;
+        break;
+      }
+      Attribute a;
+      const size_t name_begin = i;
+      while (i < text.size() && IsNameChar(text[i])) ++i;
+      a.name = text.substr(name_begin, i - name_begin);
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (a.name.empty() || i >= text.size() || text[i] != '=') {
+        throw InputError(source + ": malformed attribute in <" + tag.name + "> at byte " +
+                         std::to_string(name_begin));
+      }
+      ++i;
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= text.size() || (text[i] != '"' && text[i] != '\'')) {
+        throw InputError(source + ": unquoted attribute '" + a.name + "' in <" + tag.name + ">");
+      }
+      const char quote = text[i];
+      a.value_begin = i + 1;
+      a.value_end = text.find(quote, a.value_begin);
+      if (a.value_end == std::string::npos) {
+        throw InputError(source + ": unterminated attribute '" + a.name + "' in <" + tag.name +
+                         ">");
+      }
+      i = a.value_end + 1;
+      tag.attributes.push_back(a);
+    }
+    tag.end = i;
+    tags.push_back(tag);
+    pos = i + 1;
+  }
+  return tags;
+}
+
+std::string AttributeValue(const std::string& text, const Attribute& a) {
+  return text.substr(a.value_begin, a.value_end - a.value_begin);
+}
+
+}  // namespace
+
+std::string FormatGainsField(const Gains& gains) {
+  std::string out;
+  char buffer[64];
+  for (double k : gains.AsArray()) {
+    std::snprintf(buffer, sizeof(buffer), "%.12g", k);
+    if (!out.empty()) out += ' ';
+    out += buffer;
+  }
+  return out;
+}
+
+std::string ReplaceGainsInMjcf(const std::string& mjcf, const Gains& gains,
+                               const std::string& source) {
+  const std::vector<Tag> tags = ScanTags(mjcf, source);
+  const std::string data = FormatGainsField(gains);
+  for (const Tag& tag : tags) {
+    if (tag.name != "numeric") continue;
+    const Attribute* name = tag.Find("name");
+    if (name == nullptr || AttributeValue(mjcf, *name) != "formation/gains") continue;
+    if (const Attribute* value = tag.Find("data")) {
+      return mjcf.substr(0, value->value_begin) + data + mjcf.substr(value->value_end);
+    }
+    // No data attribute: add one just before the tag's end.
+    const size_t at = tag.self_closing ? tag.end - 1 : tag.end;
+    return mjcf.substr(0, at) + " data=\"" + data + "\"" + mjcf.substr(at);
+  }
+  const std::string element = "<numeric name=\"formation/gains\" size=\"4\" data=\"" + data +
+                              "\"/>";
+  for (const Tag& tag : tags) {
+    if (tag.name == "custom" && tag.self_closing) {
+      return mjcf.substr(0, tag.begin) + "<custom>" + element + "</custom>" +
+             mjcf.substr(tag.end + 1);
+    }
+    if (tag.name != "/custom") continue;
+    // Insert on its own line, indented one step deeper than </custom>, when </custom> starts
+    // its line; otherwise right before it.
+    const size_t line_begin = mjcf.rfind('\n', tag.begin) == std::string::npos
+                                  ? 0
+                                  : mjcf.rfind('\n', tag.begin) + 1;
+    const std::string indent = mjcf.substr(line_begin, tag.begin - line_begin);
+    if (indent.find_first_not_of(" \t") == std::string::npos) {
+      return mjcf.substr(0, line_begin) + indent + "  " + element + "\n" +
+             mjcf.substr(line_begin);
+    }
+    return mjcf.substr(0, tag.begin) + element + mjcf.substr(tag.begin);
+  }
+  throw InputError(source + ": no <custom> section to hold formation/gains");
+}
+
+void WriteModelWithGains(const std::string& model_path, const Gains& gains,
+                         const std::string& out_path, const std::string& what) {
+  std::ifstream in(model_path, std::ios::binary);
+  if (!in) throw InputError(model_path + ": cannot read the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  WriteFileAtomically(out_path, ReplaceGainsInMjcf(text.str(), gains, model_path), what);
+}
+
+}  // namespace formation
