@@ -69,7 +69,12 @@
     <numeric name="formation/offsets" size="10" data="0.000000 30.000000  -28.531695 9.270510  -17.633558 -24.270510  17.633558 -24.270510  28.531695 9.270510"/>
     <numeric name="formation/target_speed" size="1" data="50"/>
     <numeric name="formation/target_heading" size="1" data="45"/>
-    <numeric name="formation/gains" size="4" data="1 3 4 4"/>
+    <!-- k1..k4 designed for d = 0.5 and a decay rate of at least 0.15 /s (docs/gain_design.md):
+           build/formation design --start-gains 1,3,4,4 --write-model models/pentagon5.xml
+         -> designed_and_certified; Theorem 1 T_max 0.3901 s (CSDP bisection at these gains),
+            exact constant-delay margin 0.4086 s, decay rate 0.1520 /s (the hand-picked
+            1 3 4 4 had 0.2235 s, 0.2343 s, 0.19 /s). -->
+    <numeric name="formation/gains" size="4" data="0.3269 1.191 2.325 0.9025"/>
     <text name="formation/delay" data="sin2:0.15"/>
     <numeric name="formation/delay_rate_bound" size="1" data="0.5"/>
     <numeric name="formation/sideslip_damping" size="1" data="400"/>

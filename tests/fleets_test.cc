@@ -96,20 +96,6 @@ TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   EXPECT_TRUE(lmi.certified()) << fleet.delay << ": " << lmi.check.reason;
 }
 
-// Twin: the same check refuses a delay bound above the exact constant-delay margin, which no
-// delay-dependent certificate can reach.
-TEST_P(FleetsTest, CertificateFailsAboveTheExactMargin) {
-  const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
-  // CSDP takes 90 s to refuse the ring's 57-state LMI; the three small fleets make the point.
-  if (fleet.size() > 10) GTEST_SKIP() << "too slow for the suite";
-  const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
-  const DelayMarginResult margin = ExactDelayMargin(system);
-  ASSERT_EQ(margin.status, DelayMarginStatus::kFound);
-  const LmiSolution lmi =
-      SolveDelayLmi(system, DelayLmi::kTheorem1, 1.1 * margin.tau_s, fleet.delay_rate_bound);
-  EXPECT_FALSE(lmi.certified());
-}
-
 TEST_P(FleetsTest, FliesToConvergenceUnderItsOwnDelayLaw) {
   const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
   SimulationOptions options;
@@ -154,6 +140,27 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FleetsTest, ::testing::ValuesIn(kFleets), [](c
   std::string name = info.param.file.substr(0, info.param.file.find('.'));
   return name;
 });
+
+// CSDP takes 90 s to refuse the ring's 57-state LMI; the three small fleets make the point.
+class SmallFleetsTest : public ::testing::TestWithParam<ShippedFleet> {};
+
+// Twin: the same check refuses a delay bound above the exact constant-delay margin, which no
+// delay-dependent certificate can reach.
+TEST_P(SmallFleetsTest, CertificateFailsAboveTheExactMargin) {
+  const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
+  const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
+  const DelayMarginResult margin = ExactDelayMargin(system);
+  ASSERT_EQ(margin.status, DelayMarginStatus::kFound);
+  const LmiSolution lmi =
+      SolveDelayLmi(system, DelayLmi::kTheorem1, 1.1 * margin.tau_s, fleet.delay_rate_bound);
+  EXPECT_FALSE(lmi.certified());
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, SmallFleetsTest,
+                         ::testing::Values(kFleets[0], kFleets[1], kFleets[3]),
+                         [](const auto& info) {
+                           return info.param.file.substr(0, info.param.file.find('.'));
+                         });
 
 // Twin of ShippedGainsAreStableWithoutDelay: the check rejects the paper's printed gains.
 TEST(FleetsStabilityTest, PapersGainsOnThePentagonAreUnstable) {

@@ -453,7 +453,7 @@ TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
        "data=\"d1: d2; d2: d3 d9; d3: d4; d4: d1; d5: d3\"", "unknown drone 'd9'"},
       {"size=\"10\" data=\"0.000000 30.000000", "size=\"9\" data=\"30.000000",
        "'formation/offsets': expected 10 numbers"},
-      {"<numeric name=\"formation/gains\" size=\"4\" data=\"1 3 4 4\"/>",
+      {"<numeric name=\"formation/gains\" size=\"4\" data=\"0.3269 1.191 2.325 0.9025\"/>",
        "<numeric name=\"formation/gains\" size=\"4\" data=\"1 3 -4 4\"/>", "formation/gains"},
       {"<text name=\"formation/delay\" data=\"sin2:0.15\"/>",
        "<text name=\"formation/delay\" data=\"const:-1\"/>", "formation/delay"},

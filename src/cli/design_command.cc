@@ -71,6 +71,12 @@ GainDesignOptions ToOptions(const DesignFlags& f, const Fleet& fleet) {
   return o;
 }
 
+std::string Short(const Gains& g) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.4g %.4g %.4g %.4g", g.k1, g.k2, g.k3, g.k4);
+  return text;
+}
+
 void PrintResult(const Fleet& fleet, const GainDesignOptions& o, const GainDesignResult& r) {
   std::printf("%s: %s (d = %g, min decay %g /s, gains in [%g, %g], %d start%s)\n",
               fleet.name.c_str(), ToString(r.status).c_str(), o.d, o.min_decay, o.bounds.lo,
@@ -101,7 +107,7 @@ void PrintResult(const Fleet& fleet, const GainDesignOptions& o, const GainDesig
     const bool has = e.outcome == "certified" || e.outcome == "not_certified";
     char t_max[32] = "-";
     if (has) std::snprintf(t_max, sizeof(t_max), "%.4f", e.certificate.tmax.t_max_s);
-    std::printf("  %-5zu %-28s %-28s %-10s %s\n", s, FormatGainsField(e.start).c_str(),
+    std::printf("  %-5zu %-28s %-28s %-10s %s\n", s, Short(e.start).c_str(),
                 has ? FormatGainsField(e.certificate.gains).c_str() : "-", t_max,
                 e.outcome.c_str());
   }
