@@ -10,6 +10,16 @@
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>
+  <!-- Cosmetic (models/README.md): a checkered ground to show the motion, one colour per drone. -->
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" width="512" height="512"
+             rgb1="0.52 0.58 0.52" rgb2="0.44 0.50 0.44"/>
+    <material name="ground" texture="grid" texrepeat="250 250"/>
+    <material name="a" rgba="0.90 0.20 0.20 1"/>
+    <material name="b" rgba="0.95 0.60 0.10 1"/>
+    <material name="c" rgba="0.20 0.75 0.25 1"/>
+    <material name="e" rgba="0.20 0.45 0.95 1"/>
+  </asset>
 
   <default>
     <default class="drone">
@@ -41,11 +51,14 @@
   </custom>
 
   <worldbody>
+    <light name="sun" directional="true" pos="0 0 100" dir="-0.3 -0.2 -1"/>
+    <geom name="ground" type="plane" pos="1200 1800 0" size="3000 3000 100" material="ground"
+          contype="0" conaffinity="0"/>
     <body name="a" pos="0 0 10" childclass="drone">
       <joint name="a_x" class="slide_x"/>
       <joint name="a_y" class="slide_y"/>
       <joint name="a_yaw" class="yaw"/>
-      <geom class="hull"/>
+      <geom class="hull" material="a"/>
       <geom class="arm" fromto="-1 0 0 1 0 0"/>
       <geom class="rotor" pos="1 0 0.08"/>
       <geom class="rotor" pos="-1 0 0.08"/>
@@ -55,7 +68,7 @@
       <joint name="b_x" class="slide_x"/>
       <joint name="b_y" class="slide_y"/>
       <joint name="b_yaw" class="yaw"/>
-      <geom class="hull"/>
+      <geom class="hull" material="b"/>
       <geom class="arm" fromto="-1 0 0 1 0 0"/>
       <geom class="rotor" pos="1 0 0.08"/>
       <geom class="rotor" pos="-1 0 0.08"/>
@@ -65,7 +78,7 @@
       <joint name="c_x" class="slide_x"/>
       <joint name="c_y" class="slide_y"/>
       <joint name="c_yaw" class="yaw"/>
-      <geom class="hull"/>
+      <geom class="hull" material="c"/>
       <geom class="arm" fromto="-1 0 0 1 0 0"/>
       <geom class="rotor" pos="1 0 0.08"/>
       <geom class="rotor" pos="-1 0 0.08"/>
@@ -75,7 +88,7 @@
       <joint name="e_x" class="slide_x"/>
       <joint name="e_y" class="slide_y"/>
       <joint name="e_yaw" class="yaw"/>
-      <geom class="hull"/>
+      <geom class="hull" material="e"/>
       <geom class="arm" fromto="-1 0 0 1 0 0"/>
       <geom class="rotor" pos="1 0 0.08"/>
       <geom class="rotor" pos="-1 0 0.08"/>

@@ -46,15 +46,16 @@ int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const 
                  summary_path.c_str());
     return kExitDiverged;
   }
-  char settled[32] = "never";
-  if (s.settle_time_s) std::snprintf(settled, sizeof settled, "%.2f s", *s.settle_time_s);
+  char settled[40] = "not settled";
+  if (s.settle_time_s) {
+    std::snprintf(settled, sizeof settled, "settled at %.2f s", *s.settle_time_s);
+  }
   std::printf(
       "%s: t = %.1f s, formation error %.3g m, velocity error %.3g m/s, heading error %.3g deg, "
-      "settled at %s, max side slip %.3g m/s (%.2g %% of speed) after %.0f s\n",
+      "%s, max side slip %.3g m/s (%.2g %% of speed) after %.0f s\n",
       fleet.name.c_str(), s.end_time_s, s.final.formation_error_m, s.final_velocity_error_mps,
-      s.final.heading_error_deg,
-      settled,
-      s.max_sideslip_mps, 100 * s.max_sideslip_ratio, kSideslipGraceS);
+      s.final.heading_error_deg, settled, s.max_sideslip_mps, 100 * s.max_sideslip_ratio,
+      kSideslipGraceS);
   return kExitOk;
 }
 

@@ -62,9 +62,8 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     if (result.summary.diverged) render.duration = 0;
     ValidateRenderInput(fleet, result.telemetry, render);
     const int status = WriteRunOutputs(fleet, options, result, telemetry, summary);
-    const RenderStats stats = RenderVideo(fleet, result.telemetry, render);
-    std::printf("%s: %d frames at %dx%d in %.1f s (%.1f fps)\n", flags->out.c_str(), stats.frames,
-                render.width, render.height, stats.seconds, stats.fps);
+    // The progress line on stderr reports the frames, the time and the fps.
+    RenderVideo(fleet, result.telemetry, render);
     return status;
   });
 }
