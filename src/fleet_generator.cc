@@ -62,30 +62,6 @@ std::string Rgba(int i) {
   return buffer;
 }
 
-// Text for an XML attribute value.
-std::string XmlAttribute(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // Text for an XML comment, which may not contain "--".
 std::string XmlComment(std::string text) {
   for (size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) {
@@ -214,6 +190,29 @@ std::string DefaultModelName(const GeneratorOptions& o) {
 }
 
 }  // namespace
+
+std::string XmlAttribute(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 std::string DroneDefaultsXml() {
   return R"(  <default>

@@ -77,6 +77,8 @@ struct FleetSpec {
 
 // The one drone definition: the <default> classes every drone body uses (models/README.md).
 std::string DroneDefaultsXml();
+// `text` escaped for an XML attribute value (& < > ").
+std::string XmlAttribute(const std::string& text);
 // One drone's <body>, using those classes and the material `name`'s colour.
 std::string DroneBodyXml(const DroneSpec& drone, double altitude);
 // The whole MJCF text. Precondition: spec is consistent (GenerateFleetSpec's output, or a

@@ -11,14 +11,15 @@
 //      so MuJoCo always parses the file and every byte reaches our field parsers)
 // InputError is the expected outcome for bad input; anything else (another exception, a crash,
 // a sanitizer report, a broken invariant) is a finding.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "errors.h"
 #include "fleet_generator.h"
@@ -69,30 +70,10 @@ std::string FleetXml(const std::string& custom) {
 </mujoco>)";
 }
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\0':
-        out += ' ';
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+// NUL cannot appear in XML at all; the rest is escaped as the generator does.
+std::string Escaped(std::string text) {
+  std::replace(text.begin(), text.end(), '\0', ' ');
+  return XmlAttribute(text);
 }
 
 // Raw custom sections may only hold custom elements, and no number long enough to make
