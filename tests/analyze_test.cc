@@ -6,21 +6,14 @@
 #include <sstream>
 #include <string>
 
+#include "delay_systems.h"
 #include "errors.h"
 
 namespace formation {
 namespace {
 
-DelaySystem Benchmark() {
-  DelaySystem system;
-  system.A = (Eigen::MatrixXd(2, 2) << -2, 0, 0, -0.9).finished();
-  system.B = (Eigen::MatrixXd(2, 2) << -1, 0, -1, -1).finished();
-  return system;
-}
-
-Topology Pentagon() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
-}
+using testing::Benchmark;
+using testing::Pentagon;
 
 std::set<std::string> Keys(const nlohmann::json& json) {
   std::set<std::string> keys;

@@ -9,15 +9,13 @@
 #include <vector>
 
 #include "analysis/delay_system.h"
+#include "delay_systems.h"
 #include "errors.h"
 
 namespace formation {
 namespace {
 
-// The paper's graph, zero-based: N = {{1}, {2,4}, {3}, {0}, {2}}, informed {1, 4}.
-Topology Pentagon() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
-}
+using testing::Pentagon;
 
 // The paper's B as printed: -k2 L + k4 H and +k3 I in the acceleration rows.
 DelaySystem AsPrinted(const Topology& topology, const Gains& g) {

@@ -8,22 +8,16 @@
 #include <complex>
 #include <numbers>
 
+#include "delay_systems.h"
+
 namespace formation {
 namespace {
 
-DelaySystem Benchmark() {
-  DelaySystem system;
-  system.A = (Eigen::MatrixXd(2, 2) << -2, 0, 0, -0.9).finished();
-  system.B = (Eigen::MatrixXd(2, 2) << -1, 0, -1, -1).finished();
-  return system;
-}
+using testing::Benchmark;
+using testing::Pentagon;
 
 DelaySystem Scalar(double a, double b) {  // x' = -a x - b x(t - tau)
   return DelaySystem{Eigen::MatrixXd::Constant(1, 1, -a), Eigen::MatrixXd::Constant(1, 1, -b)};
-}
-
-Topology Pentagon() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
 }
 
 // Stable just below the margin, unstable just above, by the independent pseudospectral method.

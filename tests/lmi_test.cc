@@ -9,21 +9,13 @@
 
 #include "analysis/delay_system.h"
 #include "analysis/tmax.h"
+#include "delay_systems.h"
 
 namespace formation {
 namespace {
 
-// The classic benchmark x' = A x + B x(t - tau) (exact constant-delay margin 6.1726).
-DelaySystem Benchmark() {
-  DelaySystem system;
-  system.A = (Eigen::MatrixXd(2, 2) << -2, 0, 0, -0.9).finished();
-  system.B = (Eigen::MatrixXd(2, 2) << -1, 0, -1, -1).finished();
-  return system;
-}
-
-Topology Pentagon() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
-}
+using testing::Benchmark;
+using testing::Pentagon;
 
 TmaxOptions WithBound(double exact_margin) {
   TmaxOptions options;
