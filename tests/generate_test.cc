@@ -272,8 +272,8 @@ TEST(GeneratorTest, FlagParsersNameTheFlag) {
 // ---- The command line ----------------------------------------------------------------------
 
 using testing::Formation;
+using testing::MujocoTestxmlAccepts;
 using testing::Outcome;
-using testing::Shell;
 
 std::string Read(const fs::path& path) {
   std::ifstream in(path);
@@ -299,14 +299,6 @@ class GenerateCliTest : public ::testing::Test {
   fs::path dir_;
 };
 
-// MuJoCo's own loader takes the file; it exits 0 even on errors, so read what it prints.
-bool MujocoTestxmlAccepts(const fs::path& dir, const std::string& file, std::string* output) {
-  const Outcome outcome = Shell("cd " + dir.string() + " && mujoco-testxml " + file);
-  *output = outcome.output;
-  return outcome.status == 0 && outcome.output.find("Error") == std::string::npos &&
-         outcome.output.find("Comparison of original and saved model") != std::string::npos;
-}
-
 TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
   const Outcome outcome = Formation(
       "generate --n 6 --shape v --topology bidirectional-ring "
@@ -317,7 +309,7 @@ TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
   EXPECT_EQ(fleet.size(), 6);
   EXPECT_EQ(fleet.topology.informed, (std::vector<bool>{true, false, false, true, false, false}));
   std::string output;
-  EXPECT_TRUE(MujocoTestxmlAccepts(dir_, "v6.xml", &output)) << output;
+  EXPECT_TRUE(MujocoTestxmlAccepts(dir_.string(), "v6.xml", &output)) << output;
   const Outcome run = Formation("run --duration 60 --model " + Path("v6.xml") + " --telemetry " +
                                 Path("v6.csv") + " --summary " + Path("v6.json"));
   ASSERT_EQ(run.status, 0) << run.output;
@@ -337,7 +329,7 @@ TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
 TEST_F(GenerateCliTest, MujocoTestxmlCheckRejectsABrokenFile) {
   std::ofstream(Path("broken.xml")) << "<mujoco><worldbody><geom size='x'/></worldbody></mujoco>";
   std::string output;
-  EXPECT_FALSE(MujocoTestxmlAccepts(dir_, "broken.xml", &output)) << output;
+  EXPECT_FALSE(MujocoTestxmlAccepts(dir_.string(), "broken.xml", &output)) << output;
 }
 
 // The shipped ring20.xml is exactly what the command recorded in it writes.

@@ -31,6 +31,16 @@ inline Outcome Formation(const std::string& args, bool merge_stderr = true) {
                merge_stderr);
 }
 
+// MuJoCo's own loader, mujoco-testxml, on `model` (absolute, or relative to `work_dir`), run in
+// `work_dir`, where it writes its copies. It exits 0 even on errors, so its output decides.
+inline bool MujocoTestxmlAccepts(const std::string& work_dir, const std::string& model,
+                                 std::string* output) {
+  const Outcome outcome = Shell("cd '" + work_dir + "' && mujoco-testxml '" + model + "'");
+  *output = outcome.output;
+  return outcome.status == 0 && output->find("Error") == std::string::npos &&
+         output->find("Comparison of original and saved model") != std::string::npos;
+}
+
 }  // namespace formation::testing
 
 #endif  // FORMATION_TESTS_SUBPROCESS_H_
