@@ -4,7 +4,8 @@
 //
 //   build-render/bench/render_bench [--frames 900] [--repeats 3] [--width 1280 --height 720]
 //
-// The two are measured alternately, --repeats times, and the medians compared. Besides wall
+// The two are measured alternately, --repeats times; each pipeline run is compared with the bare
+// run before it and the median ratio reported (with the ratio of the medians). Besides wall
 // frame rates it reports CPU time per frame (all threads): on a machine busy with other work the
 // wall rates only show the share of the CPU this process got, while CPU time per frame still
 // shows the work done. Timing is reported, never asserted.
@@ -63,6 +64,9 @@ struct Measurement {
   double caller_cpu_ms = 0;  // of which on the calling thread
   double steady_fps = 0;     // pipeline: after the first frame
   double startup_s = 0;      // pipeline: until the first frame
+  double encode_cpu_ms = 0;  // pipeline: of which on the encoding thread
+  double read_rgb_ms = 0;    // bare: mjr_readPixels of one frame
+  double read_bgr_ms = 0;    // bare: FleetRenderer::ReadPixelsBgr of the same frame
 };
 
 // Bare rendering: one context, frames rendered and read back, nothing else. The context and
@@ -91,6 +95,16 @@ Measurement Bare(const Fleet& fleet, const Telemetry& telemetry, const RenderOpt
   m.cpu_ms = 1e3 * (ProcessCpuSeconds() - cpu_start) / (frames - 1);
   m.caller_cpu_ms = 1e3 * (ThreadCpuSeconds() - caller_start) / (frames - 1);
   m.steady_fps = m.fps;
+  // The pipeline reads back BGR instead (ReadPixelsBgr): time both on the last frame, so that
+  // the comparison shows the pipeline's read-back is no cheaper than the bare one.
+  constexpr int kReads = 50;
+  const auto rgb_start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kReads; ++i) renderer.ReadPixels(rgb.data());
+  const auto bgr_start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kReads; ++i) renderer.ReadPixelsBgr(rgb.data());
+  const auto end = std::chrono::steady_clock::now();
+  m.read_rgb_ms = 1e3 * std::chrono::duration<double>(bgr_start - rgb_start).count() / kReads;
+  m.read_bgr_ms = 1e3 * std::chrono::duration<double>(end - bgr_start).count() / kReads;
   return m;
 }
 
@@ -102,6 +116,7 @@ Measurement Pipeline(const Fleet& fleet, const Telemetry& telemetry, const Rende
   m.cpu_ms = 1e3 * (ProcessCpuSeconds() - cpu_start) / stats.frames;
   m.steady_fps = stats.steady_fps;
   m.startup_s = stats.startup_seconds;
+  m.encode_cpu_ms = 1e3 * stats.encode_cpu_seconds / stats.frames;
   return m;
 }
 
@@ -123,6 +138,8 @@ int Main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "Alternating bare/pipeline measurements")
       ->capture_default_str();
   app.add_option("--render-threads", options.render_threads, "0 = auto")->capture_default_str();
+  app.add_option("--frames-in-flight", options.max_frames_in_flight, "0 = auto")
+      ->capture_default_str();
   app.add_option("--multisamples", options.quality.multisamples)->capture_default_str();
   app.add_flag("--shadows", options.quality.shadows);
   app.add_flag("--skybox", options.quality.skybox);
@@ -134,6 +151,11 @@ int Main(int argc, char** argv) {
   app.add_option("--preset", options.preset, "x264 preset")->capture_default_str();
   app.add_option("--crf", options.crf, "x264 constant rate factor")->capture_default_str();
   app.add_option("--x264-params", options.x264_params, "x264 options on top of the preset")
+      ->capture_default_str();
+  app.add_option("--encoder-threads", options.encoder_threads, "x264 threads; 0 = x264's choice")
+      ->capture_default_str();
+  app.add_option("--encoder-niceness", options.encoder_niceness,
+                 "Added to the encoding thread's nice value")
       ->capture_default_str();
   app.add_flag("--synthetic", synthetic, "Synthetic telemetry instead of the simulation");
   app.add_flag("--skip-bare", skip_bare, "Only measure the pipeline");
@@ -163,10 +185,12 @@ int Main(int argc, char** argv) {
 
   std::printf(
       "render_bench: %s, %dx%d, %d frames x %d, multisamples %d, shadows %s, x264 %s "
-      "crf %d %s, %s telemetry, LP_NUM_THREADS=%s, %u cores, load average %.2f\n",
+      "crf %d %s, %d encoder thread(s) at nice +%d, %s telemetry, LP_NUM_THREADS=%s, %u cores, "
+      "load average %.2f\n",
       model.c_str(), options.width, options.height, frames, repeats, options.quality.multisamples,
       options.quality.shadows ? "on" : "off", options.preset.c_str(), options.crf,
-      options.x264_params.c_str(), synthetic ? "synthetic" : "simulated", lp ? lp : "(unset)",
+      options.x264_params.c_str(), options.encoder_threads, options.encoder_niceness,
+      synthetic ? "synthetic" : "simulated", lp ? lp : "(unset)",
       std::thread::hardware_concurrency(), LoadAverage());
   std::vector<double> bare_fps, bare_cpu, pipe_fps, pipe_steady, pipe_cpu;
   for (int r = 0; r < repeats; ++r) {
@@ -176,8 +200,9 @@ int Main(int argc, char** argv) {
       bare_cpu.push_back(m.cpu_ms);
       std::printf(
           "  bare     #%d: %6.1f fps  %5.1f ms CPU/frame (%.1f on the rendering thread, "
-          "%.1f on llvmpipe's)\n",
-          r + 1, m.fps, m.cpu_ms, m.caller_cpu_ms, m.cpu_ms - m.caller_cpu_ms);
+          "%.1f on llvmpipe's); read-back RGB %.2f ms, BGR %.2f ms\n",
+          r + 1, m.fps, m.cpu_ms, m.caller_cpu_ms, m.cpu_ms - m.caller_cpu_ms, m.read_rgb_ms,
+          m.read_bgr_ms);
     }
     if (!skip_pipeline) {
       const Measurement m = Pipeline(fleet, telemetry, options);
@@ -185,8 +210,9 @@ int Main(int argc, char** argv) {
       pipe_steady.push_back(m.steady_fps);
       pipe_cpu.push_back(m.cpu_ms);
       std::printf(
-          "  pipeline #%d: %6.1f fps  %5.1f ms CPU/frame  (%.1f fps after a %.2f s start)\n", r + 1,
-          m.fps, m.cpu_ms, m.steady_fps, m.startup_s);
+          "  pipeline #%d: %6.1f fps  %5.1f ms CPU/frame (%.1f on the encoding thread)  (%.1f fps "
+          "after a %.2f s start)\n",
+          r + 1, m.fps, m.cpu_ms, m.encode_cpu_ms, m.steady_fps, m.startup_s);
     }
     std::fflush(stdout);
   }
@@ -199,12 +225,28 @@ int Main(int argc, char** argv) {
   if (!skip_pipeline) {
     std::printf(
         "pipeline (RenderVideo: parallel render + read-back + encode, to MP4):  "
-        "%6.1f fps  %5.1f ms CPU/frame\n",
-        Median(pipe_fps), Median(pipe_cpu));
+        "%6.1f fps  %5.1f ms CPU/frame; %.1f fps after set-up\n",
+        Median(pipe_fps), Median(pipe_cpu), Median(pipe_steady));
   }
   if (!skip_bare && !skip_pipeline) {
-    std::printf("pipeline / bare: %.0f %% (wall, medians)\n",
-                100 * Median(pipe_fps) / Median(bare_fps));
+    // This VM's speed drifts by a third over minutes: each pipeline run is compared with the
+    // bare run just before it, and the median of those ratios is the figure. Bare rendering
+    // leaves its set-up (context, shader compilation, first frame) untimed; the like-for-like
+    // pipeline rate is the one after its first frame.
+    std::vector<double> steady, overall;
+    for (int r = 0; r < repeats; ++r) {
+      steady.push_back(100 * pipe_steady[r] / bare_fps[r]);
+      overall.push_back(100 * pipe_fps[r] / bare_fps[r]);
+    }
+    auto range = [](const std::vector<double>& v) {
+      return std::pair(*std::min_element(v.begin(), v.end()),
+                       *std::max_element(v.begin(), v.end()));
+    };
+    std::printf(
+        "pipeline / bare, both after set-up: %.0f %% (median of %d adjacent pairs, %.0f-%.0f %%)\n",
+        Median(steady), repeats, range(steady).first, range(steady).second);
+    std::printf("pipeline / bare, pipeline set-up included: %.0f %% (median, %.0f-%.0f %%)\n",
+                Median(overall), range(overall).first, range(overall).second);
   }
   std::printf("load average at the end: %.2f\n", LoadAverage());
   if (out.empty()) std::filesystem::remove(temp);

@@ -1,6 +1,8 @@
 #include "fleet_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES  // glBindFramebuffer, glBlitFramebuffer: exported by libOSMesa
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -342,6 +344,21 @@ void FleetRenderer::Render(const FrameState& state) {
 void FleetRenderer::ReadPixels(unsigned char* rgb) {
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_readPixels(rgb, nullptr, viewport, &context_);
+}
+
+void FleetRenderer::ReadPixelsBgr(unsigned char* bgr) {
+  // What mjr_readPixels does, in the other channel order: resolve the multisamples into
+  // MuJoCo's resolve buffer, read, and leave the offscreen buffer bound for the next frame.
+  if (context_.offSamples > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_.offFBO_r);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO_r);
+  }
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3 * width bytes, no padding
+  glReadPixels(0, 0, width_, height_, GL_BGR, GL_UNSIGNED_BYTE, bgr);
+  if (context_.offSamples > 0) glBindFramebuffer(GL_FRAMEBUFFER, context_.offFBO);
 }
 
 }  // namespace formation

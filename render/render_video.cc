@@ -1,6 +1,11 @@
 #include "render_video.h"
 
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -40,7 +45,23 @@ std::string Names(const std::vector<std::string>& names) {
 // frame (scene update, vertex work, read-back).
 int DefaultRenderThreads() { return std::thread::hardware_concurrency() <= 2 ? 1 : 2; }
 
-// The shared state of the render threads and the encoding (calling) thread.
+// Lowers the calling thread's priority (on Linux, nice values are per thread). A hint: where it
+// is refused, only the speed changes.
+void LowerThreadPriority(int niceness) {
+  if (niceness <= 0) return;
+  const pid_t thread = gettid();
+  errno = 0;
+  const int current = getpriority(PRIO_PROCESS, thread);
+  if (errno == 0) setpriority(PRIO_PROCESS, thread, std::min(19, current + niceness));
+}
+
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// The shared state of the render threads and the encoding thread.
 class FramePipeline {
  public:
   FramePipeline(int count, int capacity, size_t frame_bytes)
@@ -223,7 +244,9 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   encoder_options.preset = options.preset;
   encoder_options.x264_params = options.x264_params;
   encoder_options.crf = options.crf;
-  VideoEncoder encoder(encoder_options);  // creates the directory and the temporary file
+  encoder_options.threads = options.encoder_threads;
+  encoder_options.input = PixelOrder::kBgr;  // FleetRenderer::ReadPixelsBgr
+  VideoEncoder encoder(encoder_options);     // creates the directory and the temporary file
 
   const double t0 = telemetry.samples.front().t;
   const std::vector<CameraPose> camera = PlanCamera(telemetry, fleet.offsets, t0, options.fps,
@@ -246,7 +269,7 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
           const double t = t0 + k / options.fps;
           renderer->Render(MakeFrameState(telemetry, fleet.offsets, fleet.target_velocity, t,
                                           camera[k], options.trails));
-          renderer->ReadPixels(buffer.data());
+          renderer->ReadPixelsBgr(buffer.data());
           pipeline.Deliver(k, std::move(buffer));
           buffer = {};
         }
@@ -270,19 +293,26 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   for (int i = 0; i < threads; ++i) workers.emplace_back(render_loop);
 
   Progress progress(count, options.progress_label, options.progress);
-  std::vector<uint8_t> frame;
   auto first_frame = start;
-  try {
-    for (int k = 0; k < count; ++k) {
-      if (!pipeline.Take(k, &frame)) break;
-      encoder.AddFrame(frame.data(), /*bottom_up=*/true);
-      pipeline.Release(std::move(frame));
-      if (k == 0) first_frame = std::chrono::steady_clock::now();
-      progress.Update(k + 1);
+  double encode_cpu_seconds = 0;
+  std::thread encoding([&] {
+    LowerThreadPriority(options.encoder_niceness);
+    const double cpu_start = ThreadCpuSeconds();
+    std::vector<uint8_t> frame;
+    try {
+      for (int k = 0; k < count; ++k) {
+        if (!pipeline.Take(k, &frame)) break;
+        encoder.AddFrame(frame.data(), /*bottom_up=*/true);
+        pipeline.Release(std::move(frame));
+        if (k == 0) first_frame = std::chrono::steady_clock::now();
+        progress.Update(k + 1);
+      }
+    } catch (...) {
+      pipeline.Abort(std::current_exception());
     }
-  } catch (...) {
-    pipeline.Abort(std::current_exception());
-  }
+    encode_cpu_seconds = ThreadCpuSeconds() - cpu_start;
+  });
+  encoding.join();
   if (std::exception_ptr error = pipeline.error()) std::rethrow_exception(error);
   encoder.Finish();
   RenderStats stats;
@@ -291,6 +321,7 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   stats.fps = stats.seconds > 0 ? stats.frames / stats.seconds : 0;
   stats.startup_seconds = std::chrono::duration<double>(first_frame - start).count();
   const double steady = stats.seconds - stats.startup_seconds;
+  stats.encode_cpu_seconds = encode_cpu_seconds;
   stats.steady_fps = steady > 0 && stats.frames > 1 ? (stats.frames - 1) / steady : stats.fps;
   progress.Finish(options.out_path);
   return stats;

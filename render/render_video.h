@@ -2,9 +2,15 @@
 // encodes it to H.264/MP4. Frame k shows the telemetry at t0 + k / fps, linearly interpolated.
 //
 // Frames are rendered on render threads (one OSMesa context each; frames depend only on the
-// telemetry, so several threads can render in parallel) and encoded in order on the calling
+// telemetry, so several threads can render in parallel) and encoded in order on an encoding
 // thread while the next ones render, with a bounded number of frames in flight. The MP4 appears
 // under options.out_path only when it is complete.
+//
+// The encoding thread runs niced (RenderOptions::encoder_niceness). A frame of llvmpipe has
+// serial stretches (scene update, draw calls, read-back) in which its raster threads leave a
+// core idle; a niced encoder works in those gaps instead of preempting a raster thread, which
+// holds up the whole frame. Measured on two cores: the pipeline went from ~80 % to ~88 % of
+// bare rendering's frame rate (bench/render_bench.cc).
 #ifndef FORMATION_RENDER_RENDER_VIDEO_H_
 #define FORMATION_RENDER_RENDER_VIDEO_H_
 
@@ -28,13 +34,16 @@ struct RenderOptions {
   TrailSettings trails;
   double camera_elevation_deg = -55;
   // The encoder competes with the renderer for two cores, so it is the cheapest x264 that
-  // still looks right: ultrafast with deblocking and CABAC back (Main profile), crf 23. Per
-  // 720p frame here: 4.6 ms of CPU, 29 MB a minute (veryfast: 14 ms, 11 MB; superfast: 8 ms,
-  // 20 MB).
+  // still looks right: ultrafast with the deblocking filter back (no blocking at crf 23),
+  // Constrained Baseline. CABAC would save 15 % of the bytes for 0.9 ms more CPU a 720p frame.
   std::string codec = "libx264";
   std::string preset = "ultrafast";
-  std::string x264_params = "deblock=1:cabac=1";
+  std::string x264_params = "deblock=1";
   int crf = 23;
+  // One x264 thread, on the niced encoding thread: x264's own frame threads (3 + lookahead on
+  // two cores) cost more CPU and compete with llvmpipe at normal priority.
+  int encoder_threads = 1;
+  int encoder_niceness = 10;     // added to the encoding thread's nice value; 0 = none
   int render_threads = 0;        // parallel OSMesa contexts; 0 = auto (1 on two cores)
   int max_frames_in_flight = 0;  // rendered but not yet encoded; 0 = 2 per render thread + 2
   ProgressMode progress = ProgressMode::kAuto;
@@ -43,10 +52,11 @@ struct RenderOptions {
 
 struct RenderStats {
   int frames = 0;
-  double seconds = 0;          // wall time, all of it
-  double fps = 0;              // frames / seconds
-  double startup_seconds = 0;  // until the first frame was encoded (contexts, shaders, encoder)
-  double steady_fps = 0;       // the frames after the first / the time after the first
+  double seconds = 0;             // wall time, all of it
+  double fps = 0;                 // frames / seconds
+  double startup_seconds = 0;     // until the first frame was encoded (contexts, shaders, encoder)
+  double steady_fps = 0;          // the frames after the first / the time after the first
+  double encode_cpu_seconds = 0;  // CPU time of the encoding thread (conversion + x264 + MP4)
 };
 
 // Renders and encodes the video. Throws InputError for bad input (size, fps, duration, output

@@ -135,8 +135,11 @@ void VideoEncoder::Impl::Open() {
   av_dict_free(&muxer_options);
   Check(header, "cannot write the MP4 header");
 
-  sws = sws_getContext(options.width, options.height, AV_PIX_FMT_RGB24, options.width,
-                       options.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  // BGR24 to yuv420p at the same size is one of swscale's special-cased conversions.
+  const AVPixelFormat input =
+      options.input == PixelOrder::kBgr ? AV_PIX_FMT_BGR24 : AV_PIX_FMT_RGB24;
+  sws = sws_getContext(options.width, options.height, input, options.width, options.height,
+                       AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (sws == nullptr) throw std::runtime_error("video encoder: sws_getContext failed");
   // Full-range RGB to limited-range BT.709 YUV, as tagged on the stream.
   sws_setColorspaceDetails(sws, sws_getCoefficients(SWS_CS_ITU709), 1,
@@ -202,14 +205,14 @@ VideoEncoder::~VideoEncoder() {
   }
 }
 
-void VideoEncoder::AddFrame(const uint8_t* rgb, bool bottom_up) {
+void VideoEncoder::AddFrame(const uint8_t* pixels, bool bottom_up) {
   Impl& s = *impl_;
   if (s.finished) throw std::logic_error("VideoEncoder::AddFrame after Finish");
   Check(av_frame_make_writable(s.frame), "frame not writable");
   const int stride = 3 * s.options.width;
   // A negative stride walks the rows from the last one up: the flip costs nothing.
-  const uint8_t* source[1] = {bottom_up ? rgb + static_cast<size_t>(s.options.height - 1) * stride
-                                        : rgb};
+  const uint8_t* source[1] = {
+      bottom_up ? pixels + static_cast<size_t>(s.options.height - 1) * stride : pixels};
   const int source_stride[1] = {bottom_up ? -stride : stride};
   sws_scale(s.sws, source, source_stride, 0, s.options.height, s.frame->data, s.frame->linesize);
   s.frame->pts = s.frames++;

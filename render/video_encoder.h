@@ -11,16 +11,20 @@
 
 namespace formation {
 
+// The byte order of the 3-byte pixels given to VideoEncoder::AddFrame.
+enum class PixelOrder { kRgb, kBgr };
+
 struct VideoEncoderOptions {
   std::string path;  // the final MP4
   int width = 1280;  // even
   int height = 720;  // even
   double fps = 30;
   std::string codec = "libx264";
-  std::string preset = "ultrafast";               // x264 preset
-  std::string x264_params = "deblock=1:cabac=1";  // x264 options on top of the preset
-  int crf = 23;     // x264 constant rate factor: 0 lossless .. 51 worst
-  int threads = 0;  // encoder threads; 0 = let the encoder choose
+  std::string preset = "ultrafast";       // x264 preset
+  std::string x264_params = "deblock=1";  // x264 options on top of the preset
+  int crf = 23;                           // x264 constant rate factor: 0 lossless .. 51 worst
+  int threads = 0;                        // encoder threads; 0 = let the encoder choose
+  PixelOrder input = PixelOrder::kRgb;
 };
 
 // Checks the video size: positive and even (yuv420p halves the chroma planes). Throws
@@ -41,9 +45,10 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // Encodes one RGB frame of width * height * 3 bytes. bottom_up: rows are in OpenGL's order
-  // (the last row is the top of the picture); they are flipped on the way into the encoder.
-  void AddFrame(const uint8_t* rgb, bool bottom_up);
+  // Encodes one frame of width * height * 3 bytes in the options' pixel order. bottom_up: rows
+  // are in OpenGL's order (the last row is the top of the picture); they are flipped on the way
+  // into the encoder.
+  void AddFrame(const uint8_t* pixels, bool bottom_up);
   // Flushes the encoder, finishes the MP4 and renames it to the output path.
   void Finish();
 

@@ -8,6 +8,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "errors.h"
 #include "fleet_renderer.h"
@@ -176,6 +178,35 @@ TEST_F(RenderTest, OrientationCheckFailsOnTheUnflippedReadPixels) {
   EXPECT_FALSE(testing::HudAtTopLeft(frame));
   FlipRows(frame);
   EXPECT_TRUE(testing::HudAtTopLeft(frame));
+}
+
+TEST_F(RenderTest, BgrReadBackIsTheRgbReadBackWithRedAndBlueSwapped) {
+  // 322 px rows are 966 bytes, not a multiple of OpenGL's default 4-byte row alignment; with
+  // multisamples the buffer has to be resolved first, as mjr_readPixels does.
+  constexpr int kWidth = 322, kHeight = 240;
+  for (int multisamples : {0, 4}) {
+    SCOPED_TRACE("multisamples " + std::to_string(multisamples));
+    OsMesaContext context(kWidth, kHeight);
+    RenderQuality quality;
+    quality.multisamples = multisamples;
+    FleetRenderer renderer(*fleet_, kWidth, kHeight, quality);
+    RenderOptions options = SmallOptions("");
+    options.width = kWidth;
+    const auto camera =
+        PlanCamera(*telemetry_, fleet_->offsets, 0, 30, 1, CameraSettingsFor(*fleet_, options));
+    renderer.Render(MakeFrameState(*telemetry_, fleet_->offsets, fleet_->target_velocity, 0,
+                                   camera[0], options.trails));
+    const size_t bytes = static_cast<size_t>(kWidth) * kHeight * 3;
+    std::vector<unsigned char> rgb(bytes + 3, 0xAB), bgr(bytes + 3, 0xAB);  // + a guard pixel
+    renderer.ReadPixels(rgb.data());
+    renderer.ReadPixelsBgr(bgr.data());
+    std::vector<unsigned char> swapped = bgr;
+    for (size_t p = 0; p < bytes; p += 3) std::swap(swapped[p], swapped[p + 2]);
+    EXPECT_TRUE(swapped == rgb) << "the BGR read-back is not the RGB one with R and B swapped";
+    EXPECT_EQ(bgr[bytes], 0xAB) << "the read-back wrote past the frame";
+    // The twin: without the swap they differ (the frame has colour), so the check can fail.
+    EXPECT_FALSE(bgr == rgb);
+  }
 }
 
 TEST_F(RenderTest, DroneCheckFailsWhenTheDronesAreGrey) {

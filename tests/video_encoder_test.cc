@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 #include <vector>
 
 #include "errors.h"
@@ -76,6 +77,35 @@ TEST(VideoEncoderTest, UnflippedFramesFailTheOrientationCheck) {
   TempDir dir("video_encoder_test");
   Encode(Options(dir / "a.mp4"), 3, /*bottom_up=*/false);  // GL rows taken as top-down
   const RgbImage frame = testing::DecodeFrame(dir / "a.mp4", 0, dir / "a.ppm");
+  ASSERT_EQ(frame.width, 64);
+  EXPECT_FALSE(TopIsRed(frame));
+}
+
+// The same picture with each pixel's bytes reversed: what FleetRenderer::ReadPixelsBgr gives.
+std::vector<uint8_t> ToBgr(std::vector<uint8_t> rgb) {
+  for (size_t p = 0; p < rgb.size(); p += 3) std::swap(rgb[p], rgb[p + 2]);
+  return rgb;
+}
+
+RgbImage EncodeOneFrame(const TempDir& dir, PixelOrder order, const std::vector<uint8_t>& pixels) {
+  VideoEncoderOptions options = Options(dir / "a.mp4");
+  options.input = order;
+  VideoEncoder encoder(options);
+  encoder.AddFrame(pixels.data(), /*bottom_up=*/true);
+  encoder.Finish();
+  return testing::DecodeFrame(dir / "a.mp4", 0, dir / "a.ppm");
+}
+
+TEST(VideoEncoderTest, BgrFramesKeepTheirColours) {
+  TempDir dir("video_encoder_test");
+  const RgbImage frame = EncodeOneFrame(dir, PixelOrder::kBgr, ToBgr(RedOverBlueBottomUp(64, 48)));
+  ASSERT_EQ(frame.width, 64);
+  EXPECT_TRUE(TopIsRed(frame));
+}
+
+TEST(VideoEncoderTest, BgrFramesTakenAsRgbFailTheColourCheck) {
+  TempDir dir("video_encoder_test");
+  const RgbImage frame = EncodeOneFrame(dir, PixelOrder::kRgb, ToBgr(RedOverBlueBottomUp(64, 48)));
   ASSERT_EQ(frame.width, 64);
   EXPECT_FALSE(TopIsRed(frame));
 }
