@@ -321,8 +321,8 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   stats.fps = stats.seconds > 0 ? stats.frames / stats.seconds : 0;
   stats.startup_seconds = std::chrono::duration<double>(first_frame - start).count();
   const double steady = stats.seconds - stats.startup_seconds;
-  stats.encode_cpu_seconds = encode_cpu_seconds;
   stats.steady_fps = steady > 0 && stats.frames > 1 ? (stats.frames - 1) / steady : stats.fps;
+  stats.encode_cpu_seconds = encode_cpu_seconds;
   progress.Finish(options.out_path);
   return stats;
 }
