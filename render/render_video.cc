@@ -165,14 +165,22 @@ CameraSettings CameraSettingsFor(const Fleet& fleet, const RenderOptions& option
   return camera;
 }
 
-int ValidateRenderInput(const Fleet& fleet, const Telemetry& telemetry,
-                        const RenderOptions& options) {
+void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options) {
   CheckVideoSize(options.width, options.height);
   if (!(options.fps > 0) || options.fps > 1000) {
     throw InputError("--fps: the frame rate must be in (0, 1000], got " +
                      std::to_string(options.fps));
   }
   if (!fleet.model || fleet.size() == 0) throw InputError(fleet.source + ": no drones to render");
+  CheckOffscreenBuffer(fleet, options.width, options.height);
+  if (options.render_threads < 0 || options.max_frames_in_flight < 0) {
+    throw InputError("render threads and frames in flight must not be negative");
+  }
+}
+
+int ValidateRenderInput(const Fleet& fleet, const Telemetry& telemetry,
+                        const RenderOptions& options) {
+  ValidateRenderOptions(fleet, options);
   if (telemetry.samples.size() < 2) {
     throw InputError("telemetry: at least two samples are needed to render a video, got " +
                      std::to_string(telemetry.samples.size()));
@@ -218,10 +226,6 @@ int ValidateRenderInput(const Fleet& fleet, const Telemetry& telemetry,
   if (count < 1) {
     throw InputError("telemetry: " + std::to_string(duration) +
                      " s is too short for one frame at " + std::to_string(options.fps) + " fps");
-  }
-  CheckOffscreenBuffer(fleet, options.width, options.height);
-  if (options.render_threads < 0 || options.max_frames_in_flight < 0) {
-    throw InputError("render threads and frames in flight must not be negative");
   }
   return count;
 }

@@ -67,6 +67,10 @@ struct RenderStats {
 RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
                         const RenderOptions& options);
 
+// The checks of RenderVideo that need no telemetry (size, fps, the fleet, its offscreen
+// buffer): a command can make them before it flies or creates any folder.
+void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options);
+
 // The input checks of RenderVideo, without rendering. Returns the number of frames.
 int ValidateRenderInput(const Fleet& fleet, const Telemetry& telemetry,
                         const RenderOptions& options);

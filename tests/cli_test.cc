@@ -103,6 +103,23 @@ TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
   }
 }
 
+// Bad video flags are refused before anything is flown or made: not even the missing folder of
+// --out is created. (RenderTest.DemoVideoDecodesToTheExpectedFrames shows a good render does.)
+TEST_F(CliTest, BadVideoFlagsExitTwoAndCreateNoFolder) {
+  const std::array<std::pair<std::string, std::string>, 4> cases{{
+      {"--width 1281", "--width/--height"},
+      {"--height 0", "--width/--height"},
+      {"--fps 0", "--fps"},
+      {"--width 4000 --height 2000", "offwidth"},
+  }};
+  for (const auto& [args, named] : cases) {
+    const Outcome outcome = Formation("render " + args + " --out " + Path("new/a.mp4"));
+    EXPECT_EQ(outcome.status, 2) << args << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(named), std::string::npos) << args << ": " << outcome.output;
+    EXPECT_FALSE(fs::exists(Path("new"))) << args;
+  }
+}
+
 TEST_F(CliTest, UnwritableOutputExitsTwoAndLeavesNothing) {
   std::ofstream(Path("plain_file")) << "x";
   const Outcome outcome = Formation("run --duration 1 --telemetry " + Path("ok.csv") +

@@ -53,7 +53,9 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
         flags->telemetry.empty() ? Beside(flags->out, "run.csv") : flags->telemetry;
     const std::string summary =
         flags->summary.empty() ? Beside(flags->out, "summary.json") : flags->summary;
-    // Every destination is checked before the work starts.
+    // Every flag and destination is checked before the work starts (and before any folder is
+    // created).
+    ValidateRenderOptions(fleet, render);
     EnsureParentDirectory(flags->out, "--out");
     EnsureParentDirectory(telemetry, "--telemetry");
     EnsureParentDirectory(summary, "--summary");
