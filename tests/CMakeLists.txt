@@ -41,3 +41,5 @@ formation_add_test(physics_theory_test LIBS formation_analysis)
 # Issue 4, gain design: NLP derivatives, start point, statuses, model surgery, the command.
 formation_add_test(gain_design_test LIBS formation_design)
 add_dependencies(gain_design_test formation)
+# Issue 14: the loop's telemetry, bit for bit, against goldens recorded before its speed work.
+formation_add_test(golden_telemetry_test LIBS formation_core)
