@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include "analysis/analysis_report.h"
 #include "analysis/analyze.h"
 #include "analysis/delay_margin.h"
 #include "analysis/lmi.h"

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/analysis_report.h"
 #include "delay_systems.h"
 #include "errors.h"
 
@@ -31,7 +32,7 @@ const std::set<std::string> kKeys = {"spectral_abscissa",
 
 TEST(AnalyzeTest, BenchmarkReport) {
   const AnalysisReport report = Analyze(Benchmark(), 0.5);
-  EXPECT_EQ(report.status, "certified");
+  EXPECT_EQ(report.status, AnalysisStatus::kCertified);
   ASSERT_TRUE(report.margin_verified.has_value());
   EXPECT_TRUE(*report.margin_verified);
   const nlohmann::json json = ToJson(report);

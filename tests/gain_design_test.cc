@@ -23,6 +23,7 @@
 #include "analysis/tmax.h"
 #include "design/decay_search.h"
 #include "design/design_nlp.h"
+#include "design/design_report.h"
 #include "design/gain_design.h"
 #include "design/ipopt_design.h"
 #include "design/model_gains.h"
@@ -291,7 +292,7 @@ TEST(GainDesignTest, DesignBeatsItsStartAndReportsTheCertifiedNumber) {
     EXPECT_EQ(RoundToSignificant(k, 4, o.bounds.lo, o.bounds.hi), k);  // reported as rounded
   }
   ASSERT_EQ(r.starts.size(), 1u);
-  EXPECT_EQ(r.starts[0].outcome, "certified");
+  EXPECT_EQ(r.starts[0].outcome, DesignStartOutcome::kCertified);
   EXPECT_GT(r.iterations, 0);
 }
 
@@ -316,7 +317,9 @@ TEST(GainDesignTest, UnreachableDecayRateIsConstraintsInfeasible) {
   const GainDesignResult r = DesignGains(Ring3(), o);
   EXPECT_EQ(r.status, GainDesignStatus::kConstraintsInfeasible) << r.message;
   EXPECT_LT(r.best_start, 0);
-  for (const DesignStartReport& s : r.starts) EXPECT_EQ(s.outcome, "decay_infeasible");
+  for (const DesignStartReport& s : r.starts) {
+    EXPECT_EQ(s.outcome, DesignStartOutcome::kDecayInfeasible);
+  }
   const nlohmann::json j = ToJson(r, o);
   EXPECT_EQ(j["status"], "constraints_infeasible");
   EXPECT_TRUE(j["gains"].is_null());

@@ -41,9 +41,11 @@ set_target_properties(formation_csdp PROPERTIES
 add_dependencies(formation_csdp formation_csdp_archive)
 
 add_library(formation_analysis STATIC
+  analysis_report.cc
   analyze.cc
   delay_margin.cc
   delay_system.cc
+  delay_verdict.cc
   lmi.cc
   sdp.cc
   tmax.cc

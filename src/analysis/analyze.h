@@ -20,9 +20,7 @@
 #ifndef FORMATION_SRC_ANALYSIS_ANALYZE_H_
 #define FORMATION_SRC_ANALYSIS_ANALYZE_H_
 
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <ostream>
 #include <string>
 
 #include "analysis/delay_margin.h"
@@ -30,6 +28,15 @@
 #include "analysis/tmax.h"
 
 namespace formation {
+
+enum class AnalysisStatus {
+  kCertified,
+  kNotCertified,
+  kSolverFailed,
+  kMarginCheckFailed,
+  kUnstableWithoutDelay,
+};
+std::string ToString(AnalysisStatus status);
 
 struct AnalysisOptions {
   bool theorem1 = true;
@@ -47,22 +54,12 @@ struct AnalysisReport {
   DelayMarginResult exact_margin;
   std::optional<bool> margin_verified;                      // unset when not checked
   std::optional<TmaxResult> theorem1, theorem2, wirtinger;  // unset when not run
-  std::string status;
+  AnalysisStatus status = AnalysisStatus::kNotCertified;
   double seconds = 0.0;
 };
 
 // Preconditions: ValidateDelaySystem (InputError); 0 <= d < 1 (InputError naming d).
 AnalysisReport Analyze(const DelaySystem& system, double d, const AnalysisOptions& options = {});
-
-// {"spectral_abscissa", "theorem1_tmax_s", "theorem2_tmax_s", "wirtinger_tmax_s",
-//  "exact_margin_s", "d", "status"}: numbers in s; a T_max is 0 when not certified and null when
-// not run (a T_max certified up to TmaxOptions::max_s, "capped", is only a lower bound: possible
-// only when no finite exact margin exists); exact_margin_s is null when the loop is stable for
-// every constant delay.
-nlohmann::json ToJson(const AnalysisReport& report);
-
-// A small human-readable table of the same figures.
-void PrintReport(const AnalysisReport& report, std::ostream& out);
 
 }  // namespace formation
 

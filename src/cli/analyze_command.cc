@@ -3,8 +3,10 @@
 #include <iostream>
 #include <memory>
 
+#include "analysis/analysis_report.h"
 #include "analysis/analyze.h"
 #include "analysis/delay_system.h"
+#include "analysis/delay_verdict.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "errors.h"
@@ -22,24 +24,6 @@ struct AnalyzeFlags {
   std::string system;
   bool json = false;
 };
-
-// Does the report cover the delay law? Theorem 1 needs tau' <= d; Theorem 2 any variation; for
-// a constant delay the exact margin decides.
-std::string Verdict(const AnalysisReport& report, DelayLaw& law) {
-  if (report.status == "unstable_without_delay") return "unstable_without_delay";
-  const double peak = law.peak();
-  auto certified = [](const std::optional<TmaxResult>& r) {
-    return r && r->status == TmaxStatus::kCertified ? r->t_max_s : 0.0;
-  };
-  if (law.rate_bound() <= report.d && peak <= certified(report.theorem1)) {
-    return "certified_theorem1";
-  }
-  if (peak <= certified(report.theorem2)) return "certified_theorem2";
-  if (law.kind() == DelayLaw::Kind::kConstant && peak < report.exact_margin.tau_s) {
-    return "stable_exact_margin";
-  }
-  return "not_certified";
-}
 
 }  // namespace
 
@@ -60,33 +44,25 @@ void AddAnalyzeCommand(CLI::App& app, Commands& commands) {
     if (flags->d && !(*flags->d >= 0 && *flags->d < 1)) {
       throw InputError("--d: expected 0 <= d < 1 (Theorem 1), got " + std::to_string(*flags->d));
     }
-    nlohmann::json extra;
     AnalysisReport report;
+    AnalysisSubject subject;
     if (!flags->system.empty()) {
       if (!flags->gains.empty()) throw InputError("--gains: does not apply with --system");
-      report = Analyze(LoadDelaySystemJson(flags->system), flags->d.value_or(kDefaultDelayRateBound));
-      extra["system"] = flags->system;
+      report =
+          Analyze(LoadDelaySystemJson(flags->system), flags->d.value_or(kDefaultDelayRateBound));
+      subject.system_file = flags->system;
     } else {
       const Fleet fleet = LoadFleet(flags->model);
       const Gains gains = flags->gains.empty() ? fleet.gains : ParseGains(flags->gains, "--gains");
       const double d = flags->d.value_or(fleet.delay_rate_bound);
       report = Analyze(ReducedConsensusSystem(fleet.topology, gains), d);
-      DelayLaw law = ParseDelayLaw(fleet.delay, fleet.source);
-      extra = {{"model", fleet.source},
-               {"gains", gains.AsArray()},
-               {"delay", fleet.delay},
-               {"verdict", Verdict(report, law)}};
+      const DelayLaw law = ParseDelayLaw(fleet.delay, fleet.source);
+      subject.fleet = AnalyzedFleet{fleet.source, gains, fleet.delay, Verdict(report, law)};
     }
     if (flags->json) {
-      nlohmann::json out = ToJson(report);
-      out.update(extra);
-      std::cout << out.dump(2) << "\n";
+      std::cout << ToJson(report, subject).dump(2) << "\n";
     } else {
-      PrintReport(report, std::cout);
-      if (extra.contains("verdict")) {
-        std::cout << "verdict for the model's delay " << extra["delay"].get<std::string>() << ": "
-                  << extra["verdict"].get<std::string>() << "\n";
-      }
+      PrintReport(report, subject, std::cout);
     }
     return kExitOk;
   });

@@ -9,6 +9,7 @@
 #include "atomic_file.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
+#include "design/design_report.h"
 #include "design/gain_design.h"
 #include "design/model_gains.h"
 #include "errors.h"
@@ -71,48 +72,6 @@ GainDesignOptions ToOptions(const DesignFlags& f, const Fleet& fleet) {
   return o;
 }
 
-std::string Short(const Gains& g) {
-  char text[96];
-  std::snprintf(text, sizeof text, "%.4g %.4g %.4g %.4g", g.k1, g.k2, g.k3, g.k4);
-  return text;
-}
-
-void PrintResult(const Fleet& fleet, const GainDesignOptions& o, const GainDesignResult& r) {
-  std::printf("%s: %s (d = %g, min decay %g /s, gains in [%g, %g], %d start%s)\n",
-              fleet.name.c_str(), ToString(r.status).c_str(), o.d, o.min_decay, o.bounds.lo,
-              o.bounds.hi, o.starts, o.starts == 1 ? "" : "s");
-  if (r.status == GainDesignStatus::kDesignedAndCertified) {
-    const GainCertificate& c = r.certificate;
-    std::printf("  gains k1..k4             %s\n", FormatGainsField(r.gains).c_str());
-    std::printf("  theorem1 T_max           %.4f s (CSDP bisection at these gains)\n",
-                c.tmax.t_max_s);
-    if (c.exact_margin.status == DelayMarginStatus::kFound) {
-      std::printf("  exact constant margin    %.4f s\n", c.exact_margin.tau_s);
-    } else {
-      std::printf("  exact constant margin    none (stable for every constant delay)\n");
-    }
-    std::printf("  spectral abscissa        %.4f /s (decay rate %.4f /s)\n", c.spectral_abscissa,
-                -c.spectral_abscissa);
-  } else {
-    std::printf("  %s\n", r.message.c_str());
-  }
-  std::printf("  ipopt                    %s, %d iterations (all runs %d, %.1f s)\n",
-              r.ipopt_status.empty() ? "not run" : r.ipopt_status.c_str(), r.iterations,
-              r.total_iterations, r.ipopt_seconds);
-  std::printf("  wall time                %.1f s\n", r.wall_s);
-  std::printf("  %-5s %-28s %-28s %-10s %s\n", "start", "from", "to (rounded)", "T_max [s]",
-              "outcome");
-  for (size_t s = 0; s < r.starts.size(); ++s) {
-    const DesignStartReport& e = r.starts[s];
-    const bool has = e.outcome == "certified" || e.outcome == "not_certified";
-    char t_max[32] = "-";
-    if (has) std::snprintf(t_max, sizeof(t_max), "%.4f", e.certificate.tmax.t_max_s);
-    std::printf("  %-5zu %-28s %-28s %-10s %s\n", s, Short(e.start).c_str(),
-                has ? FormatGainsField(e.certificate.gains).c_str() : "-", t_max,
-                e.outcome.c_str());
-  }
-}
-
 }  // namespace
 
 void AddDesignCommand(CLI::App& app, Commands& commands) {
@@ -156,16 +115,12 @@ void AddDesignCommand(CLI::App& app, Commands& commands) {
     if (designed && !f->write_model.empty()) {
       WriteModelWithGains(f->model, result.gains, f->write_model, "--write-model");
     }
+    DesignSubject subject{f->model, fleet.name, ""};
+    if (designed && !f->write_model.empty()) subject.written_model = f->write_model;
     if (f->json) {
-      nlohmann::json json = ToJson(result, options);
-      json["model"] = f->model;
-      if (designed && !f->write_model.empty()) json["written_model"] = f->write_model;
-      std::cout << json.dump(2) << std::endl;
+      std::cout << ToJson(result, options, subject).dump(2) << std::endl;
     } else {
-      PrintResult(fleet, options, result);
-      if (designed && !f->write_model.empty()) {
-        std::printf("  wrote %s\n", f->write_model.c_str());
-      }
+      PrintReport(result, options, subject, std::cout);
     }
     if (!designed && !f->write_model.empty()) {
       std::fprintf(stderr, "formation: no certified design; %s not written\n",

@@ -2,6 +2,7 @@
 add_library(formation_design STATIC
   decay_search.cc
   design_nlp.cc
+  design_report.cc
   gain_design.cc
   ipopt_design.cc
   model_gains.cc

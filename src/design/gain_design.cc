@@ -64,6 +64,24 @@ void CheckOptions(const Topology& topology, const GainDesignOptions& o) {
 
 }  // namespace
 
+std::string ToString(DesignStartOutcome outcome) {
+  switch (outcome) {
+    case DesignStartOutcome::kCertified:
+      return "certified";
+    case DesignStartOutcome::kNotCertified:
+      return "not_certified";
+    case DesignStartOutcome::kDecayInfeasible:
+      return "decay_infeasible";
+    case DesignStartOutcome::kNoStartPoint:
+      return "no_start_point";
+    case DesignStartOutcome::kIpoptFailed:
+      return "ipopt_failed";
+    case DesignStartOutcome::kSkipped:
+      return "skipped";
+  }
+  return "unknown";
+}
+
 std::string ToString(GainDesignStatus status) {
   switch (status) {
     case GainDesignStatus::kDesignedAndCertified:
@@ -110,8 +128,8 @@ GainCertificate CertifyGains(const Topology& topology, const Gains& gains, doubl
   c.meets_decay = -c.spectral_abscissa >= min_decay;
   c.exact_margin = ExactDelayMargin(system);
   if (!c.meets_decay) {
-    c.tmax.status = c.spectral_abscissa >= 0.0 ? TmaxStatus::kUnstableWithoutDelay
-                                               : TmaxStatus::kNotCertified;
+    c.tmax.status =
+        c.spectral_abscissa >= 0.0 ? TmaxStatus::kUnstableWithoutDelay : TmaxStatus::kNotCertified;
     return c;
   }
   TmaxOptions options;
@@ -155,7 +173,7 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
     DesignStartReport report;
     const double elapsed = Since(start_time);
     if (elapsed >= o.max_total_seconds) {
-      report.outcome = "skipped";
+      report.outcome = DesignStartOutcome::kSkipped;
       result.starts.push_back(report);
       continue;
     }
@@ -190,7 +208,7 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
       if (reached) k = search.k;
     }
     if (!reached) {
-      report.outcome = "decay_infeasible";
+      report.outcome = DesignStartOutcome::kDecayInfeasible;
       result.starts.push_back(report);
       continue;
     }
@@ -209,7 +227,7 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
       if (found) break;
     }
     if (!found) {
-      report.outcome = "no_start_point";
+      report.outcome = DesignStartOutcome::kNoStartPoint;
       log("  no Theorem 1 start point found");
       result.starts.push_back(report);
       continue;
@@ -219,8 +237,8 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
     const Eigen::MatrixXd acl = start_system.A + start_system.B + sigma * eye;
     phase2.InitialPoint(k, t0, lmi.matrices.P, lmi.matrices.Q, lmi.matrices.R / t0,
                         SolveLyapunov(acl, eye), &x0);
-    ipopt.max_seconds = std::max(1e-3, std::min(o.max_run_seconds,
-                                                o.max_total_seconds - Since(start_time)));
+    ipopt.max_seconds =
+        std::max(1e-3, std::min(o.max_run_seconds, o.max_total_seconds - Since(start_time)));
     const IpoptRunResult run = RunIpopt(phase2, x0, ipopt);
     any_phase2 = true;
     report.ipopt_status = run.status;
@@ -234,7 +252,7 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
     const std::vector<double>& x =
         (run.succeeded || run.best_feasible_x.empty()) ? run.x : run.best_feasible_x;
     if (x.empty()) {
-      report.outcome = "ipopt_failed";
+      report.outcome = DesignStartOutcome::kIpoptFailed;
       result.starts.push_back(report);
       log("  phase 2: " + run.status + " without an iterate");
       continue;
@@ -247,7 +265,8 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
     }
     report.certificate =
         CertifyGains(topology, ToGains(designed), o.d, o.min_decay, o.certify_tolerance_s);
-    report.outcome = report.certificate.certified() ? "certified" : "not_certified";
+    report.outcome = report.certificate.certified() ? DesignStartOutcome::kCertified
+                                                    : DesignStartOutcome::kNotCertified;
     log("  phase 2 (T): " + run.status + (run.stalled ? " (stalled)" : "") + ", " +
         std::to_string(run.iterations) + " iterations, " + std::to_string(run.seconds) +
         " s, Ipopt T " + std::to_string(x[4]) + "; rounded " + Describe(ToGains(designed)) +
@@ -267,7 +286,10 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
   }
   bool all_decay_infeasible = true;
   for (const DesignStartReport& r : result.starts) {
-    if (r.outcome != "decay_infeasible" && r.outcome != "skipped") all_decay_infeasible = false;
+    if (r.outcome != DesignStartOutcome::kDecayInfeasible &&
+        r.outcome != DesignStartOutcome::kSkipped) {
+      all_decay_infeasible = false;
+    }
   }
   std::ostringstream message;
   if (result.best_start >= 0) {
@@ -300,75 +322,6 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
   result.message = message.str();
   result.wall_s = Since(start_time);
   return result;
-}
-
-namespace {
-
-nlohmann::json GainsJson(const Gains& g) { return {g.k1, g.k2, g.k3, g.k4}; }
-
-std::string StopReason(const DesignStartReport& s) {
-  if (s.ipopt_status.empty()) return "";
-  if (s.stalled) return "objective_stalled";
-  if (s.timed_out) return "time_limit";
-  return "ipopt";
-}
-
-nlohmann::json MarginJson(const DelayMarginResult& m) {
-  if (m.status == DelayMarginStatus::kFound) return m.tau_s;
-  if (m.status == DelayMarginStatus::kUnstableWithoutDelay) return 0.0;
-  return nullptr;
-}
-
-}  // namespace
-
-nlohmann::json ToJson(const GainDesignResult& r, const GainDesignOptions& o) {
-  nlohmann::json j;
-  const bool ok = r.status == GainDesignStatus::kDesignedAndCertified;
-  j["status"] = ToString(r.status);
-  j["message"] = r.message;
-  j["gains"] = ok ? GainsJson(r.gains) : nlohmann::json(nullptr);
-  j["theorem1_tmax_s"] = ok ? r.certificate.tmax.t_max_s : 0.0;
-  j["spectral_abscissa"] = ok ? nlohmann::json(r.certificate.spectral_abscissa) : nullptr;
-  j["decay_rate"] = ok ? nlohmann::json(-r.certificate.spectral_abscissa) : nullptr;
-  j["exact_margin_s"] = ok ? MarginJson(r.certificate.exact_margin) : nullptr;
-  j["ipopt_status"] = r.ipopt_status;
-  j["stop_reason"] = r.best_start >= 0 ? StopReason(r.starts[r.best_start]) : "";
-  j["iterations"] = r.iterations;
-  j["total_iterations"] = r.total_iterations;
-  j["ipopt_seconds"] = r.ipopt_seconds;
-  j["wall_s"] = r.wall_s;
-  j["d"] = o.d;
-  j["min_decay"] = o.min_decay;
-  j["gain_bounds"] = {o.bounds.lo, o.bounds.hi};
-  j["best_start"] = r.best_start;
-  nlohmann::json starts = nlohmann::json::array();
-  for (const DesignStartReport& s : r.starts) {
-    nlohmann::json e;
-    e["start_gains"] = GainsJson(s.start);
-    e["start_decay_rate"] = s.start_decay;
-    e["draws"] = s.draws;
-    e["phase1"] = s.phase1;
-    if (s.phase1) {
-      e["phase1_evaluations"] = s.phase1_evaluations;
-      e["phase1_decay_rate"] = s.phase1_decay;
-    }
-    e["start_t_s"] = s.start_t_s;
-    e["ipopt_status"] = s.ipopt_status;
-    e["stop_reason"] = StopReason(s);
-    e["iterations"] = s.iterations;
-    e["ipopt_seconds"] = s.ipopt_seconds;
-    e["ipopt_t_s"] = s.ipopt_t_s;
-    e["outcome"] = s.outcome;
-    if (s.outcome == "certified" || s.outcome == "not_certified") {
-      e["gains"] = GainsJson(s.certificate.gains);
-      e["theorem1_tmax_s"] = s.certificate.tmax.t_max_s;
-      e["spectral_abscissa"] = s.certificate.spectral_abscissa;
-      e["exact_margin_s"] = MarginJson(s.certificate.exact_margin);
-    }
-    starts.push_back(e);
-  }
-  j["starts"] = starts;
-  return j;
 }
 
 }  // namespace formation

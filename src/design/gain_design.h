@@ -18,7 +18,7 @@
 //      rate checked from eig(A + B), the exact margin (delay_margin.h) and the certified T_max
 //      by the CSDP bisection (tmax.h) at those rounded gains. Only this T_max is reported;
 //      Ipopt's own T is kept for the record (ipopt_t_s) and never used as the answer.
-// The best certified start wins.
+// The best certified start wins. Reports (JSON, text): design_report.h.
 //
 // Status: designed_and_certified (some start certified a positive T_max at decay >= min_decay);
 // constraints_infeasible (no start reached the decay rate: with these bounds the requirement
@@ -34,8 +34,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/delay_margin.h"
 #include "analysis/tmax.h"
@@ -61,14 +59,14 @@ struct GainBounds {
 GainBounds ParseGainBounds(const std::string& text, const std::string& what);
 
 struct GainDesignOptions {
-  double d = 0.5;            // tau' bound of Theorem 1, 0 <= d < 1
-  double min_decay = 0.15;   // required delay-free decay rate [1/s], >= 0
+  double d = 0.5;           // tau' bound of Theorem 1, 0 <= d < 1
+  double min_decay = 0.15;  // required delay-free decay rate [1/s], >= 0
   GainBounds bounds;
-  int starts = 4;            // >= 1
-  std::uint64_t seed = 1;    // the random starts
-  Gains start_gains;         // start 0 (e.g. the model's gains); clamped into the bounds
-  int max_iterations = 300;  // per Ipopt run
-  double max_run_seconds = 120.0;  // per Ipopt run (wall clock)
+  int starts = 4;                     // >= 1
+  std::uint64_t seed = 1;             // the random starts
+  Gains start_gains;                  // start 0 (e.g. the model's gains); clamped into the bounds
+  int max_iterations = 300;           // per Ipopt run
+  double max_run_seconds = 120.0;     // per Ipopt run (wall clock)
   double max_total_seconds = 1200.0;  // later starts are skipped once exceeded
   bool exact_hessian = true;          // else Ipopt's limited-memory quasi-Newton
   int stall_iterations = 25;          // Ipopt stops when T has stalled this long (0: off)
@@ -86,7 +84,7 @@ struct GainCertificate {
   double spectral_abscissa = 0.0;  // max Re eig(reduced A + B)
   bool meets_decay = false;        // -spectral_abscissa >= min_decay
   DelayMarginResult exact_margin;
-  TmaxResult tmax;                 // Theorem 1 at d (not run when the decay is not met)
+  TmaxResult tmax;  // Theorem 1 at d (not run when the decay is not met)
   bool certified() const {
     return meets_decay && tmax.status == TmaxStatus::kCertified && tmax.t_max_s > 0.0;
   }
@@ -100,23 +98,37 @@ GainCertificate CertifyGains(const Topology& topology, const Gains& gains, doubl
 // Rounds to `digits` significant digits, staying inside [lo, hi].
 double RoundToSignificant(double value, int digits, double lo, double hi);
 
+// What became of one start (DesignStartReport::outcome).
+enum class DesignStartOutcome {
+  kCertified,        // its rounded gains certified a T_max > 0 at the decay rate
+  kNotCertified,     // Ipopt returned gains that did not
+  kDecayInfeasible,  // phase 1 could not reach the decay rate
+  kNoStartPoint,     // no Theorem 1 start point for Ipopt
+  kIpoptFailed,      // Ipopt returned no iterate
+  kSkipped,          // the total time limit was reached before it
+};
+std::string ToString(DesignStartOutcome outcome);
+
 struct DesignStartReport {
-  Gains start;                       // the (last) start drawn
-  int draws = 1;                     // random draws tried (start 0: 1)
-  double start_decay = 0.0;          // -spectral abscissa of the start
-  bool phase1 = false;               // the decay search was needed
-  int phase1_evaluations = 0;        // its spectral-abscissa evaluations
-  double phase1_decay = 0.0;         // the decay rate it reached
-  double start_t_s = 0.0;            // T0 of the CSDP start point (0: none found)
-  std::string ipopt_status;          // phase 2 ("" if not reached)
-  bool stalled = false;              // Ipopt stopped by the stall rule
-  bool timed_out = false;            // Ipopt stopped by the time limit
-  int iterations = 0;                // Ipopt's
+  Gains start;                 // the (last) start drawn
+  int draws = 1;               // random draws tried (start 0: 1)
+  double start_decay = 0.0;    // -spectral abscissa of the start
+  bool phase1 = false;         // the decay search was needed
+  int phase1_evaluations = 0;  // its spectral-abscissa evaluations
+  double phase1_decay = 0.0;   // the decay rate it reached
+  double start_t_s = 0.0;      // T0 of the CSDP start point (0: none found)
+  std::string ipopt_status;    // phase 2 ("" if not reached)
+  bool stalled = false;        // Ipopt stopped by the stall rule
+  bool timed_out = false;      // Ipopt stopped by the time limit
+  int iterations = 0;          // Ipopt's
   double ipopt_seconds = 0.0;
-  double ipopt_t_s = 0.0;            // Ipopt's T (not certified)
-  GainCertificate certificate;       // of the rounded gains
-  std::string outcome;  // certified, decay_infeasible, ipopt_failed, no_start_point,
-                        // not_certified, skipped (time limit)
+  double ipopt_t_s = 0.0;       // Ipopt's T (not certified)
+  GainCertificate certificate;  // of the rounded gains (certified, not_certified only)
+  DesignStartOutcome outcome = DesignStartOutcome::kSkipped;
+  bool has_certificate() const {
+    return outcome == DesignStartOutcome::kCertified ||
+           outcome == DesignStartOutcome::kNotCertified;
+  }
 };
 
 struct GainDesignResult {
@@ -125,9 +137,9 @@ struct GainDesignResult {
   int best_start = -1;  // index into starts, -1 when nothing certified
   Gains gains;          // the certified design (meaningful only when designed_and_certified)
   GainCertificate certificate;
-  std::string ipopt_status;  // of the winning run
-  int iterations = 0;        // of the winning run
-  int total_iterations = 0;  // all runs
+  std::string ipopt_status;    // of the winning run
+  int iterations = 0;          // of the winning run
+  int total_iterations = 0;    // all runs
   double ipopt_seconds = 0.0;  // all runs
   double wall_s = 0.0;
   std::vector<DesignStartReport> starts;
@@ -136,12 +148,6 @@ struct GainDesignResult {
 // Preconditions (std::invalid_argument): topology valid with n >= 2, 0 <= d < 1,
 // min_decay >= 0 finite, 0 < lo < hi finite, starts >= 1.
 GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& options);
-
-// {"status", "gains", "theorem1_tmax_s", "spectral_abscissa", "decay_rate", "exact_margin_s",
-//  "ipopt_status", "stop_reason", "iterations", "total_iterations", "ipopt_seconds", "wall_s", "d", "min_decay",
-//  "gain_bounds", "message", "starts": [...]}. Numbers in s and 1/s; exact_margin_s is null when
-//  the loop is stable for every constant delay.
-nlohmann::json ToJson(const GainDesignResult& result, const GainDesignOptions& options);
 
 }  // namespace formation
 

@@ -1,0 +1,83 @@
+#include "analysis/analysis_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace formation {
+
+nlohmann::json ToJson(const AnalysisReport& report) {
+  auto tmax = [](const std::optional<TmaxResult>& result) -> nlohmann::json {
+    if (!result.has_value()) return nullptr;
+    return result->t_max_s;
+  };
+  nlohmann::json json;
+  json["spectral_abscissa"] = report.spectral_abscissa;
+  json["theorem1_tmax_s"] = tmax(report.theorem1);
+  json["theorem2_tmax_s"] = tmax(report.theorem2);
+  json["wirtinger_tmax_s"] = tmax(report.wirtinger);
+  json["exact_margin_s"] = std::isfinite(report.exact_margin.tau_s)
+                               ? nlohmann::json(report.exact_margin.tau_s)
+                               : nlohmann::json(nullptr);
+  json["d"] = report.d;
+  json["status"] = ToString(report.status);
+  return json;
+}
+
+nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subject) {
+  nlohmann::json json = ToJson(report);
+  if (subject.fleet.has_value()) {
+    const AnalyzedFleet& fleet = *subject.fleet;
+    json["model"] = fleet.model;
+    json["gains"] = fleet.gains.AsArray();
+    json["delay"] = fleet.delay;
+    json["verdict"] = ToString(fleet.verdict);
+  } else {
+    json["system"] = subject.system_file;
+  }
+  return json;
+}
+
+void PrintReport(const AnalysisReport& report, std::ostream& out) {
+  char line[160];
+  std::snprintf(line, sizeof(line), "delay-stability analysis: %d states, d = %g\n",
+                report.state_dimension, report.d);
+  out << line;
+  std::snprintf(line, sizeof(line), "  %-34s %+.4f\n", "delay-free spectral abscissa",
+                report.spectral_abscissa);
+  out << line;
+  const DelayMarginResult& margin = report.exact_margin;
+  if (margin.status == DelayMarginStatus::kFound) {
+    std::snprintf(line, sizeof(line), "  %-34s %.4f s  (root at %.4fj rad/s%s)\n",
+                  "exact constant-delay margin", margin.tau_s, margin.omega_rad_s,
+                  !report.margin_verified.has_value() ? ""
+                  : *report.margin_verified           ? ", checked"
+                                                      : ", CHECK FAILED");
+  } else {
+    std::snprintf(line, sizeof(line), "  %-34s %s\n", "exact constant-delay margin",
+                  ToString(margin.status).c_str());
+  }
+  out << line;
+  auto row = [&](const std::string& name, const std::optional<TmaxResult>& result) {
+    if (!result.has_value()) return;
+    std::snprintf(line, sizeof(line), "  %-34s %.4f s  %s%s  (%d SDPs, %.2f s)\n", name.c_str(),
+                  result->t_max_s, ToString(result->status).c_str(),
+                  result->capped ? " (capped)" : "", result->solves, result->seconds);
+    out << line;
+  };
+  char name[64];
+  std::snprintf(name, sizeof(name), "Theorem 1 T_max (tau' <= %g)", report.d);
+  row(name, report.theorem1);
+  row("Theorem 2 T_max (any tau(t))", report.theorem2);
+  row("Wirtinger T_max (constant delay)", report.wirtinger);
+  out << "  status: " << ToString(report.status) << "\n";
+}
+
+void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, std::ostream& out) {
+  PrintReport(report, out);
+  if (subject.fleet.has_value()) {
+    out << "verdict for the model's delay " << subject.fleet->delay << ": "
+        << ToString(subject.fleet->verdict) << "\n";
+  }
+}
+
+}  // namespace formation

@@ -1,0 +1,49 @@
+// The report of `formation analyze`, JSON and text: the one place both are written.
+#ifndef FORMATION_SRC_ANALYSIS_ANALYSIS_REPORT_H_
+#define FORMATION_SRC_ANALYSIS_ANALYSIS_REPORT_H_
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "analysis/analyze.h"
+#include "analysis/delay_verdict.h"
+#include "gains.h"
+
+namespace formation {
+
+// A fleet analysed with its own delay law.
+struct AnalyzedFleet {
+  std::string model;  // the MJCF file
+  Gains gains;
+  std::string delay;  // the delay law's spec
+  DelayVerdict verdict = DelayVerdict::kNotCertified;
+};
+
+// What was analysed: a fleet, or the {"A", "B"} system of a JSON file.
+struct AnalysisSubject {
+  std::optional<AnalyzedFleet> fleet;
+  std::string system_file;  // used when fleet is unset
+};
+
+// {"spectral_abscissa", "theorem1_tmax_s", "theorem2_tmax_s", "wirtinger_tmax_s",
+//  "exact_margin_s", "d", "status"}: numbers in s; a T_max is 0 when not certified and null when
+// not run (a T_max certified up to TmaxOptions::max_s, "capped", is only a lower bound: possible
+// only when no finite exact margin exists); exact_margin_s is null when the loop is stable for
+// every constant delay.
+nlohmann::json ToJson(const AnalysisReport& report);
+
+// ToJson(report) with the subject: {"model", "gains", "delay", "verdict"} for a fleet,
+// {"system"} for a system file.
+nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subject);
+
+// A small human-readable table of the same figures.
+void PrintReport(const AnalysisReport& report, std::ostream& out);
+
+// The table, then for a fleet the verdict for its delay law.
+void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, std::ostream& out);
+
+}  // namespace formation
+
+#endif  // FORMATION_SRC_ANALYSIS_ANALYSIS_REPORT_H_
