@@ -8,6 +8,8 @@ target_compile_definitions(render_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_
 # Stability analysis: T_max searches (pentagon, 20-drone ring), exact margins.
 add_executable(analysis_bench analysis_bench.cc)
 target_link_libraries(analysis_bench PRIVATE formation_analysis)
+# The reference systems and the pentagon graph, shared with the tests.
+target_include_directories(analysis_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # Gain design (Ipopt) vs random search at equal wall time, and the hand-picked gains.
 add_executable(design_bench design_bench.cc)

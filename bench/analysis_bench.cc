@@ -18,6 +18,7 @@
 #include "analysis/delay_margin.h"
 #include "analysis/lmi.h"
 #include "analysis/tmax.h"
+#include "delay_systems.h"
 
 namespace formation {
 namespace {
@@ -36,10 +37,6 @@ double Seconds(const std::function<void()>& f, double* cpu = nullptr) {
   f();
   if (cpu != nullptr) *cpu = CpuNow() - cpu_start;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-Topology Pentagon() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
 }
 
 // 20 drones, each hearing its predecessor; drones 0, 4, 8, 12, 16 also hear drone i + 5;
@@ -78,13 +75,11 @@ void BenchTmax(const char* name, const DelaySystem& system, DelayLmi kind, doubl
 }
 
 void Figures() {
-  DelaySystem benchmark;
-  benchmark.A = (Eigen::MatrixXd(2, 2) << -2, 0, 0, -0.9).finished();
-  benchmark.B = (Eigen::MatrixXd(2, 2) << -1, 0, -1, -1).finished();
+  const DelaySystem benchmark = testing::Benchmark();
   std::printf("benchmark d=0   %s\n", ToJson(Analyze(benchmark, 0.0)).dump().c_str());
   std::printf("benchmark d=0.5 %s\n", ToJson(Analyze(benchmark, 0.5)).dump().c_str());
   for (const Gains& g : {Gains{0.5, 2, 4, 4}, Gains{1, 3, 4, 4}, Gains{2, 2, 2.5, 4}}) {
-    const AnalysisReport report = Analyze(ReducedConsensusSystem(Pentagon(), g), 0.5);
+    const AnalysisReport report = Analyze(ReducedConsensusSystem(testing::Pentagon(), g), 0.5);
     std::printf("pentagon (%g, %g, %g, %g) d=0.5 %s\n", g.k1, g.k2, g.k3, g.k4,
                 ToJson(report).dump().c_str());
   }
@@ -96,7 +91,7 @@ void Pentagons() {
     Gains gains;
   } cases[] = {{"gains (0.5, 2, 4, 4)", {0.5, 2, 4, 4}}, {"gains (1, 3, 4, 4)", {1, 3, 4, 4}}};
   for (const auto& c : cases) {
-    const DelaySystem system = ReducedConsensusSystem(Pentagon(), c.gains);
+    const DelaySystem system = ReducedConsensusSystem(testing::Pentagon(), c.gains);
     DelayMarginResult margin;
     const double margin_s = Seconds([&] { margin = ExactDelayMargin(system); });
     std::printf("pentagon %s: 14 states, spectral abscissa %+.4f, exact margin %.5f s (%.3f s)\n",

@@ -1,4 +1,5 @@
-// Reference delay systems shared by the analysis tests.
+// Reference delay systems and the pentagon graph, shared by the analysis tests and
+// bench/analysis_bench.cc.
 #ifndef FORMATION_TESTS_DELAY_SYSTEMS_H_
 #define FORMATION_TESTS_DELAY_SYSTEMS_H_
 

@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <complex>
 
+#include "delay_systems.h"
+
 namespace formation {
 namespace {
 
-// The paper's graph: N1={2}, N2={3,5}, N3={4}, N4={1}, N5={3}, zero-based.
-Topology PaperTopology() {
-  return Topology{{{1}, {2, 4}, {3}, {0}, {2}}, {false, true, false, false, true}};
-}
+// The paper's graph: N1={2}, N2={3,5}, N3={4}, N4={1}, N5={3} (zero-based in delay_systems.h).
+Topology PaperTopology() { return testing::Pentagon(); }
 
 TEST(GraphTest, LaplacianFromNeighbourSets) {
   const Eigen::MatrixXd laplacian = InNeighbourLaplacian(PaperTopology());

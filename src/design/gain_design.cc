@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -141,15 +143,178 @@ GainCertificate CertifyGains(const Topology& topology, const Gains& gains, doubl
   return c;
 }
 
+namespace {
+
+using Log = std::function<void(const std::string&)>;
+
+// Start s with phase 1: start 0 is the given gains, the others random draws; a draw whose decay
+// search is stuck short of the rate (a local minimum of the spectral abscissa, often on the box's
+// boundary) is replaced by a new draw, up to kMaxDraws times. Fills the start's fields of
+// *report; returns the gains at decay rate >= sigma, or nothing (decay_infeasible).
+std::optional<std::array<double, 4>> ReachDecayRate(const GainLinearSystem& system, int s,
+                                                    double sigma, const GainDesignOptions& o,
+                                                    std::mt19937_64* rng, DesignStartReport* report,
+                                                    const Log& log) {
+  const int draws = s == 0 ? 1 : kMaxDraws;
+  for (int draw = 0; draw < draws; ++draw) {
+    Gains start = s == 0 ? o.start_gains : RandomGains(rng, o.bounds);
+    for (double* ki : {&start.k1, &start.k2, &start.k3, &start.k4}) {
+      *ki = std::clamp(*ki, o.bounds.lo, o.bounds.hi);
+    }
+    report->start = start;
+    report->draws = draw + 1;
+    const std::array<double, 4> k = ToArray(start);
+    report->start_decay = -SpectralAbscissa({system.A, system.DelayedMatrix(k)});
+    log("start " + std::to_string(s) + ": gains " + Describe(start) + ", decay rate " +
+        std::to_string(report->start_decay));
+    if (report->start_decay >= sigma) return k;
+    // Phase 1: reach the decay rate (with headroom for the phase-2 Lyapunov start).
+    report->phase1 = true;
+    const DecaySearchResult search =
+        SearchDecayRate(system, k, sigma + kPhase1Headroom, o.bounds.lo, o.bounds.hi);
+    report->phase1_evaluations += search.evaluations;
+    report->phase1_decay = search.decay_rate;
+    log("  phase 1 (decay search): " + std::to_string(search.evaluations) +
+        " evaluations, decay rate " + std::to_string(search.decay_rate));
+    if (search.decay_rate >= sigma) return search.k;
+  }
+  return std::nullopt;
+}
+
+// Phase 2's start point: CSDP's Theorem 1 solution at the first certified T0 of 0.8, 0.48, ...
+// times the exact margin of the start gains.
+struct StartPoint {
+  double t0 = 0.0;
+  LmiSolution lmi;
+};
+
+std::optional<StartPoint> FindStartPoint(const DelaySystem& start_system,
+                                         const GainDesignOptions& o) {
+  const DelayMarginResult margin = ExactDelayMargin(start_system);
+  StartPoint point;
+  point.t0 = margin.status == DelayMarginStatus::kFound
+                 ? 0.8 * margin.tau_s
+                 : 1.0 / (start_system.A.norm() + start_system.B.norm());
+  for (int attempt = 0; attempt < 8; ++attempt, point.t0 *= 0.6) {
+    point.lmi = SolveDelayLmi(start_system, DelayLmi::kTheorem1, point.t0, o.d);
+    if (point.lmi.certified() && point.lmi.margin > 10.0 * o.epsilon) return point;
+  }
+  return std::nullopt;
+}
+
+// Phases 2 and 3 for gains k at decay rate sigma: Ipopt from the CSDP start point (within the
+// per-run and the total time limits, counted from start_time), then the rounded gains
+// re-certified. Fills the Ipopt and certificate fields and
+// the outcome of *report.
+void MaximiseTheorem1(const Topology& topology, const GainLinearSystem& system,
+                      const DesignNlp& phase2, const std::array<double, 4>& k, double sigma,
+                      const GainDesignOptions& o, IpoptRunOptions ipopt,
+                      Clock::time_point start_time, DesignStartReport* report, const Log& log) {
+  const DelaySystem start_system{system.A, system.DelayedMatrix(k)};
+  const std::optional<StartPoint> start = FindStartPoint(start_system, o);
+  if (!start) {
+    report->outcome = DesignStartOutcome::kNoStartPoint;
+    log("  no Theorem 1 start point found");
+    return;
+  }
+  report->start_t_s = start->t0;
+  const int m = system.size();
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(m, m);
+  const Eigen::MatrixXd acl = start_system.A + start_system.B + sigma * eye;
+  const LyapunovMatrices& lmi = start->lmi.matrices;
+  std::vector<double> x0;
+  phase2.InitialPoint(k, start->t0, lmi.P, lmi.Q, lmi.R / start->t0, SolveLyapunov(acl, eye), &x0);
+  ipopt.max_seconds =
+      std::max(1e-3, std::min(o.max_run_seconds, o.max_total_seconds - Since(start_time)));
+  const IpoptRunResult run = RunIpopt(phase2, x0, ipopt);
+  report->ipopt_status = run.status;
+  report->stalled = run.stalled;
+  report->timed_out = run.timed_out;
+  report->iterations = run.iterations;
+  report->ipopt_seconds = run.seconds;
+  // Ipopt's point; when it stopped early, its best near-feasible point.
+  const std::vector<double>& x =
+      (run.succeeded || run.best_feasible_x.empty()) ? run.x : run.best_feasible_x;
+  if (x.empty()) {
+    report->outcome = DesignStartOutcome::kIpoptFailed;
+    log("  phase 2: " + run.status + " without an iterate");
+    return;
+  }
+  report->ipopt_t_s = x[4];
+  std::array<double, 4> designed = phase2.Gains(x.data());
+  for (double& ki : designed) {
+    ki = RoundToSignificant(ki, o.significant_digits, o.bounds.lo, o.bounds.hi);
+  }
+  report->certificate =
+      CertifyGains(topology, ToGains(designed), o.d, o.min_decay, o.certify_tolerance_s);
+  report->outcome = report->certificate.certified() ? DesignStartOutcome::kCertified
+                                                    : DesignStartOutcome::kNotCertified;
+  log("  phase 2 (T): " + run.status + (run.stalled ? " (stalled)" : "") + ", " +
+      std::to_string(run.iterations) + " iterations, " + std::to_string(run.seconds) +
+      " s, Ipopt T " + std::to_string(x[4]) + "; rounded " + Describe(ToGains(designed)) +
+      ": certified T_max " + std::to_string(report->certificate.tmax.t_max_s) + " s, decay " +
+      std::to_string(-report->certificate.spectral_abscissa));
+}
+
+// The best certified start, the status and its message, from the starts' reports.
+void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result) {
+  bool any_phase2 = false, any_candidate = false, all_decay_infeasible = true;
+  for (int s = 0; s < static_cast<int>(result->starts.size()); ++s) {
+    const DesignStartReport& r = result->starts[s];
+    result->total_iterations += r.iterations;
+    result->ipopt_seconds += r.ipopt_seconds;
+    any_phase2 = any_phase2 || !r.ipopt_status.empty();
+    any_candidate = any_candidate || r.has_certificate();
+    if (r.outcome != DesignStartOutcome::kDecayInfeasible &&
+        r.outcome != DesignStartOutcome::kSkipped) {
+      all_decay_infeasible = false;
+    }
+    if (!r.certificate.certified()) continue;
+    if (result->best_start < 0 ||
+        r.certificate.tmax.t_max_s > result->starts[result->best_start].certificate.tmax.t_max_s) {
+      result->best_start = s;
+    }
+  }
+  std::ostringstream message;
+  if (result->best_start >= 0) {
+    const DesignStartReport& best = result->starts[result->best_start];
+    result->status = GainDesignStatus::kDesignedAndCertified;
+    result->gains = best.certificate.gains;
+    result->certificate = best.certificate;
+    result->ipopt_status = best.ipopt_status;
+    result->iterations = best.iterations;
+    message << "certified T_max " << best.certificate.tmax.t_max_s << " s at decay rate "
+            << -best.certificate.spectral_abscissa << " /s (start " << result->best_start << ")";
+  } else if (all_decay_infeasible) {
+    result->status = GainDesignStatus::kConstraintsInfeasible;
+    message << "no start reached the decay rate " << sigma << " /s (min-decay " << o.min_decay
+            << " + margin " << o.decay_margin << ") with gains in [" << o.bounds.lo << ", "
+            << o.bounds.hi << "]";
+  } else if (any_candidate) {
+    result->status = GainDesignStatus::kNotCertified;
+    message << "Ipopt returned gains, but none certified a T_max > 0 at decay rate >= "
+            << o.min_decay << " /s";
+  } else {
+    result->status = GainDesignStatus::kIpoptFailed;
+    message << (any_phase2 ? "Ipopt failed on every start" : "no start reached Ipopt's phase 2");
+  }
+  if (result->best_start < 0) {  // the last Ipopt run's status, if any
+    for (const DesignStartReport& r : result->starts) {
+      if (!r.ipopt_status.empty()) result->ipopt_status = r.ipopt_status;
+    }
+  }
+  result->message = message.str();
+}
+
+}  // namespace
+
 GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& o) {
   CheckOptions(topology, o);
   const auto start_time = Clock::now();
-  auto log = [&](const std::string& line) {
+  const Log log = [&](const std::string& line) {
     if (o.progress) o.progress(line);
   };
   const GainLinearSystem system = ReducedGainLinearSystem(topology);
-  const int m = system.size();
-  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(m, m);
   const double sigma = o.min_decay + o.decay_margin;  // designed decay rate
 
   DesignNlpConfig phase2_config;
@@ -168,158 +333,21 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
 
   GainDesignResult result;
   std::mt19937_64 rng(o.seed);
-  bool any_phase2 = false, any_candidate = false;
   for (int s = 0; s < o.starts; ++s) {
-    DesignStartReport report;
-    const double elapsed = Since(start_time);
-    if (elapsed >= o.max_total_seconds) {
+    DesignStartReport& report = result.starts.emplace_back();
+    if (Since(start_time) >= o.max_total_seconds) {
       report.outcome = DesignStartOutcome::kSkipped;
-      result.starts.push_back(report);
       continue;
     }
-    // Start 0: the given gains. The others: random draws; a draw whose decay search is stuck
-    // short of the rate (a local minimum of the spectral abscissa, often on the box's boundary)
-    // is replaced by a new draw, up to kMaxDraws times.
-    const int draws = s == 0 ? 1 : kMaxDraws;
-    std::array<double, 4> k{};
-    bool reached = false;
-    for (int draw = 0; draw < draws && !reached; ++draw) {
-      Gains start = s == 0 ? o.start_gains : RandomGains(&rng, o.bounds);
-      for (double* ki : {&start.k1, &start.k2, &start.k3, &start.k4}) {
-        *ki = std::clamp(*ki, o.bounds.lo, o.bounds.hi);
-      }
-      report.start = start;
-      report.draws = draw + 1;
-      k = ToArray(start);
-      report.start_decay = -SpectralAbscissa({system.A, system.DelayedMatrix(k)});
-      log("start " + std::to_string(s) + ": gains " + Describe(start) + ", decay rate " +
-          std::to_string(report.start_decay));
-      reached = report.start_decay >= sigma;
-      if (reached) break;
-      // Phase 1: reach the decay rate (with headroom for the phase-2 Lyapunov start).
-      report.phase1 = true;
-      const DecaySearchResult search =
-          SearchDecayRate(system, k, sigma + kPhase1Headroom, o.bounds.lo, o.bounds.hi);
-      report.phase1_evaluations += search.evaluations;
-      report.phase1_decay = search.decay_rate;
-      log("  phase 1 (decay search): " + std::to_string(search.evaluations) +
-          " evaluations, decay rate " + std::to_string(search.decay_rate));
-      reached = search.decay_rate >= sigma;
-      if (reached) k = search.k;
-    }
-    if (!reached) {
+    const std::optional<std::array<double, 4>> k =
+        ReachDecayRate(system, s, sigma, o, &rng, &report, log);
+    if (!k) {
       report.outcome = DesignStartOutcome::kDecayInfeasible;
-      result.starts.push_back(report);
       continue;
     }
-
-    // Phase 2 start point: CSDP's Theorem 1 solution at a certified T0.
-    const DelaySystem start_system{system.A, system.DelayedMatrix(k)};
-    const DelayMarginResult margin = ExactDelayMargin(start_system);
-    double t0 = margin.status == DelayMarginStatus::kFound
-                    ? 0.8 * margin.tau_s
-                    : 1.0 / (start_system.A.norm() + start_system.B.norm());
-    LmiSolution lmi;
-    bool found = false;
-    for (int attempt = 0; attempt < 8 && !found; ++attempt, t0 *= 0.6) {
-      lmi = SolveDelayLmi(start_system, DelayLmi::kTheorem1, t0, o.d);
-      found = lmi.certified() && lmi.margin > 10.0 * o.epsilon;
-      if (found) break;
-    }
-    if (!found) {
-      report.outcome = DesignStartOutcome::kNoStartPoint;
-      log("  no Theorem 1 start point found");
-      result.starts.push_back(report);
-      continue;
-    }
-    report.start_t_s = t0;
-    std::vector<double> x0;
-    const Eigen::MatrixXd acl = start_system.A + start_system.B + sigma * eye;
-    phase2.InitialPoint(k, t0, lmi.matrices.P, lmi.matrices.Q, lmi.matrices.R / t0,
-                        SolveLyapunov(acl, eye), &x0);
-    ipopt.max_seconds =
-        std::max(1e-3, std::min(o.max_run_seconds, o.max_total_seconds - Since(start_time)));
-    const IpoptRunResult run = RunIpopt(phase2, x0, ipopt);
-    any_phase2 = true;
-    report.ipopt_status = run.status;
-    report.stalled = run.stalled;
-    report.timed_out = run.timed_out;
-    report.iterations = run.iterations;
-    report.ipopt_seconds = run.seconds;
-    result.total_iterations += run.iterations;
-    result.ipopt_seconds += run.seconds;
-    // Ipopt's point; when it stopped early, its best near-feasible point.
-    const std::vector<double>& x =
-        (run.succeeded || run.best_feasible_x.empty()) ? run.x : run.best_feasible_x;
-    if (x.empty()) {
-      report.outcome = DesignStartOutcome::kIpoptFailed;
-      result.starts.push_back(report);
-      log("  phase 2: " + run.status + " without an iterate");
-      continue;
-    }
-    report.ipopt_t_s = x[4];
-    any_candidate = true;
-    std::array<double, 4> designed = phase2.Gains(x.data());
-    for (double& ki : designed) {
-      ki = RoundToSignificant(ki, o.significant_digits, o.bounds.lo, o.bounds.hi);
-    }
-    report.certificate =
-        CertifyGains(topology, ToGains(designed), o.d, o.min_decay, o.certify_tolerance_s);
-    report.outcome = report.certificate.certified() ? DesignStartOutcome::kCertified
-                                                    : DesignStartOutcome::kNotCertified;
-    log("  phase 2 (T): " + run.status + (run.stalled ? " (stalled)" : "") + ", " +
-        std::to_string(run.iterations) + " iterations, " + std::to_string(run.seconds) +
-        " s, Ipopt T " + std::to_string(x[4]) + "; rounded " + Describe(ToGains(designed)) +
-        ": certified T_max " + std::to_string(report.certificate.tmax.t_max_s) + " s, decay " +
-        std::to_string(-report.certificate.spectral_abscissa));
-    result.starts.push_back(report);
+    MaximiseTheorem1(topology, system, phase2, *k, sigma, o, ipopt, start_time, &report, log);
   }
-
-  // The best certified start.
-  for (int s = 0; s < static_cast<int>(result.starts.size()); ++s) {
-    const DesignStartReport& r = result.starts[s];
-    if (!r.certificate.certified()) continue;
-    if (result.best_start < 0 ||
-        r.certificate.tmax.t_max_s > result.starts[result.best_start].certificate.tmax.t_max_s) {
-      result.best_start = s;
-    }
-  }
-  bool all_decay_infeasible = true;
-  for (const DesignStartReport& r : result.starts) {
-    if (r.outcome != DesignStartOutcome::kDecayInfeasible &&
-        r.outcome != DesignStartOutcome::kSkipped) {
-      all_decay_infeasible = false;
-    }
-  }
-  std::ostringstream message;
-  if (result.best_start >= 0) {
-    const DesignStartReport& best = result.starts[result.best_start];
-    result.status = GainDesignStatus::kDesignedAndCertified;
-    result.gains = best.certificate.gains;
-    result.certificate = best.certificate;
-    result.ipopt_status = best.ipopt_status;
-    result.iterations = best.iterations;
-    message << "certified T_max " << best.certificate.tmax.t_max_s << " s at decay rate "
-            << -best.certificate.spectral_abscissa << " /s (start " << result.best_start << ")";
-  } else if (all_decay_infeasible) {
-    result.status = GainDesignStatus::kConstraintsInfeasible;
-    message << "no start reached the decay rate " << sigma << " /s (min-decay " << o.min_decay
-            << " + margin " << o.decay_margin << ") with gains in [" << o.bounds.lo << ", "
-            << o.bounds.hi << "]";
-  } else if (any_candidate) {
-    result.status = GainDesignStatus::kNotCertified;
-    message << "Ipopt returned gains, but none certified a T_max > 0 at decay rate >= "
-            << o.min_decay << " /s";
-  } else {
-    result.status = GainDesignStatus::kIpoptFailed;
-    message << (any_phase2 ? "Ipopt failed on every start" : "no start reached Ipopt's phase 2");
-  }
-  if (result.best_start < 0) {  // the last Ipopt run's status, if any
-    for (const DesignStartReport& r : result.starts) {
-      if (!r.ipopt_status.empty()) result.ipopt_status = r.ipopt_status;
-    }
-  }
-  result.message = message.str();
+  Conclude(o, sigma, &result);
   result.wall_s = Since(start_time);
   return result;
 }
