@@ -2,9 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
+
+#include "demand.h"
 
 namespace formation {
 namespace {
@@ -118,7 +119,7 @@ double FramingDistance(const std::vector<Eigen::Vector2d>& points, const CameraS
 
 TelemetrySample InterpolateTelemetry(const Telemetry& telemetry, double t) {
   const auto& s = telemetry.samples;
-  assert(!s.empty());
+  FORMATION_DEMAND(!s.empty());
   if (s.size() == 1) {
     TelemetrySample only = s[0];
     only.t = t;

@@ -2,6 +2,7 @@
 add_library(formation_core
   actuation.cc
   atomic_file.cc
+  demand.cc
   fleet_generator.cc
   gains.cc
   graph.cc
@@ -14,6 +15,8 @@ add_library(formation_core
   telemetry.cc
 )
 target_include_directories(formation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# FORMATION_DEMAND's messages name files relative to the repository.
+target_compile_definitions(formation_core PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(formation_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_subdirectory(analysis)

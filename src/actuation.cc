@@ -1,13 +1,14 @@
 #include "actuation.h"
 
-#include <cassert>
 #include <cmath>
+
+#include "demand.h"
 
 namespace formation {
 
 ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& s, double mass,
                                double yaw_inertia, double min_speed) {
-  assert(mass > 0 && yaw_inertia > 0 && min_speed > 0);
+  FORMATION_DEMAND(mass > 0 && yaw_inertia > 0 && min_speed > 0, mass, yaw_inertia, min_speed);
   const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
   const Eigen::Vector2d normal(-heading.y(), heading.x());
   const double v_eff = std::abs(s.v) >= min_speed ? s.v : std::copysign(min_speed, s.v);

@@ -11,6 +11,7 @@
 #include "errors.h"
 #include "network.h"
 #include "parse.h"
+#include "split_mix64.h"
 
 namespace formation {
 namespace {
@@ -20,25 +21,6 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kMinInitialSpeed = 75, kMaxInitialSpeed = 100;     // m/s
 constexpr double kMinInitialHeading = 10, kMaxInitialHeading = 75;  // degrees
 constexpr double kMaxMagnitude = 1e6;  // m or m/s: beyond this a number is a typo
-
-// SplitMix64 (the same generator as the `random` delay law): portable and reproducible.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [lo, hi).
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(Next() >> 11) * 0x1.0p-53;
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 std::string Num(double value) {
   char buffer[40];

@@ -29,12 +29,12 @@
 #ifndef FORMATION_SRC_FLEET_GENERATOR_H_
 #define FORMATION_SRC_FLEET_GENERATOR_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "defaults.h"
 #include "gains.h"
 #include "graph.h"
 
@@ -65,14 +65,14 @@ struct FleetSpec {
   std::string
       command;  // if set: the command that made the file, as <text name="generator/command">
   std::vector<DroneSpec> drones;
-  Topology topology;               // indices into drones
-  double target_speed = 50;        // |xi*| [m/s]
-  double target_heading_deg = 45;  // [degrees]
+  Topology topology;                                     // indices into drones
+  double target_speed = kDefaultTargetSpeed;             // |xi*| [m/s]
+  double target_heading_deg = kDefaultTargetHeadingDeg;  // [degrees]
   Gains gains;
-  std::string delay = "sin2:0.15";
-  double delay_rate_bound = 0.5;  // d of Theorem 1
-  double sideslip_damping = 400;  // c [N s/m]
-  double altitude = 10;           // [m]
+  std::string delay = kDefaultDelay;
+  double delay_rate_bound = kDefaultDelayRateBound;   // d of Theorem 1
+  double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]
+  double altitude = 10;                               // [m]
 };
 
 // The one drone definition: the <default> classes every drone body uses (models/README.md).
@@ -103,12 +103,12 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;
   Eigen::Vector2d start = Eigen::Vector2d(0, 600);  // centre of the initial scatter [m]
   double spread = 50;                               // half-width of the initial scatter square [m]
-  double target_speed = 50;
-  double target_heading_deg = 45;
-  Gains gains;
-  std::string delay = "sin2:0.15";
-  double delay_rate_bound = 0.5;  // d of Theorem 1, written as formation/delay_rate_bound
-  std::string model_name;         // empty: derived from shape and n, e.g. "polygon5"
+  double target_speed = kDefaultTargetSpeed;
+  double target_heading_deg = kDefaultTargetHeadingDeg;
+  Gains gains;  // the hand-picked 1, 3, 4, 4 (gains.h)
+  std::string delay = kDefaultDelay;
+  double delay_rate_bound = kDefaultDelayRateBound;  // written as formation/delay_rate_bound
+  std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
 };
 
 // Flag parsers: InputError naming `what` and the accepted forms.

@@ -1,9 +1,10 @@
 #include "metrics.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
+
+#include "demand.h"
 
 namespace formation {
 
@@ -15,7 +16,8 @@ double WrapAngle(double radians) {
 
 Eigen::Vector2d SlotCentroid(const TelemetrySample& sample,
                              const std::vector<Eigen::Vector2d>& offsets) {
-  assert(sample.drones.size() == offsets.size() && !offsets.empty());
+  FORMATION_DEMAND(sample.drones.size() == offsets.size() && !offsets.empty(), sample.drones.size(),
+                   offsets.size());
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < offsets.size(); ++i) {
     sum += Eigen::Vector2d(sample.drones[i].x, sample.drones[i].y) - offsets[i];

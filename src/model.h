@@ -12,13 +12,14 @@
 #ifndef FORMATION_SRC_MODEL_H_
 #define FORMATION_SRC_MODEL_H_
 
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <mujoco/mujoco.h>
-
+#include "defaults.h"
 #include "gains.h"
 #include "graph.h"
 
@@ -51,31 +52,22 @@ struct Drone {
   double yaw_inertia = 0.0;                     // J_i [kg m^2]
 };
 
-// Defaults for the optional fields (models/README.md lists them).
-inline constexpr double kDefaultDelayRateBound = 0.5;
-inline constexpr double kDefaultSideslipDamping = 400.0;  // N s/m
-inline constexpr double kDefaultMinSpeed = 1.0;           // m/s, see actuation.h
-inline constexpr double kDefaultDivergenceError = 5000.0;  // m
-// A velocity error above this many times the target speed ends a run as diverged.
-inline constexpr double kDefaultDivergenceSpeedFactor = 5.0;
-inline constexpr const char* kDefaultDelay = "sin2:0.15";
-
 struct Fleet {
   std::string source;  // the file it came from, for messages and the summary
   std::string name;    // <mujoco model="...">
   ModelPtr model;
-  int keyframe = -1;   // the initial state
+  int keyframe = -1;  // the initial state
   std::vector<Drone> drones;
   Topology topology;
   std::vector<Eigen::Vector2d> offsets;  // Delta_i [m], world frame
   Eigen::Vector2d target_velocity;       // xi* [m/s], world frame
   Gains gains;
-  std::string delay;                     // delay law spec, network.h
-  double delay_rate_bound = kDefaultDelayRateBound;  // d in Theorem 1
+  std::string delay;                                  // delay law spec, network.h
+  double delay_rate_bound = kDefaultDelayRateBound;   // d in Theorem 1
   double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]: lateral force -c v_lat
   double min_speed = kDefaultMinSpeed;
   double divergence_error = kDefaultDivergenceError;  // [m] formation error that ends a run
-  double divergence_velocity_error = 0;  // [m/s] velocity error that ends a run
+  double divergence_velocity_error = 0;               // [m/s] velocity error that ends a run
   int size() const { return static_cast<int>(drones.size()); }
 };
 

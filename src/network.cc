@@ -1,9 +1,9 @@
 #include "network.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
+#include "demand.h"
 #include "errors.h"
 #include "parse.h"
 
@@ -11,17 +11,6 @@ namespace formation {
 namespace {
 
 constexpr double kDefaultSin2Rate = 2.0;
-
-// SplitMix64: a fixed, portable generator, so `random` laws are the same on every platform.
-std::uint64_t NextRandom(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double UniformMinusOneToOne(std::uint64_t& state) {
-  return 2.0 * static_cast<double>(NextRandom(state) >> 11) * 0x1.0p-53 - 1.0;
-}
 
 std::vector<std::string> Split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -68,7 +57,7 @@ DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what) {
       fail("SEED must be a whole number");
     }
     law.seed_ = std::stoull(seed);
-    law.rng_state_ = law.seed_;
+    law.random_ = SplitMix64(law.seed_);
   } else {
     fail("unknown delay law");
   }
@@ -103,7 +92,7 @@ double DelayLaw::Tau(double t) {
       if (knots_.empty()) knots_.push_back(0.5 * peak_);
       const double step = rate_ * kRandomKnotPeriod;
       while (knots_.size() < k + 2) {
-        const double next = knots_.back() + step * UniformMinusOneToOne(rng_state_);
+        const double next = knots_.back() + step * random_.Uniform(-1.0, 1.0);
         knots_.push_back(std::clamp(next, 0.0, peak_));
       }
       const double w = u - static_cast<double>(k);
@@ -118,23 +107,24 @@ StateHistory::StateHistory(int drones, double period, double max_delay)
       period_(period),
       capacity_(static_cast<long>(std::ceil(max_delay / period)) + 3),
       ring_(capacity_ * drones) {
-  assert(drones > 0 && period > 0 && max_delay >= 0);
+  FORMATION_DEMAND(drones > 0 && period > 0 && max_delay >= 0, drones, period, max_delay);
 }
 
 void StateHistory::Publish(const std::vector<PublishedState>& states) {
-  assert(static_cast<int>(states.size()) == drones_);
+  FORMATION_DEMAND(static_cast<int>(states.size()) == drones_, states.size(), drones_);
   if (published_ == 0) initial_ = states;
   std::copy(states.begin(), states.end(), ring_.begin() + (published_ % capacity_) * drones_);
   ++published_;
 }
 
 const PublishedState& StateHistory::Entry(long k, int drone) const {
-  assert(k >= 0 && k < published_ && k > published_ - 1 - capacity_);
+  FORMATION_DEMAND(k >= 0 && k < published_ && k > published_ - 1 - capacity_, k, published_,
+                   capacity_);
   return ring_[(k % capacity_) * drones_ + drone];
 }
 
 PublishedState StateHistory::At(int drone, double s) const {
-  assert(published_ > 0);
+  FORMATION_DEMAND(published_ > 0);
   if (s <= 0.0) return initial_[drone];
   const double u = s / period_;
   long k = static_cast<long>(std::floor(u));

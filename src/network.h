@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 
+#include "split_mix64.h"
+
 namespace formation {
 
 inline constexpr double kRandomKnotPeriod = 0.05;  // s
@@ -42,7 +44,8 @@ class DelayLaw {
   Kind kind_ = Kind::kNone;
   std::string spec_ = "none";
   double peak_ = 0, rate_ = 0;
-  std::uint64_t seed_ = 0, rng_state_ = 0;
+  std::uint64_t seed_ = 0;
+  SplitMix64 random_;
   std::vector<double> knots_;
 };
 

@@ -12,6 +12,7 @@ function(formation_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+formation_add_test(demand_test LIBS formation_core)
 formation_add_test(graph_test LIBS formation_core)
 formation_add_test(plot_test LIBS formation_plot)
 formation_add_test(network_test LIBS formation_core)

@@ -10,10 +10,16 @@
 
 namespace formation::cli {
 
+// Every exit status of `formation` (README.md and models/README.md quote them).
 inline constexpr int kExitOk = 0;
+// A bug: an unexpected exception, a FORMATION_DEMAND that failed (demand.h).
 inline constexpr int kExitInternal = 1;
+// Bad input (InputError): the message names the file, field or flag.
 inline constexpr int kExitBadInput = 2;
+// The run diverged or went non-finite; its telemetry and summary are still written.
 inline constexpr int kExitDiverged = 3;
+// `design`: no certified design (constraints infeasible, Ipopt failed, not certified).
+inline constexpr int kExitNoDesign = 4;
 
 // Holds every subcommand's parsed flags; Run() executes the one the user chose.
 class Commands {

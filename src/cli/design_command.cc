@@ -19,9 +19,6 @@
 namespace formation::cli {
 namespace {
 
-// No certified design (constraints infeasible, Ipopt failed, not certified).
-constexpr int kExitNoDesign = 4;
-
 struct DesignFlags {
   std::string model = kDefaultModel;
   std::string d;  // empty: the model's formation/delay_rate_bound

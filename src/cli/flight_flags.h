@@ -12,11 +12,14 @@
 namespace formation::cli {
 
 inline constexpr const char* kDefaultModel = "models/pentagon5.xml";
+// Where `run` writes and `plot` reads a run by default.
+inline constexpr const char* kDefaultTelemetry = "out/run.csv";
+inline constexpr const char* kDefaultSummary = "out/summary.json";
 
 struct FlightFlags {
   std::string model = kDefaultModel;
-  double duration_s = 60.0;
-  double telemetry_rate_hz = 100.0;
+  double duration_s = SimulationOptions{}.duration_s;
+  double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
   std::string gains;  // empty: the model's
   std::string delay;  // empty: the model's
 };

@@ -16,31 +16,56 @@
 namespace formation::cli {
 namespace {
 
-struct GenerateFlags {
-  int n = 0;
-  std::string shape = "polygon";
-  double radius = 30;
-  std::string topology = "ring";
-  int chords = 0;
-  std::string informed = "1";
-  std::string seed = "1";
-  std::string start = "0,600";
-  double spread = 50;
-  double target_speed = 50;
-  double target_heading = 45;
-  std::string gains = "1,3,4,4";
-  std::string delay = "sin2:0.15";
-  double delay_rate_bound = 0.5;
-  std::string name;
-  std::string out;
-};
-
 // Shortest text that reads back as the same double.
 std::string Exact(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
 }
+
+std::string GainsText(const Gains& k) {
+  return Exact(k.k1) + "," + Exact(k.k2) + "," + Exact(k.k3) + "," + Exact(k.k4);
+}
+
+std::string NumbersText(const std::vector<int>& numbers) {
+  std::string text;
+  for (int number : numbers) text += (text.empty() ? "" : ",") + std::to_string(number);
+  return text;
+}
+
+// The flags as typed; their defaults are GeneratorOptions' (fleet_generator.h).
+struct GenerateFlags {
+  explicit GenerateFlags(const GeneratorOptions& d = {})
+      : shape(ToString(d.shape)),
+        radius(d.radius),
+        topology(ToString(d.topology)),
+        chords(d.chords),
+        informed(NumbersText(d.informed)),
+        seed(std::to_string(d.seed)),
+        start(Exact(d.start.x()) + "," + Exact(d.start.y())),
+        spread(d.spread),
+        target_speed(d.target_speed),
+        target_heading(d.target_heading_deg),
+        gains(GainsText(d.gains)),
+        delay(d.delay),
+        delay_rate_bound(d.delay_rate_bound) {}
+  int n = 0;
+  std::string shape;
+  double radius;
+  std::string topology;
+  int chords;
+  std::string informed;
+  std::string seed;
+  std::string start;
+  double spread;
+  double target_speed;
+  double target_heading;
+  std::string gains;
+  std::string delay;
+  double delay_rate_bound;
+  std::string name;
+  std::string out;
+};
 
 std::string Quoted(const std::string& text) {
   const bool plain = !text.empty() && text.find_first_not_of(
@@ -91,17 +116,13 @@ GeneratorOptions ToOptions(const GenerateFlags& f) {
 
 // Every flag, so the command reproduces the file even if a default changes.
 std::string CommandLine(const GeneratorOptions& o, const std::string& out) {
-  std::string informed;
-  for (int number : o.informed) informed += (informed.empty() ? "" : ",") + std::to_string(number);
-  const Gains& k = o.gains;
   return "build/formation generate --n " + std::to_string(o.n) + " --shape " + ToString(o.shape) +
          " --radius " + Exact(o.radius) + " --topology " + ToString(o.topology) + " --chords " +
-         std::to_string(o.chords) + " --informed " + informed + " --seed " +
+         std::to_string(o.chords) + " --informed " + NumbersText(o.informed) + " --seed " +
          std::to_string(o.seed) + " --start " + Exact(o.start.x()) + "," + Exact(o.start.y()) +
          " --spread " + Exact(o.spread) + " --target-speed " + Exact(o.target_speed) +
-         " --target-heading " + Exact(o.target_heading_deg) + " --gains " + Exact(k.k1) + "," +
-         Exact(k.k2) + "," + Exact(k.k3) + "," + Exact(k.k4) + " --delay " + Quoted(o.delay) +
-         " --delay-rate-bound " + Exact(o.delay_rate_bound) +
+         " --target-heading " + Exact(o.target_heading_deg) + " --gains " + GainsText(o.gains) +
+         " --delay " + Quoted(o.delay) + " --delay-rate-bound " + Exact(o.delay_rate_bound) +
          (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
 }
 

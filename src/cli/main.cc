@@ -1,5 +1,5 @@
-// formation: the command line. Each subcommand maps flags onto the library and errors onto exit
-// statuses: 0 ok, 1 internal error, 2 bad input, 3 the formation diverged.
+// formation: the command line. Each subcommand maps flags onto the library and errors onto the
+// exit statuses of cli/commands.h.
 #include <cstdio>
 #include <exception>
 #include <iostream>

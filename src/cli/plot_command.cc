@@ -3,13 +3,14 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/flight_flags.h"
 #include "plot.h"
 
 namespace formation::cli {
 
 void AddPlotCommand(CLI::App& app, Commands& commands) {
   auto* sub = app.add_subcommand("plot", "Write PNG figures of a recorded run");
-  auto telemetry = std::make_shared<std::string>("out/run.csv");
+  auto telemetry = std::make_shared<std::string>(kDefaultTelemetry);
   auto summary = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>("out/figures");
   sub->add_option("--telemetry", *telemetry, "Telemetry CSV of a run")->capture_default_str();

@@ -15,8 +15,8 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
   auto* sub = app.add_subcommand("run", "Fly a fleet headless; write telemetry and a summary");
   auto flags = std::make_shared<FlightFlags>();
   AddFlightFlags(*sub, *flags);
-  auto telemetry = std::make_shared<std::string>("out/run.csv");
-  auto summary = std::make_shared<std::string>("out/summary.json");
+  auto telemetry = std::make_shared<std::string>(kDefaultTelemetry);
+  auto summary = std::make_shared<std::string>(kDefaultSummary);
   sub->add_option("--telemetry", *telemetry, "Telemetry CSV path")->capture_default_str();
   sub->add_option("--telemetry-rate", flags->telemetry_rate_hz, "Telemetry rows per second")
       ->capture_default_str();
