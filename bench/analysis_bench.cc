@@ -15,6 +15,7 @@
 
 #include "analysis/analysis_report.h"
 #include "analysis/analyze.h"
+#include "analysis/blas_threads.h"
 #include "analysis/delay_margin.h"
 #include "analysis/lmi.h"
 #include "analysis/tmax.h"
@@ -140,6 +141,8 @@ int main(int argc, char** argv) {
   const bool ring_tmax = argc > 1 && std::strcmp(argv[1], "--ring-tmax") == 0;
   const bool ring = ring_tmax || (argc > 1 && std::strcmp(argv[1], "--ring") == 0);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  std::printf("BLAS: %s, %d thread(s)\n", formation::BlasLibrary().c_str(),
+              formation::BlasThreads());
   formation::Figures();
   formation::Pentagons();
   if (ring) formation::Ring(ring_tmax);

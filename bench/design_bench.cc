@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/blas_threads.h"
 #include "design/gain_design.h"
 #include "design/model_gains.h"
 #include "design/random_search.h"
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
       "Comma-separated decay rates: the T_max-vs-sigma table instead (no random search)");
   CLI11_PARSE(app, argc, argv);
 
+  std::fprintf(stderr, "BLAS: %s, %d thread(s)\n", formation::BlasLibrary().c_str(),
+               formation::BlasThreads());
   const formation::Fleet fleet = formation::LoadFleet(model);
   const double d = d_text.empty() ? fleet.delay_rate_bound : formation::ParseNumber(d_text, "--d");
   const formation::GainBounds bounds = formation::ParseGainBounds(bounds_text, "--gain-bounds");

@@ -10,6 +10,7 @@ packages=(
   libosmesa6-dev
   coinor-libipopt-dev
   libsdp-dev
+  libblas-dev liblapack-dev libopenblas0-serial   # the BLAS/LAPACK of CSDP, MUMPS (Ipopt)
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   googletest libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev
@@ -31,3 +32,13 @@ if ((${#missing[@]})); then
   apt-get update
   apt-get install -y --no-install-recommends "${missing[@]}"
 fi
+
+# The system BLAS/LAPACK is OpenBLAS, single-threaded flavour (CSDP and Ipopt's MUMPS call it;
+# bench/analysis_bench and design_bench measure it against the reference BLAS). --set is a no-op
+# when already selected.
+for lib in libblas.so.3 liblapack.so.3; do
+  target=/usr/lib/x86_64-linux-gnu/openblas-serial/$lib
+  if [[ $(readlink -f "/etc/alternatives/$lib-x86_64-linux-gnu") != "$target" ]]; then
+    update-alternatives --set "$lib-x86_64-linux-gnu" "$target"
+  fi
+done

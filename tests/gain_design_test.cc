@@ -1,7 +1,6 @@
 // Gain design: the NLP's derivatives, its CSDP-built start, the decay search, the design's
 // statuses, the model surgery and the command's flags. Small fleets keep every test fast; the
 // pentagon design itself is in the documented command and bench/design_bench.cc.
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -27,7 +26,6 @@
 #include "design/gain_design.h"
 #include "design/ipopt_design.h"
 #include "design/model_gains.h"
-#include "design/mumps_gemm.h"
 #include "design/random_search.h"
 #include "errors.h"
 #include "fleet_xml.h"
@@ -380,86 +378,6 @@ TEST(RandomSearchTest, IsDeterministicAndStaysInTheBox) {
   }
   EXPECT_TRUE(a.best.certified());
   EXPECT_GE(-a.best.spectral_abscissa, o.min_decay);
-}
-
-// ---- The dgemm_ that MUMPS binds to (mumps_gemm.h): the reference semantics.
-
-Eigen::MatrixXd NaiveGemm(char ta, char tb, double alpha, const Eigen::MatrixXd& a,
-                          const Eigen::MatrixXd& b, double beta, const Eigen::MatrixXd& c) {
-  const Eigen::MatrixXd x = ta == 'N' ? a : Eigen::MatrixXd(a.transpose());
-  const Eigen::MatrixXd y = tb == 'N' ? b : Eigen::MatrixXd(b.transpose());
-  Eigen::MatrixXd out = c;
-  for (int i = 0; i < out.rows(); ++i) {
-    for (int j = 0; j < out.cols(); ++j) {
-      double sum = 0.0;
-      for (int l = 0; l < x.cols(); ++l) sum += x(i, l) * y(l, j);
-      out(i, j) = alpha * sum + (beta == 0.0 ? 0.0 : beta * c(i, j));
-    }
-  }
-  return out;
-}
-
-// C (m x n, leading dimension m + 3) = alpha op(A) op(B) + beta C through the Fortran interface,
-// A and B stored with padded leading dimensions too.
-Eigen::MatrixXd CallGemm(char ta, char tb, double alpha, const Eigen::MatrixXd& a,
-                         const Eigen::MatrixXd& b, double beta, const Eigen::MatrixXd& c) {
-  auto padded = [](const Eigen::MatrixXd& m, int pad) {
-    Eigen::MatrixXd p = Eigen::MatrixXd::Constant(m.rows() + pad, m.cols(), 1e300);
-    p.topRows(m.rows()) = m;
-    return p;
-  };
-  Eigen::MatrixXd pa = padded(a, 2), pb = padded(b, 1), pc = padded(c, 3);
-  const int m = static_cast<int>(c.rows()), n = static_cast<int>(c.cols());
-  const int k = static_cast<int>(ta == 'N' ? a.cols() : a.rows());
-  const int lda = static_cast<int>(pa.rows()), ldb = static_cast<int>(pb.rows());
-  const int ldc = static_cast<int>(pc.rows());
-  dgemm_(&ta, &tb, &m, &n, &k, &alpha, pa.data(), &lda, pb.data(), &ldb, &beta, pc.data(), &ldc);
-  EXPECT_TRUE((pc.bottomRows(3).array() == 1e300).all()) << "wrote outside C";
-  return pc.topRows(c.rows());
-}
-
-TEST(MumpsGemmTest, MatchesTheReferenceSemantics) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  auto random = [&](int r, int c) {
-    Eigen::MatrixXd m(r, c);
-    for (int i = 0; i < m.size(); ++i) m.data()[i] = u(rng);
-    return m;
-  };
-  const int m = 7, n = 5, k = 9;
-  for (char ta : {'N', 'T'}) {
-    for (char tb : {'N', 'T'}) {
-      const Eigen::MatrixXd a = ta == 'N' ? random(m, k) : random(k, m);
-      const Eigen::MatrixXd b = tb == 'N' ? random(k, n) : random(n, k);
-      const Eigen::MatrixXd c = random(m, n);
-      for (double beta : {0.0, 1.0, -0.5}) {
-        const Eigen::MatrixXd got = CallGemm(ta, tb, 1.7, a, b, beta, c);
-        EXPECT_LT((got - NaiveGemm(ta, tb, 1.7, a, b, beta, c)).cwiseAbs().maxCoeff(), 1e-13)
-            << ta << tb << " beta " << beta;
-      }
-      // BETA = 0: C's contents are ignored, even NaN.
-      const Eigen::MatrixXd nan_c = Eigen::MatrixXd::Constant(m, n, std::nan(""));
-      EXPECT_TRUE(CallGemm(ta, tb, 1.0, a, b, 0.0, nan_c).allFinite());
-      // ALPHA = 0: only the scaling of C.
-      EXPECT_LT((CallGemm(ta, tb, 0.0, a, b, 2.0, c) - 2.0 * c).cwiseAbs().maxCoeff(), 1e-15);
-    }
-  }
-}
-
-// The executable exports it, so the dynamic linker binds MUMPS's dgemm_ to it, not libblas's.
-TEST(MumpsGemmTest, IsTheProcessWideDgemm) {
-  EXPECT_EQ(dlsym(RTLD_DEFAULT, "dgemm_"), reinterpret_cast<void*>(&dgemm_));
-  EXPECT_TRUE(MumpsGemmLinked());
-}
-
-// Twin: the comparison sees a wrong operand orientation.
-TEST(MumpsGemmTest, ComparisonDetectsAWrongTranspose) {
-  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(4, 4), b = Eigen::MatrixXd::Random(4, 4);
-  const Eigen::MatrixXd c = Eigen::MatrixXd::Zero(4, 4);
-  EXPECT_GT((CallGemm('T', 'N', 1.0, a, b, 0.0, c) - NaiveGemm('N', 'N', 1.0, a, b, 0.0, c))
-                .cwiseAbs()
-                .maxCoeff(),
-            1e-3);
 }
 
 // ---- Model surgery.

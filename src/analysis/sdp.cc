@@ -13,6 +13,8 @@ extern "C" {
 #include <csdp/declarations.h>
 }
 
+#include "analysis/blas_threads.h"
+
 namespace formation {
 
 AffineSymmetricMatrix::AffineSymmetricMatrix(int size, bool diagonal)
@@ -339,6 +341,7 @@ SdpResult SolveSdp(const SdpProblem& problem, const SdpOptions& options) {
   Validate(problem);
   const auto start = std::chrono::steady_clock::now();
   SdpResult result;
+  PinBlasThreads();  // CSDP calls the system BLAS/LAPACK
   std::lock_guard<std::mutex> lock(csdp_mutex);
   CsdpProblem p;
   BuildCsdpProblem(problem, &p);

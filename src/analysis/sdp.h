@@ -12,8 +12,8 @@
 //
 // CSDP is used through its sdp() entry point with parameters set here (never param.csdp from
 // the working directory) and printlevel 0 (no output on stdout). It is linked from a private
-// copy of CSDP's archive whose BLAS/LAPACK calls go to Eigen (csdp_blas.cc) and whose
-// user_exit() hook is ours (SdpOptions::stop_early). Every call is serialised by a
+// copy of CSDP's archive whose user_exit() hook is ours (SdpOptions::stop_early); its BLAS/LAPACK
+// is the system's, one thread (blas_threads.h). Every call is serialised by a
 // process-wide mutex: CSDP keeps static state and is not documented thread-safe. All CSDP memory
 // is freed before returning. The problem is validated first (CSDP calls exit() on bad input).
 #ifndef FORMATION_SRC_ANALYSIS_SDP_H_

@@ -12,7 +12,7 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 
-#include "design/mumps_gemm.h"
+#include "analysis/blas_threads.h"
 
 namespace formation {
 namespace {
@@ -203,7 +203,7 @@ IpoptRunResult RunIpopt(const DesignNlp& nlp, const std::vector<double>& x0,
                         const IpoptRunOptions& options) {
   IpoptRunResult result;
   const auto start = std::chrono::steady_clock::now();
-  (void)MumpsGemmLinked();  // MUMPS's dgemm_ is ours (mumps_gemm.h)
+  PinBlasThreads();  // MUMPS calls the system BLAS
   if (static_cast<int>(x0.size()) != nlp.num_variables()) {
     throw std::invalid_argument("RunIpopt: x0 has the wrong size");
   }
