@@ -253,6 +253,148 @@ std::vector<std::vector<int>> ParseNeighbours(const std::string& text,
   return neighbours;
 }
 
+// Drone names in formation/drones order, and each name's index.
+struct DroneIndex {
+  std::vector<std::string> names;
+  std::map<std::string, int> index;
+};
+
+// formation/drones, each resolved to its addresses in the model.
+DroneIndex ResolveDrones(const mjModel* m, const CustomFields& fields, const std::string& source,
+                         std::vector<Drone>& drones) {
+  DroneIndex drone_index;
+  drone_index.names =
+      SplitWords(fields.RequiredText("formation/drones", "the drone body names, e.g. \"d1 d2\""));
+  if (drone_index.names.empty()) {
+    fields.Fail("formation/drones", "expected at least one drone name");
+  }
+  for (const std::string& name : drone_index.names) {
+    if (!drone_index.index.emplace(name, static_cast<int>(drone_index.index.size())).second) {
+      fields.Fail("formation/drones", "drone '" + name + "' listed twice");
+    }
+    drones.push_back(ResolveDrone(m, name, source));
+  }
+  return drone_index;
+}
+
+// The keyframe of the initial state: "initial", else the first key unless <size nkey> left it
+// empty.
+int InitialKeyframe(const mjModel* m, const std::string& source) {
+  const int keyframe = mj_name2id(m, mjOBJ_KEY, "initial");
+  if (keyframe >= 0) return keyframe;
+  if (m->nkey == 0) {
+    throw InputError(source + ": no <keyframe><key name=\"initial\">: expected the initial "
+                              "qpos, qvel and act of every drone");
+  }
+  // <size nkey="..."/> reserves keys that MuJoCo fills with the reference pose at rest.
+  const int k = 0;
+  bool empty = m->key_time[k] == 0;
+  for (int i = 0; i < m->nq && empty; ++i) empty = m->key_qpos[k * m->nq + i] == m->qpos0[i];
+  for (int i = 0; i < m->nv && empty; ++i) empty = m->key_qvel[k * m->nv + i] == 0;
+  for (int i = 0; i < m->na && empty; ++i) empty = m->key_act[k * m->na + i] == 0;
+  if (empty) {
+    throw InputError(source + ": no <keyframe><key name=\"initial\">, and the first key is "
+                              "empty (every drone at rest at the origin, as <size nkey> "
+                              "reserves it): expected the initial qpos, qvel and act of every "
+                              "drone");
+  }
+  return k;
+}
+
+// formation/neighbours and formation/informed; every drone reachable from an informed one.
+Topology ReadTopology(const CustomFields& fields, const DroneIndex& drones) {
+  const std::map<std::string, int>& index = drones.index;
+  Topology topology;
+  topology.neighbours = ParseNeighbours(
+      fields.RequiredText("formation/neighbours", "\"d1: d2; d2: d3 d5; ...\""), index, fields);
+  topology.informed.assign(drones.names.size(), false);
+  const auto informed = SplitWords(
+      fields.RequiredText("formation/informed", "the names of the drones that know xi*"));
+  for (const std::string& name : informed) {
+    if (!index.contains(name)) fields.Fail("formation/informed", "unknown drone '" + name + "'");
+    if (topology.informed[index.at(name)]) {
+      fields.Fail("formation/informed", "drone '" + name + "' listed twice");
+    }
+    topology.informed[index.at(name)] = true;
+  }
+  if (informed.empty()) {
+    fields.Fail("formation/informed", "expected at least one informed drone (h_i = 1)");
+  }
+  const std::vector<int> cut_off = UnreachableFromInformed(topology);
+  if (!cut_off.empty()) {
+    std::string list;
+    for (int i : cut_off) list += (list.empty() ? "" : ", ") + drones.names[i];
+    fields.Fail("formation/neighbours",
+                "drones " + list + " cannot be reached from any informed drone, so no protocol "
+                "can bring them to xi*; add an edge towards them");
+  }
+  return topology;
+}
+
+// The formation itself: the offsets Delta_i and the target velocity xi*. Returns |xi*|.
+double ReadFormation(const CustomFields& fields, Fleet& fleet) {
+  const int n = fleet.size();
+  const auto offsets = fields.RequiredNumeric("formation/offsets", 2 * n,
+                                              "x y of Delta_i per drone, in drone order [m]");
+  for (int i = 0; i < n; ++i) fleet.offsets.emplace_back(offsets[2 * i], offsets[2 * i + 1]);
+
+  const double speed = fields.RequiredNumeric("formation/target_speed", 1, "|xi*| [m/s]")[0];
+  const double heading =
+      fields.RequiredNumeric("formation/target_heading", 1, "heading of xi* [degrees]")[0];
+  if (!(speed > 0)) fields.Fail("formation/target_speed", "expected a speed > 0 m/s");
+  const double rad = heading * std::numbers::pi / 180.0;
+  fleet.target_velocity = speed * Eigen::Vector2d(std::cos(rad), std::sin(rad));
+  return speed;
+}
+
+// The optional fields (models/README.md), each checked; `speed` is |xi*|, which scales the
+// default velocity error that ends a run.
+void ReadOptionalFields(const CustomFields& fields, double speed, Fleet& fleet) {
+  const std::string& source = fleet.source;
+  if (auto gains = fields.Numeric("formation/gains")) {
+    fleet.gains = GainsFromValues(*gains, source + ": custom field 'formation/gains'");
+  }
+  fleet.delay = fields.Text("formation/delay").value_or(kDefaultDelay);
+  ParseDelayLaw(fleet.delay, source + ": custom field 'formation/delay'");
+
+  fleet.delay_rate_bound = fields.Scalar("formation/delay_rate_bound", kDefaultDelayRateBound);
+  if (!(fleet.delay_rate_bound >= 0 && fleet.delay_rate_bound < 1)) {
+    fields.Fail("formation/delay_rate_bound", "expected 0 <= d < 1 (Theorem 1)");
+  }
+  fleet.sideslip_damping = fields.Scalar("formation/sideslip_damping", kDefaultSideslipDamping);
+  if (!(fleet.sideslip_damping >= 0)) {
+    fields.Fail("formation/sideslip_damping", "expected a damping >= 0 N s/m");
+  }
+  fleet.min_speed = fields.Scalar("formation/min_speed", kDefaultMinSpeed);
+  if (!(fleet.min_speed > 0)) fields.Fail("formation/min_speed", "expected a speed > 0 m/s");
+  fleet.divergence_error = fields.Scalar("formation/divergence_error", kDefaultDivergenceError);
+  if (!(fleet.divergence_error > 0)) {
+    fields.Fail("formation/divergence_error", "expected a distance > 0 m");
+  }
+
+  fleet.divergence_velocity_error =
+      fields.Scalar("formation/divergence_velocity_error", kDefaultDivergenceSpeedFactor * speed);
+  if (!(fleet.divergence_velocity_error > 0)) {
+    fields.Fail("formation/divergence_velocity_error", "expected a speed > 0 m/s");
+  }
+}
+
+// m_i and J_i: the joint-space inertia each drone's x slide and yaw hinge see at the keyframe.
+void MeasureInertias(const mjModel* m, int keyframe, const std::string& source,
+                     std::vector<Drone>& drones) {
+  DataPtr data(mj_makeData(m));
+  mj_resetDataKeyframe(m, data.get(), keyframe);
+  mj_forward(m, data.get());
+  for (Drone& drone : drones) {
+    drone.mass = data->qM[m->dof_Madr[drone.dof_x]];
+    drone.yaw_inertia = data->qM[m->dof_Madr[drone.dof_yaw]];
+    if (!(drone.mass > 0) || !(drone.yaw_inertia > 0)) {
+      throw InputError(source + ": body '" + drone.name +
+                       "': expected a positive mass and yaw inertia");
+    }
+  }
+}
+
 }  // namespace
 
 ModelPtr CompileMjcfFile(const std::string& path) {
@@ -291,114 +433,12 @@ Fleet FleetFromModel(ModelPtr model, const std::string& source) {
   Fleet fleet;
   fleet.source = source;
   fleet.name = m->names;  // the model name is the first entry of names
-
-  const auto names =
-      SplitWords(fields.RequiredText("formation/drones", "the drone body names, e.g. \"d1 d2\""));
-  if (names.empty()) fields.Fail("formation/drones", "expected at least one drone name");
-  std::map<std::string, int> index;
-  for (const std::string& name : names) {
-    if (!index.emplace(name, static_cast<int>(index.size())).second) {
-      fields.Fail("formation/drones", "drone '" + name + "' listed twice");
-    }
-    fleet.drones.push_back(ResolveDrone(m, name, source));
-  }
-  const int n = fleet.size();
-
-  fleet.keyframe = mj_name2id(m, mjOBJ_KEY, "initial");
-  if (fleet.keyframe < 0 && m->nkey > 0) fleet.keyframe = 0;
-  if (fleet.keyframe < 0) {
-    throw InputError(source + ": no <keyframe><key name=\"initial\">: expected the initial "
-                              "qpos, qvel and act of every drone");
-  }
-  if (mj_name2id(m, mjOBJ_KEY, "initial") < 0) {
-    // <size nkey="..."/> reserves keys that MuJoCo fills with the reference pose at rest.
-    const int k = fleet.keyframe;
-    bool empty = m->key_time[k] == 0;
-    for (int i = 0; i < m->nq && empty; ++i) empty = m->key_qpos[k * m->nq + i] == m->qpos0[i];
-    for (int i = 0; i < m->nv && empty; ++i) empty = m->key_qvel[k * m->nv + i] == 0;
-    for (int i = 0; i < m->na && empty; ++i) empty = m->key_act[k * m->na + i] == 0;
-    if (empty) {
-      throw InputError(source + ": no <keyframe><key name=\"initial\">, and the first key is "
-                                "empty (every drone at rest at the origin, as <size nkey> "
-                                "reserves it): expected the initial qpos, qvel and act of every "
-                                "drone");
-    }
-  }
-
-  fleet.topology.neighbours = ParseNeighbours(
-      fields.RequiredText("formation/neighbours", "\"d1: d2; d2: d3 d5; ...\""), index, fields);
-  fleet.topology.informed.assign(n, false);
-  const auto informed = SplitWords(
-      fields.RequiredText("formation/informed", "the names of the drones that know xi*"));
-  for (const std::string& name : informed) {
-    if (!index.contains(name)) fields.Fail("formation/informed", "unknown drone '" + name + "'");
-    if (fleet.topology.informed[index.at(name)]) {
-      fields.Fail("formation/informed", "drone '" + name + "' listed twice");
-    }
-    fleet.topology.informed[index.at(name)] = true;
-  }
-  if (informed.empty()) {
-    fields.Fail("formation/informed", "expected at least one informed drone (h_i = 1)");
-  }
-  const std::vector<int> cut_off = UnreachableFromInformed(fleet.topology);
-  if (!cut_off.empty()) {
-    std::string list;
-    for (int i : cut_off) list += (list.empty() ? "" : ", ") + names[i];
-    fields.Fail("formation/neighbours",
-                "drones " + list + " cannot be reached from any informed drone, so no protocol "
-                "can bring them to xi*; add an edge towards them");
-  }
-
-  const auto offsets = fields.RequiredNumeric("formation/offsets", 2 * n,
-                                              "x y of Delta_i per drone, in drone order [m]");
-  for (int i = 0; i < n; ++i) fleet.offsets.emplace_back(offsets[2 * i], offsets[2 * i + 1]);
-
-  const double speed = fields.RequiredNumeric("formation/target_speed", 1, "|xi*| [m/s]")[0];
-  const double heading =
-      fields.RequiredNumeric("formation/target_heading", 1, "heading of xi* [degrees]")[0];
-  if (!(speed > 0)) fields.Fail("formation/target_speed", "expected a speed > 0 m/s");
-  const double rad = heading * std::numbers::pi / 180.0;
-  fleet.target_velocity = speed * Eigen::Vector2d(std::cos(rad), std::sin(rad));
-
-  if (auto gains = fields.Numeric("formation/gains")) {
-    fleet.gains = GainsFromValues(*gains, source + ": custom field 'formation/gains'");
-  }
-  fleet.delay = fields.Text("formation/delay").value_or(kDefaultDelay);
-  ParseDelayLaw(fleet.delay, source + ": custom field 'formation/delay'");
-
-  fleet.delay_rate_bound = fields.Scalar("formation/delay_rate_bound", kDefaultDelayRateBound);
-  if (!(fleet.delay_rate_bound >= 0 && fleet.delay_rate_bound < 1)) {
-    fields.Fail("formation/delay_rate_bound", "expected 0 <= d < 1 (Theorem 1)");
-  }
-  fleet.sideslip_damping = fields.Scalar("formation/sideslip_damping", kDefaultSideslipDamping);
-  if (!(fleet.sideslip_damping >= 0)) {
-    fields.Fail("formation/sideslip_damping", "expected a damping >= 0 N s/m");
-  }
-  fleet.min_speed = fields.Scalar("formation/min_speed", kDefaultMinSpeed);
-  if (!(fleet.min_speed > 0)) fields.Fail("formation/min_speed", "expected a speed > 0 m/s");
-  fleet.divergence_error = fields.Scalar("formation/divergence_error", kDefaultDivergenceError);
-  if (!(fleet.divergence_error > 0)) {
-    fields.Fail("formation/divergence_error", "expected a distance > 0 m");
-  }
-
-  fleet.divergence_velocity_error =
-      fields.Scalar("formation/divergence_velocity_error", kDefaultDivergenceSpeedFactor * speed);
-  if (!(fleet.divergence_velocity_error > 0)) {
-    fields.Fail("formation/divergence_velocity_error", "expected a speed > 0 m/s");
-  }
-
-  // m_i and J_i: the joint-space inertia each drone's x slide and yaw hinge see.
-  DataPtr data(mj_makeData(m));
-  mj_resetDataKeyframe(m, data.get(), fleet.keyframe);
-  mj_forward(m, data.get());
-  for (Drone& drone : fleet.drones) {
-    drone.mass = data->qM[m->dof_Madr[drone.dof_x]];
-    drone.yaw_inertia = data->qM[m->dof_Madr[drone.dof_yaw]];
-    if (!(drone.mass > 0) || !(drone.yaw_inertia > 0)) {
-      throw InputError(source + ": body '" + drone.name +
-                       "': expected a positive mass and yaw inertia");
-    }
-  }
+  const DroneIndex index = ResolveDrones(m, fields, source, fleet.drones);
+  fleet.keyframe = InitialKeyframe(m, source);
+  fleet.topology = ReadTopology(fields, index);
+  const double speed = ReadFormation(fields, fleet);
+  ReadOptionalFields(fields, speed, fleet);
+  MeasureInertias(m, fleet.keyframe, source, fleet.drones);
   fleet.model = std::move(model);
   return fleet;
 }
