@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "errors.h"
+#include "model.h"
 #include "network.h"
 #include "parse.h"
 #include "split_mix64.h"
@@ -292,8 +293,16 @@ std::string FleetXml(const FleetSpec& spec) {
   }
   if (!comment.empty()) xml += "<!-- " + XmlComment(comment) + " -->\n";
   xml += "<mujoco model=\"" + spec.model_name + "\">\n";
+  // MuJoCo 2.2 reads at most kMaxKeyValues numbers into a <key>: a larger fleet reserves the key
+  // and gives each drone's part of it in formation/initial/NAME (model.h).
+  const bool key_in_fields = 3 * n > kMaxKeyValues;
   xml += R"(  <compiler angle="radian" autolimits="true"/>
-  <!-- Planar flight at a fixed altitude: no gravity, no contacts. -->
+)";
+  if (key_in_fields) {
+    xml += "  <!-- The initial key, filled from formation/initial/* by the loader. -->\n";
+    xml += "  <size nkey=\"1\"/>\n";
+  }
+  xml += R"(  <!-- Planar flight at a fixed altitude: no gravity, no contacts. -->
   <option timestep="0.001" gravity="0 0 0" integrator="Euler">
     <flag contact="disable"/>
   </option>
@@ -329,8 +338,17 @@ std::string FleetXml(const FleetSpec& spec) {
   xml += "    <!-- N_i: whom each drone hears. -->\n";
   xml += "    <text name=\"formation/neighbours\" data=\"" + neighbours + "\"/>\n";
   xml += "    <text name=\"formation/informed\" data=\"" + informed + "\"/>\n";
-  xml += "    <numeric name=\"formation/offsets\" size=\"" + std::to_string(2 * n) + "\" data=\"" +
-         offsets + "\"/>\n";
+  if (2 * n <= kMaxNumericSize) {
+    xml += "    <numeric name=\"formation/offsets\" size=\"" + std::to_string(2 * n) +
+           "\" data=\"" + offsets + "\"/>\n";
+  } else {
+    xml += "    <!-- Delta_i per drone: MuJoCo 2.2 holds at most " +
+           std::to_string(kMaxNumericSize) + " numbers in one field. -->\n";
+    for (const DroneSpec& d : spec.drones) {
+      xml += "    <numeric name=\"formation/offset/" + d.name + "\" size=\"2\" data=\"" +
+             Num(d.offset.x()) + " " + Num(d.offset.y()) + "\"/>\n";
+    }
+  }
   xml += "    <numeric name=\"formation/target_speed\" size=\"1\" data=\"" +
          Num(spec.target_speed) + "\"/>\n";
   xml += "    <numeric name=\"formation/target_heading\" size=\"1\" data=\"" +
@@ -342,6 +360,16 @@ std::string FleetXml(const FleetSpec& spec) {
          Num(spec.delay_rate_bound) + "\"/>\n";
   xml += "    <numeric name=\"formation/sideslip_damping\" size=\"1\" data=\"" +
          Num(spec.sideslip_damping) + "\"/>\n";
+  if (key_in_fields) {
+    xml += "    <!-- Initial state per drone: x y heading, vx vy omega, thrust (the key). -->\n";
+    for (const DroneSpec& d : spec.drones) {
+      const double theta = d.heading_deg * kDegree;
+      xml += "    <numeric name=\"formation/initial/" + d.name + "\" size=\"" +
+             std::to_string(kInitialStateSize) + "\" data=\"" + Num(d.position.x()) + " " +
+             Num(d.position.y()) + " " + Num(theta) + " " + Num(d.speed * std::cos(theta)) + " " +
+             Num(d.speed * std::sin(theta)) + " 0 0\"/>\n";
+    }
+  }
   if (!spec.command.empty()) {
     xml += "    <!-- The command that wrote this file. -->\n";
     xml += "    <text name=\"generator/command\" data=\"" + XmlAttribute(spec.command) + "\"/>\n";
@@ -369,11 +397,15 @@ std::string FleetXml(const FleetSpec& spec) {
     xml += "    <general name=\"" + d.name + "_thrust_rate\" class=\"thrust_rate\" site=\"" +
            d.name + "_thrust\"/>\n";
   }
-  xml += "  </actuator>\n\n  <keyframe>\n";
-  xml += "    <!-- Positions [m], speed along heading [m/s], heading; F = omega = 0. -->\n";
-  xml += "    <key name=\"initial\"\n         qpos=\"" + qpos + "\"\n         qvel=\"" + qvel +
-         "\"\n         act=\"" + act + "\"/>\n";
-  xml += "  </keyframe>\n</mujoco>\n";
+  xml += "  </actuator>\n";
+  if (!key_in_fields) {
+    xml += "\n  <keyframe>\n";
+    xml += "    <!-- Positions [m], speed along heading [m/s], heading; F = omega = 0. -->\n";
+    xml += "    <key name=\"initial\"\n         qpos=\"" + qpos + "\"\n         qvel=\"" + qvel +
+           "\"\n         act=\"" + act + "\"/>\n";
+    xml += "  </keyframe>\n";
+  }
+  xml += "</mujoco>\n";
   return xml;
 }
 

@@ -25,6 +25,10 @@
 //             uniform in the square start +- spread, speeds uniform in [75, 100] m/s, headings
 //             uniform in [10, 75] degrees (the ranges of the paper's table), no thrust.
 //
+// Past MuJoCo 2.2's XML limits the file gives per drone what one field cannot hold: the offsets
+// beyond 250 drones (formation/offset/NAME), the initial state beyond 333 (formation/initial/NAME
+// filling a reserved key); model.h has the limits.
+//
 // Every failure is an InputError naming the flag (--n, --shape, --radius, --topology, ...).
 #ifndef FORMATION_SRC_FLEET_GENERATOR_H_
 #define FORMATION_SRC_FLEET_GENERATOR_H_
@@ -41,7 +45,7 @@
 namespace formation {
 
 inline constexpr int kMinGeneratedDrones = 2;
-inline constexpr int kMaxGeneratedDrones = 200;
+inline constexpr int kMaxGeneratedDrones = 1000;
 // The drone definition's mass split (DroneDefaultsXml): hull + 4 arms + 4 rotors = 1.5 kg.
 inline constexpr double kDefaultHullMass = 1.1;        // kg
 inline constexpr double kDroneMassWithoutHull = 0.4;   // kg
@@ -120,7 +124,7 @@ std::vector<int> ParseDroneNumbers(const std::string& text, const std::string& w
 std::string ToString(FleetShape shape);
 std::string ToString(const GeneratedTopology& topology);
 
-// Throws InputError naming the flag: n outside [2, 200], radius or spread not finite or <= 0 /
+// Throws InputError naming the flag: n outside [2, 1000], radius or spread not finite or <= 0 /
 // < 0, knn:K with K outside [1, n-1], chords outside [0, n], informed empty, out of [1, n] or
 // repeated, target speed <= 0, non-finite numbers, a bad delay law or gains, d outside [0, 1)
 // or below the delay law's own rate bound, a model name that

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <cctype>
+#include <iterator>
 #include <optional>
 #include <numbers>
 #include <set>
@@ -277,6 +279,32 @@ DroneIndex ResolveDrones(const mjModel* m, const CustomFields& fields, const std
   return drone_index;
 }
 
+// A fleet too large for a <key> gives each drone's initial state in formation/initial/NAME; they
+// fill the first key, which the file reserves with <size nkey="1"/>.
+void FillKeyFromFields(mjModel* m, const CustomFields& fields, const std::vector<Drone>& drones) {
+  const std::string first = "formation/initial/" + drones.front().name;
+  if (!fields.Numeric(first)) return;
+  if (mj_name2id(m, mjOBJ_KEY, "initial") >= 0) {
+    fields.Fail(first, "the file also has a <key name=\"initial\">: give the initial state once");
+  }
+  if (m->nkey < 1) {
+    fields.Fail(first, "expected <size nkey=\"1\"/> to reserve the key these fields fill");
+  }
+  m->key_time[0] = 0;
+  for (const Drone& drone : drones) {
+    const auto s = fields.RequiredNumeric(
+        "formation/initial/" + drone.name, kInitialStateSize,
+        "x y yaw [m, rad], their rates [m/s, rad/s] and the thrust F [N] of drone " + drone.name);
+    m->key_qpos[drone.qpos_x] = s[0];
+    m->key_qpos[drone.qpos_y] = s[1];
+    m->key_qpos[drone.qpos_yaw] = s[2];
+    m->key_qvel[drone.dof_x] = s[3];
+    m->key_qvel[drone.dof_y] = s[4];
+    m->key_qvel[drone.dof_yaw] = s[5];
+    m->key_act[drone.thrust_act] = s[6];
+  }
+}
+
 // The keyframe of the initial state: "initial", else the first key unless <size nkey> left it
 // empty.
 int InitialKeyframe(const mjModel* m, const std::string& source) {
@@ -334,9 +362,20 @@ Topology ReadTopology(const CustomFields& fields, const DroneIndex& drones) {
 // The formation itself: the offsets Delta_i and the target velocity xi*. Returns |xi*|.
 double ReadFormation(const CustomFields& fields, Fleet& fleet) {
   const int n = fleet.size();
-  const auto offsets = fields.RequiredNumeric("formation/offsets", 2 * n,
-                                              "x y of Delta_i per drone, in drone order [m]");
-  for (int i = 0; i < n; ++i) fleet.offsets.emplace_back(offsets[2 * i], offsets[2 * i + 1]);
+  if (2 * n <= kMaxNumericSize || fields.Numeric("formation/offsets")) {
+    const auto offsets = fields.RequiredNumeric("formation/offsets", 2 * n,
+                                                "x y of Delta_i per drone, in drone order [m]");
+    for (int i = 0; i < n; ++i) fleet.offsets.emplace_back(offsets[2 * i], offsets[2 * i + 1]);
+  } else {
+    // Too many numbers for one field: one field per drone.
+    for (const Drone& drone : fleet.drones) {
+      const auto offset = fields.RequiredNumeric(
+          "formation/offset/" + drone.name, 2,
+          "x y of Delta_i of drone " + drone.name + " [m]; a fleet of more than " +
+              std::to_string(kMaxNumericSize / 2) + " drones gives its offsets per drone");
+      fleet.offsets.emplace_back(offset[0], offset[1]);
+    }
+  }
 
   const double speed = fields.RequiredNumeric("formation/target_speed", 1, "|xi*| [m/s]")[0];
   const double heading =
@@ -395,11 +434,64 @@ void MeasureInertias(const mjModel* m, int keyframe, const std::string& source,
   }
 }
 
+// The value of attribute `key` in the text of one element (between its quotes), if present.
+std::optional<std::string> Attribute(const std::string& element, const std::string& key) {
+  auto space = [&](size_t p) {
+    return p < element.size() && std::isspace(static_cast<unsigned char>(element[p]));
+  };
+  for (size_t at = element.find(key); at != std::string::npos; at = element.find(key, at + 1)) {
+    if (!space(at - 1)) continue;
+    size_t p = at + key.size();
+    while (space(p)) ++p;
+    if (p >= element.size() || element[p] != '=') continue;
+    ++p;
+    while (space(p)) ++p;
+    if (p >= element.size() || (element[p] != '"' && element[p] != '\'')) continue;
+    const size_t end = element.find(element[p], p + 1);
+    if (end != std::string::npos) return element.substr(p + 1, end - p - 1);
+  }
+  return std::nullopt;
+}
+
+// MuJoCo 2.2 crashes on a <numeric> of more than kMaxNumericSize numbers (it reads them into a
+// fixed buffer on the stack before it checks the size): refuse such a field before MuJoCo sees
+// it. A plain scan of the text: a regex would recurse per character of a long data attribute.
+void CheckNumericSizes(const std::string& xml, const std::string& name) {
+  const std::string tag = "<numeric";
+  for (size_t at = xml.find(tag); at != std::string::npos; at = xml.find(tag, at + 1)) {
+    const size_t after = at + tag.size();
+    if (after >= xml.size() || !(std::isspace(static_cast<unsigned char>(xml[after])) ||
+                                 xml[after] == '/' || xml[after] == '>')) {
+      continue;
+    }
+    const std::string element = xml.substr(at, xml.find('>', after) - at);
+    size_t count = 0;
+    if (const auto size = Attribute(element, "size")) {
+      const auto words = SplitWords(*size);
+      if (!words.empty()) {
+        const std::string& digits = words[0];
+        const bool whole = digits.find_first_not_of("0123456789") == std::string::npos;
+        count = !whole ? 0 : digits.size() > 6 ? kMaxNumericSize + 1 : std::stoul(digits);
+      }
+    }
+    if (const auto data = Attribute(element, "data")) {
+      count = std::max(count, SplitWords(*data).size());
+    }
+    if (count > static_cast<size_t>(kMaxNumericSize)) {
+      throw InputError("model file '" + name + "': <custom><numeric name=\"" +
+                       Attribute(element, "name").value_or("") + "\"> holds " +
+                       std::to_string(count) + " numbers; MuJoCo 2.2 takes at most " +
+                       std::to_string(kMaxNumericSize) + " in one field");
+    }
+  }
+}
+
 }  // namespace
 
 ModelPtr CompileMjcfFile(const std::string& path) {
   std::ifstream probe(path);
   if (!probe) throw InputError("model file '" + path + "': cannot be read (missing or no access)");
+  CheckNumericSizes(std::string(std::istreambuf_iterator<char>(probe), {}), path);
   char error[kErrorLength] = "";
   ModelPtr model(mj_loadXML(path.c_str(), nullptr, error, kErrorLength));
   if (!model) {
@@ -409,6 +501,7 @@ ModelPtr CompileMjcfFile(const std::string& path) {
 }
 
 ModelPtr CompileMjcfString(const std::string& xml, const std::string& name) {
+  CheckNumericSizes(xml, name);
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {
@@ -434,6 +527,7 @@ Fleet FleetFromModel(ModelPtr model, const std::string& source) {
   fleet.source = source;
   fleet.name = m->names;  // the model name is the first entry of names
   const DroneIndex index = ResolveDrones(m, fields, source, fleet.drones);
+  FillKeyFromFields(model.get(), fields, fleet.drones);
   fleet.keyframe = InitialKeyframe(m, source);
   fleet.topology = ReadTopology(fields, index);
   const double speed = ReadFormation(fields, fleet);

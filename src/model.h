@@ -52,6 +52,17 @@ struct Drone {
   double yaw_inertia = 0.0;                     // J_i [kg m^2]
 };
 
+// MuJoCo 2.2's XML reader takes at most this many numbers in one <custom><numeric> (and
+// overflows a buffer on the stack beyond it, so CompileMjcf* refuse such a field first). A fleet
+// of more than kMaxNumericSize / 2 drones gives its offsets per drone (models/README.md).
+inline constexpr int kMaxNumericSize = 500;
+// ... and at most this many in a <key qpos> or qvel: a fleet of more than kMaxKeyValues / 3 drones
+// reserves an empty key (<size nkey="1"/>) and gives each drone's slice of it in a custom field,
+// which the loader copies into the key (models/README.md).
+inline constexpr int kMaxKeyValues = 1000;
+// The per-drone initial state: x y yaw, their velocities, and the thrust F.
+inline constexpr int kInitialStateSize = 7;
+
 struct Fleet {
   std::string source;  // the file it came from, for messages and the summary
   std::string name;    // <mujoco model="...">

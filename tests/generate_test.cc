@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -143,6 +144,35 @@ TEST(GeneratorTest, ReproducesThePentagon) {
 }
 
 // Twin of ReproducesThePentagon: a heavier hull is seen by the same comparison.
+// Past MuJoCo 2.2's limits (500 numbers in a <numeric>, 1000 in a <key>) the generator gives
+// the offsets, then the initial state, per drone; the loaded fleet is the one the spec describes.
+TEST(GeneratorTest, LargeFleetsCarryOffsetsAndInitialStatePerDrone) {
+  for (int n : {300, 400}) {  // 300: offsets per drone, the key in XML; 400: both per drone
+    SCOPED_TRACE(n);
+    GeneratorOptions o = Options(n, FleetShape::kPolygon, GeneratedTopology::Kind::kRing);
+    o.radius = 500;
+    const FleetSpec spec = GenerateFleetSpec(o);
+    const std::string xml = FleetXml(spec);
+    EXPECT_EQ(xml.find("\"formation/offsets\""), std::string::npos);
+    EXPECT_EQ(xml.find("<key name=\"initial\"") != std::string::npos, 3 * n <= 1000);
+    const Fleet fleet = Compile(xml);
+    ASSERT_EQ(fleet.size(), n);
+    const mjModel* m = fleet.model.get();
+    const int k = fleet.keyframe;
+    for (int i = 0; i < n; ++i) {
+      const DroneSpec& d = spec.drones[i];
+      const Drone& drone = fleet.drones[i];
+      const double theta = d.heading_deg * std::numbers::pi / 180;
+      EXPECT_NEAR((fleet.offsets[i] - d.offset).norm(), 0, 1e-6) << d.name;
+      EXPECT_NEAR(m->key_qpos[k * m->nq + drone.qpos_x], d.position.x(), 1e-6) << d.name;
+      EXPECT_NEAR(m->key_qpos[k * m->nq + drone.qpos_y], d.position.y(), 1e-6) << d.name;
+      EXPECT_NEAR(m->key_qpos[k * m->nq + drone.qpos_yaw], theta, 1e-6) << d.name;
+      EXPECT_NEAR(m->key_qvel[k * m->nv + drone.dof_x], d.speed * std::cos(theta), 1e-6);
+      EXPECT_NEAR(m->key_qvel[k * m->nv + drone.dof_y], d.speed * std::sin(theta), 1e-6);
+    }
+  }
+}
+
 TEST(GeneratorTest, HullMassChangesTheLoadedMassAndInertia) {
   FleetSpec spec = GenerateFleetSpec(Options(2, FleetShape::kLine, GeneratedTopology::Kind::kRing));
   spec.drones[1].hull_mass = 2.1;
@@ -214,7 +244,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadOptions{"one drone", [](auto& o) { o.n = 1; }, "--n"},
         BadOptions{"negative n", [](auto& o) { o.n = -3; }, "--n"},
-        BadOptions{"201 drones", [](auto& o) { o.n = 201; }, "--n"},
+        BadOptions{"1001 drones", [](auto& o) { o.n = 1001; }, "--n"},
         BadOptions{"negative radius", [](auto& o) { o.radius = -1; }, "--radius"},
         BadOptions{"zero radius", [](auto& o) { o.radius = 0; }, "--radius"},
         BadOptions{"NaN radius", [](auto& o) { o.radius = NAN; }, "--radius"},
@@ -355,7 +385,7 @@ TEST_F(GenerateCliTest, Ring20IsReproducedByItsRecordedCommand) {
 TEST_F(GenerateCliTest, BadFlagsExitTwoNamingTheFlagAndLeaveNothing) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--n 1", "--n"},
-      {"--n 201", "--n"},
+      {"--n 1001", "--n"},
       {"--n 99999999999999", "--n"},
       {"--n x", "--n"},
       {"", "--n"},  // missing
@@ -392,6 +422,24 @@ TEST_F(GenerateCliTest, BadFlagsExitTwoNamingTheFlagAndLeaveNothing) {
   const Outcome no_out = Formation("generate --n 5");
   EXPECT_EQ(no_out.status, 2) << no_out.output;
   EXPECT_NE(no_out.output.find("--out"), std::string::npos) << no_out.output;
+}
+
+// The largest fleet the generator takes is written and loads; one drone more is refused, and the
+// message names the flag and the limit.
+TEST_F(GenerateCliTest, AThousandDronesAreAcceptedAndOneMoreIsRefused) {
+  const Outcome outcome =
+      Formation("generate --n 1000 --topology knn:4 --out " + Path("polygon1000.xml"));
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  const Fleet fleet = LoadFleet(Path("polygon1000.xml"));
+  EXPECT_EQ(fleet.size(), 1000);
+  EXPECT_EQ(fleet.drones.back().name, "d1000");
+  const Outcome refused =
+      Formation("generate --n 1001 --topology knn:4 --out " + Path("polygon1001.xml"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--n: expected between 2 and 1000 drones, got 1001"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(Path("polygon1001.xml")));
 }
 
 // Twin: the same command with valid flags succeeds, so the cases above fail for their flag.

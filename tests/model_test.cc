@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "errors.h"
 #include "fleet_xml.h"
@@ -306,6 +309,77 @@ TEST(ModelTest, KeyframeOfTheWrongSizeIsMujocosError) {
   } catch (const InputError& error) {
     EXPECT_TRUE(std::regex_search(error.what(), std::regex("MuJoCo could not compile.*key")))
         << error.what();
+  }
+}
+
+// MuJoCo 2.2 overflows a stack buffer on a <numeric> of more than 500 numbers: the loader refuses
+// such a field, naming it, before MuJoCo reads it (without the check this test crashes).
+TEST(ModelTest, ANumericBeyondMujocosLimitIsRefusedBeforeMujocoReadsIt) {
+  std::string many;
+  for (int i = 0; i < 700; ++i) many += "1 ";
+  for (const std::string& field : {std::string(R"(<numeric name="big" size="600"/>)"),
+                                   R"(<numeric data=")" + many + R"(" name="big"/>)"}) {
+    FleetXmlParts parts;
+    parts.custom += field;
+    try {
+      Load(parts);
+      FAIL() << "accepted " << field.substr(0, 60);
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("numeric name=\"big\""), std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find("at most 500"), std::string::npos) << error.what();
+    }
+  }
+}
+
+// Twin: a field of exactly 500 numbers passes the check (and MuJoCo takes it).
+TEST(ModelTest, ANumericOfFiveHundredNumbersLoads) {
+  FleetXmlParts parts;
+  parts.custom += R"(<numeric name="big" size="500"/>)";
+  EXPECT_EQ(Load(parts).size(), 2);
+}
+
+// A fleet too large for a <key> reserves one and gives each drone's part in a custom field.
+TEST(ModelTest, InitialStateFieldsFillTheReservedKey) {
+  FleetXmlParts parts;
+  parts.keyframe = "<key/>";
+  parts.custom += R"(<numeric name="formation/initial/a" size="7" data="3 1 0.5 20 1 0.1 2"/>
+      <numeric name="formation/initial/b" size="7" data="4 -1 0 21 0 0 0"/>)";
+  const Fleet fleet = Load(parts);
+  const mjModel* m = fleet.model.get();
+  ASSERT_EQ(fleet.keyframe, 0);
+  const Drone& a = fleet.drones[0];
+  EXPECT_EQ(m->key_qpos[a.qpos_x], 3);
+  EXPECT_EQ(m->key_qpos[a.qpos_y], 1);
+  EXPECT_EQ(m->key_qpos[a.qpos_yaw], 0.5);
+  EXPECT_EQ(m->key_qvel[a.dof_x], 20);
+  EXPECT_EQ(m->key_qvel[a.dof_y], 1);
+  EXPECT_EQ(m->key_qvel[a.dof_yaw], 0.1);
+  EXPECT_EQ(m->key_act[a.thrust_act], 2);
+  EXPECT_EQ(m->key_qpos[fleet.drones[1].qpos_x], 4);
+  EXPECT_EQ(m->key_qvel[fleet.drones[1].dof_x], 21);
+}
+
+// Twins: the fields without a reserved key, with a named key as well, or missing for one drone.
+TEST(ModelTest, InitialStateFieldsNeedAReservedKeyAndEveryDrone) {
+  const std::string both = R"(<numeric name="formation/initial/a" size="7" data="3 1 0 20 0 0 0"/>
+      <numeric name="formation/initial/b" size="7" data="4 -1 0 21 0 0 0"/>)";
+  const std::string only_a = R"(<numeric name="formation/initial/a" size="7" data="3 1 0 20 0 0 0"/>)";
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"", both, "formation/initial/a': expected <size nkey"},
+      {R"(<key name="initial" qpos="0 1 0 0 -1 0"/>)", both, "also has a <key name=\"initial\">"},
+      {"<key/>", only_a, "formation/initial/b"},
+  };
+  for (const auto& [keyframe, fields, message] : cases) {
+    FleetXmlParts parts;
+    parts.keyframe = keyframe;
+    parts.custom += fields;
+    try {
+      Load(parts);
+      FAIL() << message;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+    }
   }
 }
 

@@ -132,7 +132,10 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
   auto* sub = app.add_subcommand(
       "generate", "Write a fleet file (models/README.md): shape, topology, seeded initial states");
   auto f = std::make_shared<GenerateFlags>();
-  sub->add_option("--n", f->n, "Number of drones (2 to 200)")->required();
+  sub->add_option("--n", f->n,
+                  "Number of drones (" + std::to_string(kMinGeneratedDrones) + " to " +
+                      std::to_string(kMaxGeneratedDrones) + ")")
+      ->required();
   sub->add_option("--shape", f->shape, "polygon | line | v | grid")->capture_default_str();
   sub->add_option("--radius", f->radius, "Polygon circumradius; spacing of line, v and grid [m]")
       ->capture_default_str();
