@@ -166,6 +166,7 @@ CameraSettings CameraSettingsFor(const Fleet& fleet, const RenderOptions& option
 }
 
 void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options) {
+  CheckVideoContainer(options.out_path);
   CheckVideoSize(options.width, options.height);
   if (!(options.fps > 0) || options.fps > 1000) {
     throw InputError("--fps: the frame rate must be in (0, 1000], got " +

@@ -11,6 +11,7 @@ extern "C" {
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -40,6 +41,17 @@ void CheckVideoSize(int width, int height) {
         "--width/--height: the video size must be positive and even (H.264 in "
         "yuv420p), got " +
         std::to_string(width) + "x" + std::to_string(height));
+  }
+}
+
+void CheckVideoContainer(const std::string& path) {
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".mp4") {
+    throw InputError("--out '" + path +
+                     "': the video is H.264 in an MP4 container; expected a name ending in .mp4" +
+                     (extension.empty() ? "" : ", not " + fs::path(path).extension().string()));
   }
 }
 
@@ -179,6 +191,7 @@ void VideoEncoder::Impl::Close() {
 }
 
 VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : impl_(new Impl) {
+  CheckVideoContainer(options.path);
   CheckVideoSize(options.width, options.height);
   if (!(options.fps > 0) || options.fps > 1000) {
     throw InputError("--fps: the frame rate must be in (0, 1000], got " +

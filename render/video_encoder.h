@@ -31,6 +31,11 @@ struct VideoEncoderOptions {
 // InputError naming --width/--height.
 void CheckVideoSize(int width, int height);
 
+// The encoder writes H.264 in an MP4 container, whatever the name says: a name that does not end
+// in .mp4 (any case) would be a lie (an .avi holding MP4), so it is refused. Throws InputError
+// naming --out.
+void CheckVideoContainer(const std::string& path);
+
 // Creates the output's directory if it is missing and returns the temporary path beside the
 // output. Throws InputError naming the path when the directory cannot be created or the path
 // is a directory.

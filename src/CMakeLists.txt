@@ -9,6 +9,7 @@ add_library(formation_core
   metrics.cc
   model.cc
   network.cc
+  output_paths.cc
   parse.cc
   protocol.cc
   simulation.cc
@@ -37,3 +38,10 @@ add_executable(formation
 target_link_libraries(formation PRIVATE formation_core formation_analysis formation_design formation_plot
                       formation_render CLI11::CLI11)
 set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The shipped fleets, found from any working directory (cli/flight_flags.h: ResolveModelPath).
+target_compile_definitions(formation PRIVATE
+  FORMATION_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+include(GNUInstallDirs)
+install(TARGETS formation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/models
+        FILES_MATCHING PATTERN "*.xml")

@@ -36,8 +36,9 @@ void CommitTemporaryFile(const std::string& temporary, const std::string& path,
   std::error_code error;
   fs::rename(temporary, path, error);
   if (error) {
+    const std::string reason = error.message();  // before remove() overwrites `error`
     fs::remove(temporary, error);
-    throw InputError(what + " '" + path + "': cannot write it: " + error.message());
+    throw InputError(what + " '" + path + "': cannot write it: " + reason);
   }
 }
 

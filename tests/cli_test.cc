@@ -1,11 +1,15 @@
 // The command line as a user meets it: exit statuses, messages, files left behind.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "subprocess.h"
 
@@ -15,6 +19,7 @@ namespace fs = std::filesystem;
 
 using formation::testing::Formation;
 using formation::testing::Outcome;
+using formation::testing::Shell;
 
 class CliTest : public ::testing::Test {
  protected:
@@ -26,6 +31,15 @@ class CliTest : public ::testing::Test {
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   std::string Outputs(const std::string& stem) const {
     return " --telemetry " + Path(stem + ".csv") + " --summary " + Path(stem + ".json");
+  }
+  // Every file and folder under dir_, to show that a refused command left nothing behind.
+  std::vector<std::string> Contents() const {
+    std::vector<std::string> entries;
+    for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
+      entries.push_back(entry.path().string());
+    }
+    std::sort(entries.begin(), entries.end());
+    return entries;
   }
   fs::path dir_;
 };
@@ -127,6 +141,97 @@ TEST_F(CliTest, UnwritableOutputExitsTwoAndLeavesNothing) {
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("--summary"), std::string::npos) << outcome.output;
   EXPECT_FALSE(fs::exists(Path("ok.csv")));
+}
+
+// Outputs that cannot be written are refused before any work (no flight, no render, no
+// Ipopt): exit 2, the flag named, and nothing created, not even a telemetry file or a folder.
+TEST_F(CliTest, OutputsThatCannotBeWrittenExitTwoBeforeTheWork) {
+  fs::create_directories(dir_ / "folder");
+  std::ofstream(Path("plain_file")) << "x";
+  ASSERT_EQ(::mkfifo(Path("fifo").c_str(), 0600), 0);
+  const std::string good = " --telemetry " + Path("new/t.csv") + " --summary " + Path("new/s.json");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // A folder given as the summary (the issue's `--summary /tmp`).
+      {"run --telemetry " + Path("new/t.csv") + " --summary " + Path("folder"), "--summary"},
+      {"run --telemetry " + Path("folder") + " --summary " + Path("new/s.json"), "--telemetry"},
+      {"run --telemetry " + Path("new/t.csv") + " --summary " + Path("new/"), "--summary"},
+      // Not a regular file (a FIFO here; never a device such as /dev/null, which a binary
+      // without the check would replace by renaming its output over it).
+      {"run --telemetry " + Path("fifo") + " --summary " + Path("new/s.json"), "--telemetry"},
+      // One path for two outputs, also when spelled differently.
+      {"run --telemetry " + Path("new/x") + " --summary " + Path("new/x"), "--summary"},
+      {"run --telemetry " + Path("new/x") + " --summary " + Path("new/../new/./x"), "--summary"},
+      {"render --fps 10 --width 160 --height 120 --out " + Path("new/v.mp4") + " --telemetry " +
+           Path("new/v.mp4"),
+       "--telemetry"},
+      {"render --fps 10 --width 160 --height 120 --out " + Path("new/v.mp4") + " --summary " +
+           Path("new/run.csv"),
+       "--summary"},
+      {"render --out " + Path("folder") + good, "--out"},
+      {"render --out " + Path("plain_file/v.mp4") + good, "--out"},
+      {"generate --n 5 --out " + Path("folder"), "--out"},
+      {"plot --telemetry " + Path("new/t.csv") + " --out-dir " + Path("plain_file"), "--out-dir"},
+      {"design --write-model " + Path("folder"), "--write-model"},
+  };
+  const std::vector<std::string> before = Contents();
+  for (const auto& [args, named] : cases) {
+    const Outcome outcome = Formation(args);
+    EXPECT_EQ(outcome.status, 2) << args << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(named + " '"), std::string::npos)
+        << args << ": " << outcome.output;
+    EXPECT_EQ(outcome.output.find("Success"), std::string::npos) << args << ": " << outcome.output;
+    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1)
+        << args << ": " << outcome.output;
+    EXPECT_EQ(Contents(), before) << args;
+  }
+}
+
+// Twin: the same outputs in writable places are written (the folder `new` is created then).
+TEST_F(CliTest, TheSameOutputsInWritablePlacesAreWritten) {
+  const Outcome outcome = Formation("run --duration 1 --telemetry " + Path("new/t.csv") +
+                                    " --summary " + Path("new/s.json"));
+  EXPECT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_TRUE(fs::is_regular_file(Path("new/t.csv")));
+  EXPECT_TRUE(fs::is_regular_file(Path("new/s.json")));
+}
+
+// The encoder writes MP4 whatever the name: any other extension is refused before the flight.
+TEST_F(CliTest, RenderRefusesAVideoNameThatIsNotMp4) {
+  for (const std::string name : {"x.avi", "x.mkv", "x", "x.mp4.partial"}) {
+    const Outcome outcome =
+        Formation("render --width 160 --height 120 --out " + Path("new/" + name));
+    EXPECT_EQ(outcome.status, 2) << name << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find("--out '"), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find(".mp4"), std::string::npos) << outcome.output;
+    EXPECT_FALSE(fs::exists(Path("new"))) << name;
+  }
+}
+
+// The default --model is the shipped pentagon from any working directory, and a shipped fleet
+// can be named as in the README; a missing one says where it was looked for.
+TEST_F(CliTest, ShippedModelsAreFoundOutsideTheRepository) {
+  const std::string in_dir = "cd " + dir_.string() + " && " FORMATION_BINARY_DIR "/formation ";
+  const Outcome outcome = Shell(in_dir + "run --duration 1 --telemetry t.csv --summary s.json");
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  std::ifstream in(Path("s.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["model"].get<std::string>(),
+            FORMATION_SOURCE_DIR "/models/pentagon5.xml");
+  const Outcome ring = Shell(
+      in_dir + "run --model models/ring20.xml --duration 1 --telemetry r.csv --summary r.json");
+  EXPECT_EQ(ring.status, 0) << ring.output;
+  const Outcome missing = Shell(in_dir + "run --model models/nope.xml --duration 1");
+  EXPECT_EQ(missing.status, 2) << missing.output;
+  for (const std::string& part : {std::string("--model 'models/nope.xml'"), dir_.string(),
+                                  std::string(FORMATION_SOURCE_DIR "/models")}) {
+    EXPECT_NE(missing.output.find(part), std::string::npos) << part << ": " << missing.output;
+  }
+  // A fleet file in the working directory comes first.
+  fs::create_directories(dir_ / "models");
+  fs::copy_file(FORMATION_SOURCE_DIR "/models/line4.xml", dir_ / "models/pentagon5.xml");
+  const Outcome local = Shell(in_dir + "run --duration 1 --telemetry t.csv --summary s.json");
+  EXPECT_EQ(local.status, 0) << local.output;
+  std::ifstream local_in(Path("s.json"));
+  EXPECT_EQ(nlohmann::json::parse(local_in)["model"].get<std::string>(), "models/pentagon5.xml");
 }
 
 }  // namespace

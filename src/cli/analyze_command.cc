@@ -52,7 +52,7 @@ void AddAnalyzeCommand(CLI::App& app, Commands& commands) {
           Analyze(LoadDelaySystemJson(flags->system), flags->d.value_or(kDefaultDelayRateBound));
       subject.system_file = flags->system;
     } else {
-      const Fleet fleet = LoadFleet(flags->model);
+      const Fleet fleet = LoadFleet(ResolveModelPath(flags->model));
       const Gains gains = flags->gains.empty() ? fleet.gains : ParseGains(flags->gains, "--gains");
       const double d = flags->d.value_or(fleet.delay_rate_bound);
       report = Analyze(ReducedConsensusSystem(fleet.topology, gains), d);

@@ -6,7 +6,6 @@
 #include <memory>
 #include <string>
 
-#include "atomic_file.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "design/design_report.h"
@@ -14,6 +13,7 @@
 #include "design/model_gains.h"
 #include "errors.h"
 #include "model.h"
+#include "output_paths.h"
 #include "parse.h"
 
 namespace formation::cli {
@@ -101,18 +101,19 @@ void AddDesignCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--write-model", f->write_model,
                   "Write a copy of the model with the designed gains in formation/gains");
   commands.Add(sub, [f] {
-    const Fleet fleet = LoadFleet(f->model);
+    const std::string model = ResolveModelPath(f->model);
+    const Fleet fleet = LoadFleet(model);
     GainDesignOptions options = ToOptions(*f, fleet);
-    if (!f->write_model.empty()) EnsureParentDirectory(f->write_model, "--write-model");
+    if (!f->write_model.empty()) CheckOutputPaths({{f->write_model, "--write-model"}});
     if (f->verbose) {
       options.progress = [](const std::string& line) { std::cerr << line << std::endl; };
     }
     const GainDesignResult result = DesignGains(fleet.topology, options);
     const bool designed = result.status == GainDesignStatus::kDesignedAndCertified;
     if (designed && !f->write_model.empty()) {
-      WriteModelWithGains(f->model, result.gains, f->write_model, "--write-model");
+      WriteModelWithGains(model, result.gains, f->write_model, "--write-model");
     }
-    DesignSubject subject{f->model, fleet.name, ""};
+    DesignSubject subject{model, fleet.name, ""};
     if (designed && !f->write_model.empty()) subject.written_model = f->write_model;
     if (f->json) {
       std::cout << ToJson(result, options, subject).dump(2) << std::endl;

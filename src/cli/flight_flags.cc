@@ -1,14 +1,59 @@
 #include "cli/flight_flags.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
+#include <vector>
 
 #include "atomic_file.h"
 #include "cli/commands.h"
+#include "errors.h"
 #include "gains.h"
 #include "network.h"
 
 namespace formation::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Where the shipped fleets are, in the order searched.
+std::vector<fs::path> ShippedModelFolders() {
+  std::vector<fs::path> folders;
+  std::error_code error;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    folders.push_back(executable.parent_path().parent_path() / "share" / "formation" / "models");
+  }
+  folders.push_back(FORMATION_SOURCE_MODELS_DIR);
+  return folders;
+}
+
+}  // namespace
+
+std::string ResolveModelPath(const std::string& path, const std::string& flag) {
+  const fs::path given(path);
+  std::error_code error;
+  if (path.empty()) throw InputError(flag + ": expected a fleet file (.xml)");
+  if (fs::exists(given, error)) return path;
+  if (given.is_absolute()) throw InputError(flag + " '" + path + "': no such fleet file");
+  // "models/NAME" as the README and the default write it, or a bare "NAME".
+  fs::path name;
+  if (!given.has_parent_path()) {
+    name = given;
+  } else if (given.parent_path() == "models" || given.parent_path() == "./models") {
+    name = given.filename();
+  }
+  std::string looked = "the working directory " + fs::current_path(error).string();
+  if (!name.empty()) {
+    for (const fs::path& folder : ShippedModelFolders()) {
+      const fs::path candidate = folder / name;
+      if (fs::is_regular_file(candidate, error)) return candidate.string();
+      looked += ", " + folder.string();
+    }
+  }
+  throw InputError(flag + " '" + path + "': no such fleet file (looked in " + looked + ")");
+}
 
 void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
   app.add_option("--model", flags.model, "Fleet MJCF file")->capture_default_str();

@@ -2,9 +2,8 @@
 #ifndef FORMATION_SRC_CLI_FLIGHT_FLAGS_H_
 #define FORMATION_SRC_CLI_FLIGHT_FLAGS_H_
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "model.h"
 #include "simulation.h"
@@ -15,6 +14,14 @@ inline constexpr const char* kDefaultModel = "models/pentagon5.xml";
 // Where `run` writes and `plot` reads a run by default.
 inline constexpr const char* kDefaultTelemetry = "out/run.csv";
 inline constexpr const char* kDefaultSummary = "out/summary.json";
+
+// The fleet file that a --model value names. A path that exists is taken as it is (relative to
+// the working directory). A relative path that does not, and names a shipped fleet
+// ("models/ring20.xml" or "ring20.xml"), is looked up in the shipped models folders, so that the
+// default works from any folder: <executable>/../share/formation/models (the installed layout,
+// `cmake --install`) and the source tree's models/ (a build tree). Throws InputError naming
+// `flag`, the path and every place it looked.
+std::string ResolveModelPath(const std::string& path, const std::string& flag = "--model");
 
 struct FlightFlags {
   std::string model = kDefaultModel;

@@ -11,6 +11,7 @@
 #include "fleet_generator.h"
 #include "gains.h"
 #include "model.h"
+#include "output_paths.h"
 #include "parse.h"
 
 namespace formation::cli {
@@ -166,6 +167,7 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--out", f->out, "Fleet file to write (.xml)")->required();
   commands.Add(sub, [f] {
     const GeneratorOptions options = ToOptions(*f);
+    CheckOutputPaths({{f->out, "--out"}});
     FleetSpec spec = GenerateFleetSpec(options);
     spec.command = CommandLine(options, f->out);
     const std::string xml = FleetXml(spec);

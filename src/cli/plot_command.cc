@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
+#include "output_paths.h"
 #include "plot.h"
 
 namespace formation::cli {
@@ -14,10 +15,12 @@ void AddPlotCommand(CLI::App& app, Commands& commands) {
   auto summary = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>("out/figures");
   sub->add_option("--telemetry", *telemetry, "Telemetry CSV of a run")->capture_default_str();
-  sub->add_option("--summary", *summary, "The run's summary JSON (default: summary.json beside "
-                                         "the telemetry)");
+  sub->add_option("--summary", *summary,
+                  "The run's summary JSON (default: summary.json beside "
+                  "the telemetry)");
   sub->add_option("--out-dir", *out_dir, "Folder for the PNGs")->capture_default_str();
   commands.Add(sub, [telemetry, summary, out_dir] {
+    CheckOutputFolder(*out_dir, "--out-dir");
     const FigureInputs inputs = LoadFigureInputs(*telemetry, *summary);
     for (const std::string& path : WriteFigures(inputs, *out_dir)) {
       std::printf("%s\n", path.c_str());

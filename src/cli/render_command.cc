@@ -4,10 +4,10 @@
 #include <iostream>
 #include <memory>
 
-#include "atomic_file.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "errors.h"
+#include "output_paths.h"
 #include "render_video.h"
 
 namespace formation::cli {
@@ -41,7 +41,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--telemetry", flags->telemetry, "Telemetry CSV (default: run.csv beside --out)");
   sub->add_option("--summary", flags->summary, "Summary JSON (default: summary.json beside --out)");
   commands.Add(sub, [flags] {
-    const Fleet fleet = LoadFleet(flags->flight.model);
+    const Fleet fleet = LoadFleet(ResolveModelPath(flags->flight.model));
     const SimulationOptions options = ToSimulationOptions(flags->flight);
     RenderOptions render;
     render.out_path = flags->out;
@@ -53,12 +53,9 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
         flags->telemetry.empty() ? Beside(flags->out, "run.csv") : flags->telemetry;
     const std::string summary =
         flags->summary.empty() ? Beside(flags->out, "summary.json") : flags->summary;
-    // Every flag and destination is checked before the work starts (and before any folder is
-    // created).
+    // Every flag and destination is checked before the work starts; the check creates nothing.
     ValidateRenderOptions(fleet, render);
-    EnsureParentDirectory(flags->out, "--out");
-    EnsureParentDirectory(telemetry, "--telemetry");
-    EnsureParentDirectory(summary, "--summary");
+    CheckOutputPaths({{flags->out, "--out"}, {telemetry, "--telemetry"}, {summary, "--summary"}});
     const RunResult result = Simulate(fleet, options);
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
     if (result.summary.diverged) render.duration = 0;

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "model.h"
+#include "output_paths.h"
 #include "simulation.h"
 #include "telemetry.h"
 
@@ -22,8 +23,9 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   sub->add_option("--summary", *summary, "Summary JSON path")->capture_default_str();
   commands.Add(sub, [flags, telemetry, summary] {
-    const Fleet fleet = LoadFleet(flags->model);
+    const Fleet fleet = LoadFleet(ResolveModelPath(flags->model));
     const SimulationOptions options = ToSimulationOptions(*flags);
+    CheckOutputPaths({{*telemetry, "--telemetry"}, {*summary, "--summary"}});
     const RunResult result = Simulate(fleet, options);
     return WriteRunOutputs(fleet, options, result, *telemetry, *summary);
   });
