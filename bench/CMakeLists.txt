@@ -15,3 +15,8 @@ target_include_directories(analysis_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(design_bench design_bench.cc)
 target_link_libraries(design_bench PRIVATE formation_design CLI11::CLI11)
 target_compile_definitions(design_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Start-up: MJCF parse + compile, fleet validation and mj_makeData, 5 to 1000 drones.
+add_executable(startup_bench startup_bench.cc)
+target_link_libraries(startup_bench PRIVATE formation_core CLI11::CLI11)
+target_compile_definitions(startup_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
