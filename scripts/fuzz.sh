@@ -14,8 +14,9 @@ cd "$(dirname "$0")/.."
 BUILD=build-fuzz
 CXX=${FUZZ_CXX:-clang++-14}
 FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-       -fno-sanitize-recover=all -Isrc -isystem /usr/include/eigen3)
-SOURCES=(src/parse.cc src/gains.cc src/network.cc src/graph.cc src/model.cc
+       -fno-sanitize-recover=all -Isrc -isystem /usr/include/eigen3
+       -DFORMATION_SOURCE_DIR=\"$PWD\")
+SOURCES=(src/parse.cc src/gains.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
          src/fleet_generator.cc tests/fuzz/parsers_fuzzer.cc)
 mkdir -p "$BUILD/obj" "$BUILD/corpus" "$BUILD/artifacts"
 
