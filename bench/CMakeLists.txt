@@ -20,3 +20,7 @@ target_compile_definitions(design_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_
 add_executable(startup_bench startup_bench.cc)
 target_link_libraries(startup_bench PRIVATE formation_core CLI11::CLI11)
 target_compile_definitions(startup_bench PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The closed loop against bare mj_step per fleet size, and start-up.
+add_executable(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE formation_core CLI11::CLI11)

@@ -8,8 +8,13 @@ namespace formation {
 
 ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& s, double mass,
                                double yaw_inertia, double min_speed) {
+  return MapToActuators(u, s, Heading(s.theta), mass, yaw_inertia, min_speed);
+}
+
+ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& s,
+                               const Eigen::Vector2d& heading, double mass, double yaw_inertia,
+                               double min_speed) {
   FORMATION_DEMAND(mass > 0 && yaw_inertia > 0 && min_speed > 0, mass, yaw_inertia, min_speed);
-  const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
   const Eigen::Vector2d normal(-heading.y(), heading.x());
   const double v_eff = std::abs(s.v) >= min_speed ? s.v : std::copysign(min_speed, s.v);
   ActuatorCommand command;
@@ -19,7 +24,10 @@ ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& s, dou
 }
 
 Eigen::Vector2d ModelAcceleration(const BodyState& s, double mass) {
-  const Eigen::Vector2d heading(std::cos(s.theta), std::sin(s.theta));
+  return ModelAcceleration(s, Heading(s.theta), mass);
+}
+
+Eigen::Vector2d ModelAcceleration(const BodyState& s, const Eigen::Vector2d& heading, double mass) {
   const Eigen::Vector2d normal(-heading.y(), heading.x());
   return (s.thrust / mass) * heading + s.v * s.omega * normal;
 }

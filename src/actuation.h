@@ -17,6 +17,7 @@
 #define FORMATION_SRC_ACTUATION_H_
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace formation {
 
@@ -36,9 +37,18 @@ struct ActuatorCommand {
 // Preconditions: mass > 0, yaw_inertia > 0, min_speed > 0.
 ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& state, double mass,
                                double yaw_inertia, double min_speed);
+// The same with h = (cos th, sin th) already computed (the loop needs it for every drone).
+ActuatorCommand MapToActuators(const Eigen::Vector2d& u, const BodyState& state,
+                               const Eigen::Vector2d& heading, double mass, double yaw_inertia,
+                               double min_speed);
 
 // The ideal model's xi'' = (F/m) h + v w n.
 Eigen::Vector2d ModelAcceleration(const BodyState& state, double mass);
+Eigen::Vector2d ModelAcceleration(const BodyState& state, const Eigen::Vector2d& heading,
+                                  double mass);
+
+// h = (cos th, sin th).
+inline Eigen::Vector2d Heading(double theta) { return {std::cos(theta), std::sin(theta)}; }
 
 }  // namespace formation
 

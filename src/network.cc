@@ -123,20 +123,46 @@ const PublishedState& StateHistory::Entry(long k, int drone) const {
   return ring_[(k % capacity_) * drones_ + drone];
 }
 
-PublishedState StateHistory::At(int drone, double s) const {
-  FORMATION_DEMAND(published_ > 0);
-  if (s <= 0.0) return initial_[drone];
-  const double u = s / period_;
-  long k = static_cast<long>(std::floor(u));
-  if (k >= published_ - 1) return Entry(published_ - 1, drone);
-  const double w = u - static_cast<double>(k);
-  const PublishedState& a = Entry(k, drone);
-  const PublishedState& b = Entry(k + 1, drone);
+namespace {
+
+PublishedState Lerp(const PublishedState& a, const PublishedState& b, double w) {
   PublishedState out;
   out.position = (1.0 - w) * a.position + w * b.position;
   out.velocity = (1.0 - w) * a.velocity + w * b.velocity;
   out.acceleration = (1.0 - w) * a.acceleration + w * b.acceleration;
   return out;
+}
+
+}  // namespace
+
+PublishedState StateHistory::At(int drone, double s) const {
+  FORMATION_DEMAND(published_ > 0, published_);
+  if (s <= 0.0) return initial_[drone];
+  const double u = s / period_;
+  long k = static_cast<long>(std::floor(u));
+  if (k >= published_ - 1) return Entry(published_ - 1, drone);
+  const double w = u - static_cast<double>(k);
+  return Lerp(Entry(k, drone), Entry(k + 1, drone), w);
+}
+
+void StateHistory::AtAll(double s, std::vector<PublishedState>& out) const {
+  FORMATION_DEMAND(published_ > 0, published_);
+  out.resize(drones_);
+  if (s <= 0.0) {
+    std::copy(initial_.begin(), initial_.end(), out.begin());
+    return;
+  }
+  const double u = s / period_;
+  long k = static_cast<long>(std::floor(u));
+  if (k >= published_ - 1) {
+    const PublishedState* latest = &Entry(published_ - 1, 0);
+    std::copy(latest, latest + drones_, out.begin());
+    return;
+  }
+  const double w = u - static_cast<double>(k);
+  const PublishedState* a = &Entry(k, 0);
+  const PublishedState* b = &Entry(k + 1, 0);
+  for (int i = 0; i < drones_; ++i) out[i] = Lerp(a[i], b[i], w);
 }
 
 }  // namespace formation

@@ -70,13 +70,15 @@ class StateHistory {
   // Drone i's state at time s <= latest time, linearly interpolated; s <= 0 gives the first
   // published state. Precondition: s >= latest time - max_delay.
   PublishedState At(int drone, double s) const;
+  // Every drone's At(i, s), into out[i]: the bracketing steps are found once for the fleet.
+  void AtAll(double s, std::vector<PublishedState>& out) const;
   double latest_time() const { return (published_ - 1) * period_; }
 
  private:
   const PublishedState& Entry(long k, int drone) const;
   int drones_;
   double period_;
-  long capacity_;   // control steps kept
+  long capacity_;  // control steps kept
   long published_ = 0;
   std::vector<PublishedState> ring_;  // capacity_ x drones_
   std::vector<PublishedState> initial_;

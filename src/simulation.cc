@@ -1,11 +1,12 @@
 #include "simulation.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <functional>
-#include <map>
 #include <mutex>
-#include <numbers>
+#include <string>
+#include <vector>
 
 #include "actuation.h"
 #include "errors.h"
@@ -16,6 +17,9 @@ namespace formation {
 namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
+// The delay history's memory limit: a delay law whose reach over the flight needs more is
+// refused (--delay) instead of failing in the allocator.
+constexpr double kMaxHistoryBytes = 256.0 * (1 << 20);
 
 std::string FormatNumber(double value) {
   char buffer[32];
@@ -23,67 +27,81 @@ std::string FormatNumber(double value) {
   return buffer;
 }
 
-// mjcb_passive is one global for the process: route each call to the model that owns it.
-class PassiveForces {
- public:
-  using Callback = std::function<void(const mjModel*, mjData*)>;
-  static PassiveForces& Get() {
-    static PassiveForces instance;
-    return instance;
-  }
-  void Register(const mjModel* m, Callback callback) {
-    std::lock_guard lock(mutex_);
-    callbacks_[m] = std::move(callback);
-    mjcb_passive = &Dispatch;
-  }
-  void Unregister(const mjModel* m) {
-    std::lock_guard lock(mutex_);
-    callbacks_.erase(m);
-  }
-
- private:
-  static void Dispatch(const mjModel* m, mjData* d) {
-    Callback callback;
-    {
-      std::lock_guard lock(Get().mutex_);
-      auto it = Get().callbacks_.find(m);
-      if (it == Get().callbacks_.end()) return;
-      callback = it->second;
-    }
-    callback(m, d);
-  }
-  std::mutex mutex_;
-  std::map<const mjModel*, Callback> callbacks_;
+// The lateral grip (simulation.h, step 4), as MuJoCo's passive-force callback.
+//
+// mjcb_passive is one function pointer for the whole process, while several flights may step
+// at once on different threads (python's sweeps). Each thread points a thread_local slot at the
+// flight it is stepping; the callback reads that slot, so the per-step path takes no lock, and
+// flights on other threads, even of the same mjModel, never see each other's forces.
+// The heading of each drone as last measured: at the measured qpos (every call of an Euler
+// step) the callback reuses it instead of calling sin and cos again; the bits are the same.
+struct MeasuredHeading {
+  bool known = false;
+  double theta = 0;
+  Eigen::Vector2d heading = Eigen::Vector2d::Zero();  // (cos theta, sin theta)
 };
 
-class ScopedPassiveForce {
- public:
-  ScopedPassiveForce(const mjModel* m, PassiveForces::Callback callback) : m_(m) {
-    PassiveForces::Get().Register(m, std::move(callback));
+struct SideslipGrip {
+  const Fleet* fleet = nullptr;
+  double damping = 0;
+  std::vector<MeasuredHeading> headings;  // one per drone
+};
+thread_local const SideslipGrip* active_grip = nullptr;
+
+void SideslipPassiveForce(const mjModel* m, mjData* d) {
+  const SideslipGrip* grip = active_grip;
+  if (!grip || grip->fleet->model.get() != m) return;
+  const double damping = grip->damping;
+  const std::vector<Drone>& drones = grip->fleet->drones;
+  for (size_t i = 0; i < drones.size(); ++i) {
+    const Drone& drone = drones[i];
+    const double theta = d->qpos[drone.qpos_yaw];
+    const MeasuredHeading& known = grip->headings[i];
+    const bool same = known.known && std::bit_cast<std::uint64_t>(theta) ==
+                                         std::bit_cast<std::uint64_t>(known.theta);
+    const double s = same ? known.heading.y() : std::sin(theta);
+    const double c = same ? known.heading.x() : std::cos(theta);
+    const double v_lat = -d->qvel[drone.dof_x] * s + d->qvel[drone.dof_y] * c;
+    d->qfrc_passive[drone.dof_x] += damping * v_lat * s;
+    d->qfrc_passive[drone.dof_y] -= damping * v_lat * c;
   }
-  ~ScopedPassiveForce() { PassiveForces::Get().Unregister(m_); }
+}
+
+// Makes `grip` the calling thread's passive force while in scope.
+class ScopedGrip {
+ public:
+  explicit ScopedGrip(const SideslipGrip* grip) : previous_(active_grip) {
+    static std::once_flag installed;
+    std::call_once(installed, [] { mjcb_passive = &SideslipPassiveForce; });
+    active_grip = grip;
+  }
+  ~ScopedGrip() { active_grip = previous_; }
+  ScopedGrip(const ScopedGrip&) = delete;
+  ScopedGrip& operator=(const ScopedGrip&) = delete;
 
  private:
-  const mjModel* m_;
+  const SideslipGrip* previous_;
 };
 
 struct Measured {
   BodyState body;
   PublishedState published;
-  double sideslip = 0;  // v_lat [m/s]
+  Eigen::Vector2d heading = Eigen::Vector2d::Zero();  // (cos th, sin th)
+  double sideslip = 0;                                // v_lat [m/s]
 };
 
 Measured Measure(const Drone& drone, const mjData* d) {
   Measured out;
   const double theta = d->qpos[drone.qpos_yaw];
-  const Eigen::Vector2d heading(std::cos(theta), std::sin(theta));
+  const Eigen::Vector2d heading = Heading(theta);
   const Eigen::Vector2d normal(-heading.y(), heading.x());
   const Eigen::Vector2d velocity(d->qvel[drone.dof_x], d->qvel[drone.dof_y]);
   out.body = {theta, velocity.dot(heading), d->qvel[drone.dof_yaw], d->act[drone.thrust_act]};
+  out.heading = heading;
   out.sideslip = velocity.dot(normal);
   out.published.position = Eigen::Vector2d(d->qpos[drone.qpos_x], d->qpos[drone.qpos_y]);
   out.published.velocity = velocity;
-  out.published.acceleration = ModelAcceleration(out.body, drone.mass);
+  out.published.acceleration = ModelAcceleration(out.body, heading, drone.mass);
   return out;
 }
 
@@ -102,137 +120,262 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
   }
 }
 
-}  // namespace
+// How far back the flight can ever read: tau <= the law's peak, and nothing before t = 0 (the
+// initial state stands in for it). Refuses a reach whose history would not fit in memory.
+double HistoryReach(const Fleet& fleet, const DelayLaw& delay, double flight_s,
+                    const std::string& what) {
+  const double reach = std::min(delay.peak(), flight_s);
+  const double dt = fleet.model->opt.timestep;
+  const double bytes = (std::ceil(reach / dt) + 3) * fleet.size() * sizeof(PublishedState);
+  if (bytes > kMaxHistoryBytes) {
+    throw InputError(what + ": a delay of up to " + FormatNumber(delay.peak()) + " s over a " +
+                     FormatNumber(flight_s) + " s flight of " + std::to_string(fleet.size()) +
+                     " drones needs " + FormatNumber(bytes / (1 << 20)) +
+                     " MB of state history (at most " + FormatNumber(kMaxHistoryBytes / (1 << 20)) +
+                     " MB): use a smaller delay peak or a shorter --duration");
+  }
+  return reach;
+}
 
-RunResult Simulate(const Fleet& fleet, const SimulationOptions& options) {
-  ValidateOptions(fleet, options);
-  const mjModel* m = fleet.model.get();
-  const int n = fleet.size();
-  const double dt = m->opt.timestep;
-  const long steps = std::lround(options.duration_s / dt);
-  const long stride = std::lround(1.0 / (options.telemetry_rate_hz * dt));
+// The first MuJoCo warning raised in d since its last reset, as text; empty if none.
+std::string MujocoWarning(const mjData* d) {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (d->warning[i].number > 0) return mju_warningText(i, d->warning[i].lastinfo);
+  }
+  return "";
+}
 
-  RunResult result;
-  RunSummary& summary = result.summary;
-  summary.gains = options.gains.value_or(fleet.gains);
-  summary.delay = options.delay.value_or(fleet.delay);
-  DelayLaw delay = ParseDelayLaw(summary.delay, options.delay ? "--delay" : fleet.source);
-  result.telemetry.drone_names.reserve(n);
-  for (const Drone& drone : fleet.drones) result.telemetry.drone_names.push_back(drone.name);
+// The formation and velocity errors of metrics.h from the measured states, every step (the
+// divergence and settling checks); the same arithmetic as ComputeMetrics, so the same bits.
+struct StepErrors {
+  double formation_error_m = 0;
+  double velocity_error_mps = 0;
+};
 
-  DataPtr data(mj_makeData(m));
-  mjData* d = data.get();
-  mj_resetDataKeyframe(m, d, fleet.keyframe);
-  const double damping = fleet.sideslip_damping;
-  ScopedPassiveForce sideslip(m, [&fleet, damping](const mjModel*, mjData* pd) {
-    for (const Drone& drone : fleet.drones) {
-      const double theta = pd->qpos[drone.qpos_yaw];
-      const double s = std::sin(theta), c = std::cos(theta);
-      const double v_lat = -pd->qvel[drone.dof_x] * s + pd->qvel[drone.dof_y] * c;
-      pd->qfrc_passive[drone.dof_x] += damping * v_lat * s;
-      pd->qfrc_passive[drone.dof_y] -= damping * v_lat * c;
-    }
-  });
-  mj_forward(m, d);
+StepErrors ComputeStepErrors(const std::vector<Measured>& measured, const Fleet& fleet) {
+  const size_t n = measured.size();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < n; ++i) sum += measured[i].published.position - fleet.offsets[i];
+  const Eigen::Vector2d centroid = sum / static_cast<double>(n);
+  StepErrors e;
+  for (size_t i = 0; i < n; ++i) {
+    const Measured& s = measured[i];
+    const Eigen::Vector2d velocity = s.body.v * s.heading;
+    e.formation_error_m =
+        std::max(e.formation_error_m, (s.published.position - fleet.offsets[i] - centroid).norm());
+    e.velocity_error_mps =
+        std::max(e.velocity_error_mps, (velocity - fleet.target_velocity).norm());
+  }
+  return e;
+}
 
-  StateHistory history(n, dt, delay.peak());
-  std::vector<Measured> measured(n);
-  std::vector<PublishedState> published(n);
-  std::vector<ActuatorCommand> commands(n);
-  std::vector<ReceivedState> received;
-  TelemetrySample sample;
-  sample.drones.resize(n);
-  double last_unsettled = 0;
+// One flight: the state the loop carries from step to step, O(n + history).
+class Flight {
+ public:
+  Flight(const Fleet& fleet, const SimulationOptions& options, RunSummary& summary)
+      : fleet_(fleet),
+        m_(fleet.model.get()),
+        n_(fleet.size()),
+        dt_(m_->opt.timestep),
+        steps_(std::lround(options.duration_s / dt_)),
+        stride_(std::lround(1.0 / (options.telemetry_rate_hz * dt_))),
+        summary_(summary),
+        delay_(ParseDelayLaw(summary.delay, options.delay ? "--delay" : fleet.source)),
+        history_(n_, dt_,
+                 HistoryReach(fleet, delay_, steps_ * dt_,
+                              options.delay ? "--delay" : fleet.source + ": formation/delay")),
+        data_(mj_makeData(m_)),
+        grip_{&fleet, fleet.sideslip_damping, std::vector<MeasuredHeading>(n_)},
+        measured_(n_),
+        published_(n_),
+        delayed_(n_),
+        commands_(n_) {
+    sample_.drones.resize(n_);
+  }
 
-  for (long k = 0;; ++k) {
-    const double t = k * dt;
-    for (int i = 0; i < n; ++i) {
-      measured[i] = Measure(fleet.drones[i], d);
-      published[i] = measured[i].published;
-    }
-    history.Publish(published);
-    const double tau = delay.Tau(t);
-    for (int i = 0; i < n; ++i) {
-      received.clear();
-      for (int j : fleet.topology.neighbours[i]) {
-        received.push_back({history.At(j, t - tau), fleet.offsets[j]});
+  void Fly(TelemetrySink& sink) {
+    mjData* d = data_.get();
+    std::vector<std::string> names;
+    names.reserve(n_);
+    for (const Drone& drone : fleet_.drones) names.push_back(drone.name);
+    sink.Begin(names);
+    ScopedGrip grip(&grip_);
+    mj_resetDataKeyframe(m_, d, fleet_.keyframe);
+    mj_forward(m_, d);
+    for (long k = 0;; ++k) {
+      const double t = k * dt_;
+      const double tau = MeasureAndControl(t);
+      const bool finite = std::isfinite(tau) && CheckFiniteAndSideslip(t);
+      const StepErrors errors =
+          finite ? ComputeStepErrors(measured_, fleet_) : StepErrors{INFINITY, INFINITY};
+      JudgeDivergence(finite, errors);
+      if (errors.formation_error_m >= kSettleErrorM || !finite) last_unsettled_ = t;
+      bool last = k == steps_ || summary_.diverged;
+      if (!last) {
+        mj_step(m_, d);
+        // MuJoCo resets mjData after a bad qpos/qvel/qacc: what follows would not be the flight.
+        if (const std::string warning = MujocoWarning(d); !warning.empty()) {
+          summary_.diverged = true;
+          summary_.divergence_reason =
+              "MuJoCo warned after this step (its state is then reset): " + warning;
+          last = true;
+        }
       }
-      LocalView view{{history.At(i, t - tau), fleet.offsets[i]}, received, std::nullopt};
-      if (fleet.topology.informed[i]) view.target_velocity = fleet.target_velocity;
-      const Eigen::Vector2d u = ConsensusInput(summary.gains, view);
-      const Drone& drone = fleet.drones[i];
-      commands[i] =
-          MapToActuators(u, measured[i].body, drone.mass, drone.yaw_inertia, fleet.min_speed);
-      d->ctrl[drone.torque_actuator] = commands[i].torque;
-      d->ctrl[drone.thrust_actuator] = commands[i].thrust_rate;
+      // A non-finite row would poison every reader; the summary says why the run stopped.
+      if ((k % stride_ == 0 || last) && finite) sink.Add(Sample(t, tau));
+      if (last) {
+        Finish(t, tau, finite);
+        return;
+      }
     }
+  }
 
-    sample.t = t;
-    sample.tau = tau;
-    bool finite = std::isfinite(tau);
-    for (int i = 0; i < n; ++i) {
-      const Measured& s = measured[i];
-      sample.drones[i] = {s.published.position.x(), s.published.position.y(), s.body.theta,
-                          s.body.v, s.body.omega, s.body.thrust, commands[i].torque,
-                          commands[i].thrust_rate};
+ private:
+  // Steps 1-3 of simulation.h: measure, publish, read the delayed states, command. Returns tau.
+  double MeasureAndControl(double t) {
+    mjData* d = data_.get();
+    for (int i = 0; i < n_; ++i) {
+      measured_[i] = Measure(fleet_.drones[i], d);
+      published_[i] = measured_[i].published;
+      grip_.headings[i] = {true, measured_[i].body.theta, measured_[i].heading};
+    }
+    history_.Publish(published_);
+    const double tau = delay_.Tau(t);
+    history_.AtAll(t - tau, delayed_);
+    for (int i = 0; i < n_; ++i) {
+      received_.clear();
+      for (int j : fleet_.topology.neighbours[i]) {
+        received_.push_back({delayed_[j], fleet_.offsets[j]});
+      }
+      LocalView view{{delayed_[i], fleet_.offsets[i]}, received_, std::nullopt};
+      if (fleet_.topology.informed[i]) view.target_velocity = fleet_.target_velocity;
+      const Eigen::Vector2d u = ConsensusInput(summary_.gains, view);
+      const Drone& drone = fleet_.drones[i];
+      commands_[i] = MapToActuators(u, measured_[i].body, measured_[i].heading, drone.mass,
+                                    drone.yaw_inertia, fleet_.min_speed);
+      d->ctrl[drone.torque_actuator] = commands_[i].torque;
+      d->ctrl[drone.thrust_actuator] = commands_[i].thrust_rate;
+    }
+    return tau;
+  }
+
+  // Whether every state and command is finite; updates the side-slip maxima.
+  bool CheckFiniteAndSideslip(double t) {
+    bool finite = true;
+    for (int i = 0; i < n_; ++i) {
+      const Measured& s = measured_[i];
       finite = finite && s.published.position.allFinite() && s.published.velocity.allFinite() &&
                std::isfinite(s.body.theta) && std::isfinite(s.body.thrust) &&
-               std::isfinite(commands[i].torque) && std::isfinite(commands[i].thrust_rate);
+               std::isfinite(commands_[i].torque) && std::isfinite(commands_[i].thrust_rate);
       if (t >= kSideslipGraceS) {
-        summary.max_sideslip_mps = std::max(summary.max_sideslip_mps, std::abs(s.sideslip));
-        summary.max_sideslip_ratio =
-            std::max(summary.max_sideslip_ratio, std::abs(s.sideslip) / std::abs(s.body.v));
+        summary_.max_sideslip_mps = std::max(summary_.max_sideslip_mps, std::abs(s.sideslip));
+        summary_.max_sideslip_ratio =
+            std::max(summary_.max_sideslip_ratio, std::abs(s.sideslip) / std::abs(s.body.v));
       }
     }
-    const FormationMetrics metrics =
-        finite ? ComputeMetrics(sample, fleet.offsets, fleet.target_velocity)
-               : FormationMetrics{INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
-    if (!finite) {
-      summary.diverged = true;
-      summary.divergence_reason = "a state or command is not finite";
-    } else if (metrics.formation_error_m > fleet.divergence_error) {
-      summary.diverged = true;
-      summary.divergence_reason = "the formation error exceeded " +
-                                  FormatNumber(fleet.divergence_error) + " m";
-    } else if (metrics.velocity_error_mps > fleet.divergence_velocity_error) {
-      summary.diverged = true;
-      summary.divergence_reason = "the velocity error exceeded " +
-                                  FormatNumber(fleet.divergence_velocity_error) + " m/s";
-    }
-    if (metrics.formation_error_m >= kSettleErrorM || !finite) last_unsettled = t;
-    const bool last = k == steps || summary.diverged;
-    if (k % stride == 0 || last) {
-      // A non-finite row would poison every reader; the summary says why the run stopped.
-      if (finite) result.telemetry.samples.push_back(sample);
-    }
-    if (last) {
-      summary.end_time_s = t;
-      summary.final = metrics;
-      double velocity_error = 0;
-      for (const Measured& s : measured) {
-        velocity_error =
-            std::max(velocity_error, (s.published.velocity - fleet.target_velocity).norm());
-      }
-      summary.final_velocity_error_mps = finite ? velocity_error : INFINITY;
-      if (!summary.diverged && metrics.formation_error_m < kSettleErrorM) {
-        summary.settle_time_s = last_unsettled + dt;
-      }
-      break;
-    }
-    mj_step(m, d);
+    return finite;
   }
+
+  void JudgeDivergence(bool finite, const StepErrors& errors) {
+    if (!finite) {
+      summary_.diverged = true;
+      summary_.divergence_reason = "a state or command is not finite";
+    } else if (errors.formation_error_m > fleet_.divergence_error) {
+      summary_.diverged = true;
+      summary_.divergence_reason =
+          "the formation error exceeded " + FormatNumber(fleet_.divergence_error) + " m";
+    } else if (errors.velocity_error_mps > fleet_.divergence_velocity_error) {
+      summary_.diverged = true;
+      summary_.divergence_reason =
+          "the velocity error exceeded " + FormatNumber(fleet_.divergence_velocity_error) + " m/s";
+    }
+  }
+
+  const TelemetrySample& Sample(double t, double tau) {
+    sample_.t = t;
+    sample_.tau = tau;
+    for (int i = 0; i < n_; ++i) {
+      const Measured& s = measured_[i];
+      sample_.drones[i] = {s.published.position.x(),
+                           s.published.position.y(),
+                           s.body.theta,
+                           s.body.v,
+                           s.body.omega,
+                           s.body.thrust,
+                           commands_[i].torque,
+                           commands_[i].thrust_rate};
+    }
+    return sample_;
+  }
+
+  void Finish(double t, double tau, bool finite) {
+    summary_.end_time_s = t;
+    summary_.final = finite ? ComputeMetrics(Sample(t, tau), fleet_.offsets, fleet_.target_velocity)
+                            : FormationMetrics{INFINITY, INFINITY, INFINITY, INFINITY, INFINITY};
+    double velocity_error = 0;
+    for (const Measured& s : measured_) {
+      velocity_error =
+          std::max(velocity_error, (s.published.velocity - fleet_.target_velocity).norm());
+    }
+    summary_.final_velocity_error_mps = finite ? velocity_error : INFINITY;
+    if (!summary_.diverged && summary_.final.formation_error_m < kSettleErrorM) {
+      summary_.settle_time_s = last_unsettled_ + dt_;
+    }
+  }
+
+  const Fleet& fleet_;
+  const mjModel* m_;
+  const int n_;
+  const double dt_;
+  const long steps_;
+  const long stride_;
+  RunSummary& summary_;
+  DelayLaw delay_;
+  StateHistory history_;
+  DataPtr data_;
+  SideslipGrip grip_;
+  std::vector<Measured> measured_;
+  std::vector<PublishedState> published_, delayed_;
+  std::vector<ActuatorCommand> commands_;
+  std::vector<ReceivedState> received_;
+  TelemetrySample sample_;
+  double last_unsettled_ = 0;
+};
+
+}  // namespace
+
+RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink) {
+  ValidateOptions(fleet, options);
+  RunSummary summary;
+  summary.gains = options.gains.value_or(fleet.gains);
+  summary.delay = options.delay.value_or(fleet.delay);
+  Flight(fleet, options, summary).Fly(sink);
+  return summary;
+}
+
+RunResult Simulate(const Fleet& fleet, const SimulationOptions& options) {
+  TelemetryRecorder recorder;
+  RunResult result;
+  result.summary = Simulate(fleet, options, recorder);
+  result.telemetry = std::move(recorder.telemetry);
   return result;
 }
 
 nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
                            const RunResult& result) {
-  const RunSummary& s = result.summary;
+  return SummaryJson(fleet, options, result.summary);
+}
+
+nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
+                           const RunSummary& s) {
+  std::vector<std::string> drones;
+  for (const Drone& drone : fleet.drones) drones.push_back(drone.name);
   nlohmann::json offsets = nlohmann::json::array();
   for (const Eigen::Vector2d& offset : fleet.offsets) offsets.push_back({offset.x(), offset.y()});
   auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
   nlohmann::json summary = {
       {"model", fleet.source},
-      {"drones", result.telemetry.drone_names},
+      {"drones", drones},
       {"duration_s", options.duration_s},
       {"end_time_s", s.end_time_s},
       {"gains", s.gains.AsArray()},

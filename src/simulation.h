@@ -14,14 +14,18 @@
 // The run stops early, as diverged, when the formation error exceeds the model's
 // formation/divergence_error, the velocity error its formation/divergence_velocity_error
 // (default 5 |xi*|: an unstable loop saturates the actuators and can wander at hundreds of
-// metres of error without blowing up), or any state is not finite.
+// metres of error without blowing up), any state is not finite, or MuJoCo raises a warning
+// (d->warning): on a bad qpos, qvel or qacc MuJoCo resets mjData, which leaves a finite state
+// that is not the flight, so the run ends at the last step before the warning.
+//
+// The delay history keeps min(delay peak, duration) seconds: nothing older can be read (before
+// t = 0 the initial state stands in). A law that would need more than 256 MB is refused.
 #ifndef FORMATION_SRC_SIMULATION_H_
 #define FORMATION_SRC_SIMULATION_H_
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "gains.h"
 #include "metrics.h"
@@ -38,8 +42,8 @@ inline constexpr double kSettleErrorM = 1.0;
 struct SimulationOptions {
   double duration_s = 60.0;
   double telemetry_rate_hz = 100.0;
-  std::optional<Gains> gains;         // overrides the model's
-  std::optional<std::string> delay;   // overrides the model's delay law
+  std::optional<Gains> gains;        // overrides the model's
+  std::optional<std::string> delay;  // overrides the model's delay law
 };
 
 struct RunSummary {
@@ -60,10 +64,17 @@ struct RunResult {
   RunSummary summary;
 };
 
-// Validates options (InputError naming the flag), then runs. Deterministic.
+// Validates options (InputError naming the flag), then flies, handing each telemetry row to
+// `sink` as it is made: the loop's own memory is O(drones + delay history), whatever the
+// duration, and the summary is computed on line. Deterministic. Safe to call from several
+// threads at once (each flight has its own mjData; the passive force is per thread).
+RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink);
+// The same, keeping the telemetry in memory.
 RunResult Simulate(const Fleet& fleet, const SimulationOptions& options);
 
 // The summary JSON of a run (keys documented in README.md).
+nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
+                           const RunSummary& summary);
 nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
                            const RunResult& result);
 

@@ -1,6 +1,8 @@
 #include "telemetry.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -22,25 +24,89 @@ void AppendNumber(std::string& line, double value) {
 
 }  // namespace
 
-void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
-  std::string text = "t,tau";
-  for (const std::string& name : telemetry.drone_names) {
-    for (const char* column : kColumns) text += "," + name + "_" + column;
+void TelemetryRecorder::Begin(const std::vector<std::string>& drone_names) {
+  telemetry.drone_names = drone_names;
+  telemetry.samples.clear();
+}
+
+void TelemetryFanOut::Begin(const std::vector<std::string>& drone_names) {
+  for (TelemetrySink* sink : sinks_) sink->Begin(drone_names);
+}
+
+void TelemetryFanOut::Add(const TelemetrySample& sample) {
+  for (TelemetrySink* sink : sinks_) sink->Add(sample);
+}
+
+TelemetryCsvWriter::TelemetryCsvWriter(const std::string& path, const std::string& what)
+    : path_(path), what_(what) {
+  EnsureParentDirectory(path, what);
+  temporary_ = TemporaryPathFor(path);
+  file_ = std::fopen(temporary_.c_str(), "wb");
+  if (!file_) {
+    throw InputError(what + " '" + path + "': cannot write it: " + std::strerror(errno));
   }
-  text += "\n";
-  for (const TelemetrySample& sample : telemetry.samples) {
-    AppendNumber(text, sample.t);
-    text += ",";
-    AppendNumber(text, sample.tau);
-    for (const DroneSample& d : sample.drones) {
-      for (double value : {d.x, d.y, d.theta, d.v, d.omega, d.thrust, d.torque, d.thrust_rate}) {
-        text += ",";
-        AppendNumber(text, value);
-      }
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+}
+
+TelemetryCsvWriter::~TelemetryCsvWriter() { Discard(); }
+
+void TelemetryCsvWriter::Discard() {
+  if (!file_) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::remove(temporary_.c_str());
+}
+
+void TelemetryCsvWriter::Write() {
+  if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size()) {
+    const std::string reason = std::strerror(errno);
+    Discard();
+    throw InputError(what_ + " '" + path_ + "': cannot write it: " + reason);
+  }
+}
+
+void TelemetryCsvWriter::Begin(const std::vector<std::string>& drone_names) {
+  line_ = "t,tau";
+  for (const std::string& name : drone_names) {
+    for (const char* column : kColumns) line_ += "," + name + "_" + column;
+  }
+  line_ += "\n";
+  Write();
+}
+
+void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
+  line_.clear();
+  AppendNumber(line_, sample.t);
+  line_ += ",";
+  AppendNumber(line_, sample.tau);
+  for (const DroneSample& d : sample.drones) {
+    for (double value : {d.x, d.y, d.theta, d.v, d.omega, d.thrust, d.torque, d.thrust_rate}) {
+      line_ += ",";
+      AppendNumber(line_, value);
     }
-    text += "\n";
   }
-  WriteFileAtomically(path, text, "--telemetry");
+  line_ += "\n";
+  Write();
+}
+
+void TelemetryCsvWriter::Commit() {
+  if (!file_) throw InputError(what_ + " '" + path_ + "': cannot write it");
+  const bool flushed = std::fflush(file_) == 0 && !std::ferror(file_);
+  const std::string reason = std::strerror(errno);
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!flushed || !closed) {
+    std::remove(temporary_.c_str());
+    throw InputError(what_ + " '" + path_ + "': cannot write it: " + reason);
+  }
+  CommitTemporaryFile(temporary_, path_, what_);
+}
+
+void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
+  TelemetryCsvWriter writer(path, "--telemetry");
+  writer.Begin(telemetry.drone_names);
+  for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
+  writer.Commit();
 }
 
 Telemetry ReadTelemetryCsv(const std::string& path) {
@@ -67,9 +133,8 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
     const std::string name = first.substr(0, first.size() - 2);
     for (int c = 0; c < kColumnsPerDrone; ++c) {
       if (header[2 + d * kColumnsPerDrone + c] != name + "_" + kColumns[c]) {
-        throw InputError("telemetry file '" + path + "': line 1: expected column '" + name +
-                         "_" + kColumns[c] + "', got '" + header[2 + d * kColumnsPerDrone + c] +
-                         "'");
+        throw InputError("telemetry file '" + path + "': line 1: expected column '" + name + "_" +
+                         kColumns[c] + "', got '" + header[2 + d * kColumnsPerDrone + c] + "'");
       }
     }
     telemetry.drone_names.push_back(name);

@@ -5,6 +5,7 @@
 #ifndef FORMATION_SRC_TELEMETRY_H_
 #define FORMATION_SRC_TELEMETRY_H_
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,57 @@ struct TelemetrySample {
 struct Telemetry {
   std::vector<std::string> drone_names;
   std::vector<TelemetrySample> samples;
+};
+
+// Receives a run's telemetry as it is made: Begin once, then every sample in time order.
+class TelemetrySink {
+ public:
+  virtual ~TelemetrySink() = default;
+  virtual void Begin(const std::vector<std::string>& drone_names) = 0;
+  virtual void Add(const TelemetrySample& sample) = 0;
+};
+
+// Keeps the whole telemetry in memory.
+class TelemetryRecorder final : public TelemetrySink {
+ public:
+  void Begin(const std::vector<std::string>& drone_names) override;
+  void Add(const TelemetrySample& sample) override { telemetry.samples.push_back(sample); }
+  Telemetry telemetry;
+};
+
+// Hands every sample to several sinks, in order.
+class TelemetryFanOut final : public TelemetrySink {
+ public:
+  explicit TelemetryFanOut(std::vector<TelemetrySink*> sinks) : sinks_(std::move(sinks)) {}
+  void Begin(const std::vector<std::string>& drone_names) override;
+  void Add(const TelemetrySample& sample) override;
+
+ private:
+  std::vector<TelemetrySink*> sinks_;
+};
+
+// Streams CSV rows into a temporary file beside `path` as they come, in constant memory;
+// Commit() renames it onto `path`. Destroyed uncommitted, it removes the temporary file, so a
+// failed run leaves nothing behind. Errors are InputErrors naming `what` (the flag) and the path.
+class TelemetryCsvWriter final : public TelemetrySink {
+ public:
+  // Creates the folder of `path` if missing and opens the temporary file.
+  TelemetryCsvWriter(const std::string& path, const std::string& what);
+  ~TelemetryCsvWriter() override;
+  TelemetryCsvWriter(const TelemetryCsvWriter&) = delete;
+  TelemetryCsvWriter& operator=(const TelemetryCsvWriter&) = delete;
+  void Begin(const std::vector<std::string>& drone_names) override;
+  void Add(const TelemetrySample& sample) override;
+  // Flushes, closes and renames; the CSV appears whole or not at all.
+  void Commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  void Write();
+  void Discard();
+  std::string path_, what_, temporary_;
+  std::FILE* file_ = nullptr;
+  std::string line_;
 };
 
 // Writes atomically (temp file + rename). Throws InputError if the path cannot be written.

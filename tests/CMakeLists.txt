@@ -1,11 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Linked into every test: a MuJoCo warning or error fails the test (mujoco_guard.h).
+add_library(formation_mujoco_guard OBJECT mujoco_guard.cc)
+target_link_libraries(formation_mujoco_guard PUBLIC mujoco::mujoco GTest::gtest)
+
 # formation_add_test(NAME source.cc LIBS lib...): one test binary per module, run by CTest.
 function(formation_add_test name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} formation_mujoco_guard GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORMATION_BINARY_DIR="${PROJECT_BINARY_DIR}")

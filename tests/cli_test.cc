@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet_xml.h"
 #include "subprocess.h"
 
 namespace {
@@ -232,6 +233,59 @@ TEST_F(CliTest, ShippedModelsAreFoundOutsideTheRepository) {
   EXPECT_EQ(local.status, 0) << local.output;
   std::ifstream local_in(Path("s.json"));
   EXPECT_EQ(nlohmann::json::parse(local_in)["model"].get<std::string>(), "models/pentagon5.xml");
+}
+
+// A delay longer than the flight needs none of its past (it ended in std::bad_alloc, exit 1);
+// a history that cannot fit in memory is refused before the flight, naming --delay.
+TEST_F(CliTest, HugeDelayFliesOrExitsTwoNamingTheFlag) {
+  const Outcome flies = Formation("run --delay const:1e9 --duration 1" + Outputs("long"));
+  EXPECT_EQ(flies.status, 0) << flies.output;
+  EXPECT_TRUE(fs::exists(Path("long.csv")));
+  const Outcome refused = Formation("run --delay const:1e9 --duration 86400" + Outputs("huge"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--delay"), std::string::npos) << refused.output;
+  EXPECT_EQ(refused.output.find("internal error"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(Path("huge.csv")));
+  EXPECT_FALSE(fs::exists(Path("huge.json")));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2)
+      << "only long.csv and long.json";
+}
+
+// MuJoCo's warnings are errors: a pair whose grip blows up MuJoCo's acceleration (bad qacc,
+// after which MuJoCo resets its state) stops with exit 3 and the reason in the summary; the
+// warning goes to stderr, not into a MUJOCO_LOG.TXT in the working directory.
+std::string GripFleetXml(const std::string& damping) {
+  formation::testing::FleetXmlParts parts;
+  parts.custom +=
+      R"(<numeric name="formation/sideslip_damping" size="1" data=")" + damping + R"("/>)";
+  parts.keyframe = R"(<key name="initial" qpos="0 1 0 0 -1 0" qvel="20 3 0 21 0 0"/>)";
+  return formation::testing::FleetXml(parts);
+}
+
+TEST_F(CliTest, MujocoWarningExitsThreeWithTheReason) {
+  std::ofstream(Path("stiff.xml")) << GripFleetXml("1e12");
+  const Outcome outcome = formation::testing::Shell(
+      "cd " + dir_.string() +
+      " && " FORMATION_BINARY_DIR "/formation run --model stiff.xml --duration 5" +
+      Outputs("stiff"));
+  EXPECT_EQ(outcome.status, 3) << outcome.output;
+  EXPECT_NE(outcome.output.find("MuJoCo"), std::string::npos) << outcome.output;
+  std::ifstream in(Path("stiff.json"));
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  EXPECT_TRUE(summary["diverged"].get<bool>());
+  EXPECT_NE(summary["divergence_reason"].get<std::string>().find("MuJoCo"), std::string::npos);
+  EXPECT_LT(summary["end_time_s"].get<double>(), 5.0);
+  EXPECT_FALSE(fs::exists(Path("MUJOCO_LOG.TXT")));
+}
+
+// Twin: the same pair with the default grip flies the whole run.
+TEST_F(CliTest, OrdinaryGripExitsZero) {
+  std::ofstream(Path("grip.xml")) << GripFleetXml("400");
+  const Outcome outcome = formation::testing::Shell(
+      "cd " + dir_.string() +
+      " && " FORMATION_BINARY_DIR "/formation run --model grip.xml --duration 5" + Outputs("grip"));
+  EXPECT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_EQ(outcome.output.find("MuJoCo"), std::string::npos) << outcome.output;
 }
 
 }  // namespace

@@ -4,15 +4,45 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "actuation.h"
 #include "errors.h"
 #include "fleet_xml.h"
+#include "mujoco_guard.h"
 
 namespace formation {
 namespace {
 
 const std::string kPentagon = FORMATION_SOURCE_DIR "/models/pentagon5.xml";
+const std::string kHexagon = FORMATION_SOURCE_DIR "/models/hexagon6.xml";
+
+// Bit for bit; `with_tau` false skips the delay column.
+bool SameTelemetry(const Telemetry& a, const Telemetry& b, bool with_tau = true) {
+  if (a.drone_names != b.drone_names || a.samples.size() != b.samples.size()) return false;
+  for (size_t k = 0; k < a.samples.size(); ++k) {
+    const TelemetrySample& sa = a.samples[k];
+    const TelemetrySample& sb = b.samples[k];
+    if (std::memcmp(&sa.t, &sb.t, sizeof sa.t) != 0 ||
+        (with_tau && std::memcmp(&sa.tau, &sb.tau, sizeof sa.tau) != 0) ||
+        sa.drones.size() != sb.drones.size() ||
+        std::memcmp(sa.drones.data(), sb.drones.data(), sa.drones.size() * sizeof(DroneSample)) !=
+            0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string FileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 // The core regression: pentagon5, 60 s, the paper's delay law sin2:0.15, default gains.
 TEST(SimulationTest, PentagonFormsUnderThePapersDelay) {
@@ -137,6 +167,127 @@ TEST(SimulationTest, PairFromInlineModelConverges) {
   const RunResult result = Simulate(fleet, options);
   EXPECT_FALSE(result.summary.diverged);
   EXPECT_LT(result.summary.final.formation_error_m, 0.1);
+}
+
+// Several flights at once (python's sweeps) give what they give alone: two different fleets and
+// the same fleet twice, on four threads. The passive-force callback is one process-wide
+// pointer, so a flight that lost its grip or got another's would differ (twin below).
+TEST(SimulationTest, ConcurrentFlightsMatchSerialOnes) {
+  const Fleet pentagon = LoadFleet(kPentagon);
+  const Fleet hexagon = LoadFleet(kHexagon);
+  SimulationOptions options;
+  options.duration_s = 3;
+  const Telemetry pentagon_alone = Simulate(pentagon, options).telemetry;
+  const Telemetry hexagon_alone = Simulate(hexagon, options).telemetry;
+  std::vector<Telemetry> concurrent(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) {
+    threads.emplace_back(
+        [&, i] { concurrent[i] = Simulate(i % 2 ? hexagon : pentagon, options).telemetry; });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(SameTelemetry(concurrent[i], i % 2 ? hexagon_alone : pentagon_alone)) << i;
+  }
+}
+
+// Twin: the grip shows in the telemetry, so a flight stepped without it would be caught.
+TEST(SimulationTest, FlightWithoutTheGripDiffers) {
+  Fleet pentagon = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 3;
+  const Telemetry with_grip = Simulate(pentagon, options).telemetry;
+  pentagon.sideslip_damping = 0;
+  EXPECT_FALSE(SameTelemetry(Simulate(pentagon, options).telemetry, with_grip));
+}
+
+// The streamed CSV is the in-memory telemetry's CSV, byte for byte.
+TEST(SimulationTest, StreamedCsvEqualsTheRecordedOne) {
+  const Fleet fleet = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 2;
+  options.telemetry_rate_hz = 1000;
+  const std::string dir = ::testing::TempDir() + "/simulation_test_stream";
+  std::filesystem::create_directories(dir);
+  const RunResult recorded = Simulate(fleet, options);
+  WriteTelemetryCsv(recorded.telemetry, dir + "/recorded.csv");
+  TelemetryCsvWriter writer(dir + "/streamed.csv", "--telemetry");
+  const RunSummary streamed = Simulate(fleet, options, writer);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/streamed.csv"));  // not before Commit
+  writer.Commit();
+  EXPECT_EQ(FileText(dir + "/streamed.csv"), FileText(dir + "/recorded.csv"));
+  EXPECT_EQ(SummaryJson(fleet, options, streamed), SummaryJson(fleet, options, recorded));
+  std::filesystem::remove_all(dir);
+}
+
+// The delay history holds what the flight can read, min(peak, duration): a delay far longer
+// than the flight reads only the initial state, and allocates almost nothing.
+TEST(SimulationTest, DelayLongerThanTheFlightReadsTheInitialState) {
+  const Fleet fleet = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 1;
+  options.delay = "const:1e9";
+  const RunResult long_delay = Simulate(fleet, options);
+  options.delay = "const:2";  // also longer than the flight: the same reads
+  EXPECT_TRUE(SameTelemetry(Simulate(fleet, options).telemetry, long_delay.telemetry, false));
+  // Twin: a delay shorter than the flight reads the past, and flies otherwise.
+  options.delay = "const:0.5";
+  EXPECT_FALSE(SameTelemetry(Simulate(fleet, options).telemetry, long_delay.telemetry, false));
+}
+
+TEST(SimulationTest, DelayHistoryThatCannotFitNamesTheFlag) {
+  const Fleet fleet = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 86400;
+  options.delay = "const:1e9";
+  try {
+    Simulate(fleet, options);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("--delay"), std::string::npos) << error.what();
+  }
+}
+
+// A pair whose grip is so stiff that MuJoCo's explicit passive force blows up at once (bad
+// qacc): MuJoCo resets mjData to a finite state, which the other checks would take for the
+// flight.
+Fleet GripFleet(double damping) {
+  testing::FleetXmlParts parts;
+  parts.custom += R"(<numeric name="formation/sideslip_damping" size="1" data=")" +
+                  std::to_string(damping) + R"("/>)";
+  parts.keyframe = R"(<key name="initial" qpos="0 1 0 0 -1 0" qvel="20 3 0 21 0 0"/>)";
+  return FleetFromModel(CompileMjcfString(testing::FleetXml(parts), "grip.xml"), "grip.xml");
+}
+
+TEST(SimulationTest, MujocoWarningStopsTheRun) {
+  const Fleet fleet = GripFleet(1e12);
+  SimulationOptions options;
+  options.duration_s = 5;
+  testing::ExpectMujocoWarnings expected;
+  const RunResult result = Simulate(fleet, options);
+  EXPECT_GE(expected.count(), 1);
+  EXPECT_TRUE(result.summary.diverged);
+  EXPECT_NE(result.summary.divergence_reason.find("MuJoCo"), std::string::npos)
+      << result.summary.divergence_reason;
+  EXPECT_NE(result.summary.divergence_reason.find("QACC"), std::string::npos)
+      << result.summary.divergence_reason;
+  EXPECT_LT(result.summary.end_time_s, 5.0);
+  // The telemetry ends at the last state MuJoCo computed before it reset.
+  ASSERT_FALSE(result.telemetry.samples.empty());
+  EXPECT_EQ(result.telemetry.samples.back().t, result.summary.end_time_s);
+  EXPECT_TRUE(SummaryJson(fleet, options, result)["diverged"].get<bool>());
+}
+
+// Twin: the same pair with the default grip raises no warning and flies on.
+TEST(SimulationTest, OrdinaryGripRaisesNoWarning) {
+  const Fleet fleet = GripFleet(kDefaultSideslipDamping);
+  SimulationOptions options;
+  options.duration_s = 5;
+  testing::ExpectMujocoWarnings expected;
+  const RunResult result = Simulate(fleet, options);
+  EXPECT_EQ(expected.count(), 0);
+  EXPECT_FALSE(result.summary.diverged) << result.summary.divergence_reason;
+  EXPECT_EQ(result.summary.end_time_s, 5.0);
 }
 
 }  // namespace

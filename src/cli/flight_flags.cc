@@ -76,15 +76,18 @@ SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
   return options;
 }
 
-int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunResult& result,
-                    const std::string& telemetry_path, const std::string& summary_path) {
-  // Check both destinations before writing either, so a bad path leaves nothing behind.
-  EnsureParentDirectory(telemetry_path, "--telemetry");
+int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& s,
+                    TelemetryCsvWriter& telemetry, const std::string& summary_path) {
   EnsureParentDirectory(summary_path, "--summary");
-  WriteTelemetryCsv(result.telemetry, telemetry_path);
-  WriteFileAtomically(summary_path, SummaryJson(fleet, options, result).dump(2) + "\n",
-                      "--summary");
-  const RunSummary& s = result.summary;
+  telemetry.Commit();
+  try {
+    WriteFileAtomically(summary_path, SummaryJson(fleet, options, s).dump(2) + "\n", "--summary");
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(telemetry.path(), ignored);
+    throw;
+  }
+  const std::string& telemetry_path = telemetry.path();
   if (s.diverged) {
     std::fprintf(stderr, "formation: diverged at t = %.3f s: %s (telemetry %s, summary %s)\n",
                  s.end_time_s, s.divergence_reason.c_str(), telemetry_path.c_str(),

@@ -7,6 +7,7 @@
 
 #include "model.h"
 #include "simulation.h"
+#include "telemetry.h"
 
 namespace formation::cli {
 
@@ -34,9 +35,10 @@ struct FlightFlags {
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
 // Parses --gains and --delay (InputError naming the flag).
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);
-// Writes telemetry and summary, prints the one-line result, returns the exit status.
-int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunResult& result,
-                    const std::string& telemetry_path, const std::string& summary_path);
+// After a flight streamed into `telemetry`: writes the summary and commits the telemetry CSV
+// (both or, on a failure, neither), prints the one-line result, returns the exit status.
+int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& summary,
+                    TelemetryCsvWriter& telemetry, const std::string& summary_path);
 
 }  // namespace formation::cli
 

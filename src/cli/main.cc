@@ -1,15 +1,21 @@
 // formation: the command line. Each subcommand maps flags onto the library and errors onto the
 // exit statuses of cli/commands.h.
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "errors.h"
 
 int main(int argc, char** argv) {
+  // A MuJoCo warning ends the run it happens in (simulation.h); say it on stderr rather than
+  // MuJoCo's default stdout and MUJOCO_LOG.TXT in the working directory.
+  mju_user_warning = [](const char* message) {
+    std::fprintf(stderr, "formation: MuJoCo warning: %s\n", message);
+  };
   CLI::App app{"formation: delay-robust formation control of drones in MuJoCo"};
   app.require_subcommand(1);
   formation::cli::Commands commands = formation::cli::AddCommands(app);

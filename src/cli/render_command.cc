@@ -56,13 +56,17 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     // Every flag and destination is checked before the work starts; the check creates nothing.
     ValidateRenderOptions(fleet, render);
     CheckOutputPaths({{flags->out, "--out"}, {telemetry, "--telemetry"}, {summary, "--summary"}});
-    const RunResult result = Simulate(fleet, options);
+    // The CSV streams to a temporary file; the replay keeps the telemetry in memory.
+    TelemetryCsvWriter csv(telemetry, "--telemetry");
+    TelemetryRecorder recorder;
+    TelemetryFanOut sinks({&csv, &recorder});
+    const RunSummary result = Simulate(fleet, options, sinks);
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
-    if (result.summary.diverged) render.duration = 0;
-    ValidateRenderInput(fleet, result.telemetry, render);
-    const int status = WriteRunOutputs(fleet, options, result, telemetry, summary);
+    if (result.diverged) render.duration = 0;
+    ValidateRenderInput(fleet, recorder.telemetry, render);
+    const int status = WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
-    RenderVideo(fleet, result.telemetry, render);
+    RenderVideo(fleet, recorder.telemetry, render);
     return status;
   });
 }

@@ -26,8 +26,10 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
     const Fleet fleet = LoadFleet(ResolveModelPath(flags->model));
     const SimulationOptions options = ToSimulationOptions(*flags);
     CheckOutputPaths({{*telemetry, "--telemetry"}, {*summary, "--summary"}});
-    const RunResult result = Simulate(fleet, options);
-    return WriteRunOutputs(fleet, options, result, *telemetry, *summary);
+    // The telemetry streams into a temporary CSV as the fleet flies (constant memory).
+    TelemetryCsvWriter csv(*telemetry, "--telemetry");
+    const RunSummary result = Simulate(fleet, options, csv);
+    return WriteRunOutputs(fleet, options, result, csv, *summary);
   });
 }
 
