@@ -19,15 +19,35 @@ void EnsureParentDirectory(const std::string& path, const std::string& what) {
   std::error_code error;
   fs::create_directories(parent, error);
   if (error || !fs::is_directory(parent)) {
-    throw InputError(what + " '" + path + "': cannot create the folder '" + parent.string() +
-                     "'" + (error ? ": " + error.message() : ""));
+    throw InputError(what + " '" + path + "': cannot create the folder '" + parent.string() + "'" +
+                     (error ? ": " + error.message() : ""));
+  }
+}
+
+std::string FirstMissingFolder(const std::string& path) {
+  std::error_code error;
+  fs::path missing;
+  for (fs::path folder = fs::path(path).parent_path();
+       !folder.empty() && !fs::exists(folder, error); folder = folder.parent_path()) {
+    missing = folder;
+    if (folder == folder.parent_path()) break;
+  }
+  return missing.string();
+}
+
+void RemoveCreatedFolders(const std::string& path, const std::string& first_missing) {
+  if (first_missing.empty()) return;
+  std::error_code error;
+  for (fs::path folder = fs::path(path).parent_path(); !folder.empty();
+       folder = folder.parent_path()) {
+    if (!fs::remove(folder, error) || folder == fs::path(first_missing)) return;
   }
 }
 
 std::string TemporaryPathFor(const std::string& path) {
   const fs::path target(path);
-  return (target.parent_path() / ("." + target.filename().string() + ".partial-" +
-                                  std::to_string(::getpid())))
+  return (target.parent_path() /
+          ("." + target.filename().string() + ".partial-" + std::to_string(::getpid())))
       .string();
 }
 

@@ -11,6 +11,14 @@ namespace formation {
 // (the flag) and the path when it cannot be created or is not a folder.
 void EnsureParentDirectory(const std::string& path, const std::string& what);
 
+// The outermost folder on the way to `path` that does not exist yet (what EnsureParentDirectory
+// would create first), or "" when the parent exists.
+std::string FirstMissingFolder(const std::string& path);
+
+// Undoes EnsureParentDirectory after a failure: removes the folders from the parent of `path` up
+// to `first_missing` (from FirstMissingFolder before creating them), each only if it is empty.
+void RemoveCreatedFolders(const std::string& path, const std::string& first_missing);
+
 // A temporary name in the same folder as `path`, unique to this process.
 std::string TemporaryPathFor(const std::string& path);
 

@@ -38,12 +38,14 @@ void TelemetryFanOut::Add(const TelemetrySample& sample) {
 }
 
 TelemetryCsvWriter::TelemetryCsvWriter(const std::string& path, const std::string& what)
-    : path_(path), what_(what) {
+    : path_(path), what_(what), created_folder_(FirstMissingFolder(path)) {
   EnsureParentDirectory(path, what);
   temporary_ = TemporaryPathFor(path);
   file_ = std::fopen(temporary_.c_str(), "wb");
   if (!file_) {
-    throw InputError(what + " '" + path + "': cannot write it: " + std::strerror(errno));
+    const std::string reason = std::strerror(errno);
+    RemoveCreatedFolders(path_, created_folder_);
+    throw InputError(what + " '" + path + "': cannot write it: " + reason);
   }
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
 }
@@ -55,6 +57,7 @@ void TelemetryCsvWriter::Discard() {
   std::fclose(file_);
   file_ = nullptr;
   std::remove(temporary_.c_str());
+  RemoveCreatedFolders(path_, created_folder_);
 }
 
 void TelemetryCsvWriter::Write() {
@@ -97,9 +100,15 @@ void TelemetryCsvWriter::Commit() {
   file_ = nullptr;
   if (!flushed || !closed) {
     std::remove(temporary_.c_str());
+    RemoveCreatedFolders(path_, created_folder_);
     throw InputError(what_ + " '" + path_ + "': cannot write it: " + reason);
   }
-  CommitTemporaryFile(temporary_, path_, what_);
+  try {
+    CommitTemporaryFile(temporary_, path_, what_);
+  } catch (...) {
+    RemoveCreatedFolders(path_, created_folder_);
+    throw;
+  }
 }
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {

@@ -54,8 +54,9 @@ class TelemetryFanOut final : public TelemetrySink {
 };
 
 // Streams CSV rows into a temporary file beside `path` as they come, in constant memory;
-// Commit() renames it onto `path`. Destroyed uncommitted, it removes the temporary file, so a
-// failed run leaves nothing behind. Errors are InputErrors naming `what` (the flag) and the path.
+// Commit() renames it onto `path`. Destroyed uncommitted, it removes the temporary file and the
+// folders it created for it, so a failed run leaves nothing behind. Errors are InputErrors naming
+// `what` (the flag) and the path.
 class TelemetryCsvWriter final : public TelemetrySink {
  public:
   // Creates the folder of `path` if missing and opens the temporary file.
@@ -73,6 +74,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   void Write();
   void Discard();
   std::string path_, what_, temporary_;
+  std::string created_folder_;  // the outermost folder this writer created, or ""
   std::FILE* file_ = nullptr;
   std::string line_;
 };

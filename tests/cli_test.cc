@@ -241,14 +241,14 @@ TEST_F(CliTest, HugeDelayFliesOrExitsTwoNamingTheFlag) {
   const Outcome flies = Formation("run --delay const:1e9 --duration 1" + Outputs("long"));
   EXPECT_EQ(flies.status, 0) << flies.output;
   EXPECT_TRUE(fs::exists(Path("long.csv")));
-  const Outcome refused = Formation("run --delay const:1e9 --duration 86400" + Outputs("huge"));
+  const std::vector<std::string> before = Contents();
+  // Into folders that do not exist yet: the refusal must not leave them behind either.
+  const Outcome refused =
+      Formation("run --delay const:1e9 --duration 86400" + Outputs("new/deeper/huge"));
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("--delay"), std::string::npos) << refused.output;
   EXPECT_EQ(refused.output.find("internal error"), std::string::npos) << refused.output;
-  EXPECT_FALSE(fs::exists(Path("huge.csv")));
-  EXPECT_FALSE(fs::exists(Path("huge.json")));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2)
-      << "only long.csv and long.json";
+  EXPECT_EQ(Contents(), before) << "only long.csv and long.json";
 }
 
 // MuJoCo's warnings are errors: a pair whose grip blows up MuJoCo's acceleration (bad qacc,
