@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <regex>
 #include <string>
 #include <tuple>
@@ -9,6 +10,7 @@
 
 #include "errors.h"
 #include "fleet_xml.h"
+#include "mujoco_guard.h"
 
 namespace formation {
 namespace {
@@ -51,8 +53,7 @@ TEST(ModelTest, ActivationIndexIsTheThrust) {
 TEST(ModelTest, ShippedPentagonLoads) {
   const Fleet fleet = LoadFleet(FORMATION_SOURCE_DIR "/models/pentagon5.xml");
   ASSERT_EQ(fleet.size(), 5);
-  EXPECT_EQ(fleet.topology.neighbours,
-            (std::vector<std::vector<int>>{{1}, {2, 4}, {3}, {0}, {2}}));
+  EXPECT_EQ(fleet.topology.neighbours, (std::vector<std::vector<int>>{{1}, {2, 4}, {3}, {0}, {2}}));
   EXPECT_EQ(fleet.topology.informed, (std::vector<bool>{false, true, false, false, true}));
   for (const Drone& drone : fleet.drones) EXPECT_NEAR(drone.mass, 1.5, 1e-9);
   for (const Eigen::Vector2d& offset : fleet.offsets) EXPECT_NEAR(offset.norm(), 30, 1e-5);
@@ -61,7 +62,8 @@ TEST(ModelTest, ShippedPentagonLoads) {
 struct BadCase {
   std::string label;
   FleetXmlParts parts;
-  std::string expected;  // a regex the message must match
+  std::string expected;       // a regex the message must match
+  bool mujoco_warns = false;  // MuJoCo's parser warns too (tests/mujoco_guard.h)
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
@@ -92,6 +94,8 @@ class ModelErrorTest : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(ModelErrorTest, NamesFileAndField) {
   const BadCase& c = GetParam();
+  std::optional<testing::ExpectMujocoWarnings> warnings;
+  if (c.mujoco_warns) warnings.emplace();
   try {
     Load(c.parts);
     FAIL() << "accepted: " << c.label;
@@ -99,6 +103,7 @@ TEST_P(ModelErrorTest, NamesFileAndField) {
     EXPECT_TRUE(std::regex_search(error.what(), std::regex(c.expected))) << error.what();
     EXPECT_TRUE(std::string(error.what()).find("pair.xml") != std::string::npos) << error.what();
   }
+  if (warnings) EXPECT_GE(warnings->count(), 1) << "MuJoCo no longer warns: drop mujoco_warns";
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -111,9 +116,10 @@ INSTANTIATE_TEST_SUITE_P(
                         <joint name="b_y" type="slide" axis="0 1 0"/>
                         <joint name="b_yaw" type="hinge" axis="0 0 1"/>)"),
                 "joint 'b_x': expected a slide joint along world x"},
-        BadCase{"no thrust actuator",
-                With(&FleetXmlParts::drone_b_actuators, R"(<motor name="b_torque" joint="b_yaw"/>)"),
-                "actuator 'b_thrust_rate' not found"},
+        BadCase{
+            "no thrust actuator",
+            With(&FleetXmlParts::drone_b_actuators, R"(<motor name="b_torque" joint="b_yaw"/>)"),
+            "actuator 'b_thrust_rate' not found"},
         BadCase{"thrust without integrator",
                 With(&FleetXmlParts::drone_b_actuators,
                      R"(<motor name="b_torque" joint="b_yaw"/>
@@ -132,8 +138,7 @@ INSTANTIATE_TEST_SUITE_P(
                         <general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"),
                 "actuator 'b_torque': expected a <motor> on joint 'b_yaw'"},
-        BadCase{"no drones field",
-                WithCustom(R"(<text name="formation/drones" data="a b"/>)", ""),
+        BadCase{"no drones field", WithCustom(R"(<text name="formation/drones" data="a b"/>)", ""),
                 "missing <custom><text name=\"formation/drones\">"},
         BadCase{"unknown drone body", WithCustom(R"(data="a b")", R"(data="a c")"),
                 "body 'c' not found"},
@@ -145,8 +150,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"self-loop", WithCustom("a: b; b: a", "a: b; b: b"), "self-loop"},
         BadCase{"duplicate neighbour", WithCustom("a: b; b: a", "a: b b; b: a"),
                 "duplicate neighbour 'b'"},
-        BadCase{"no informed drone", WithCustom(R"(name="formation/informed" data="a")",
-                                                R"(name="formation/informed" data=" ")"),
+        BadCase{"no informed drone",
+                WithCustom(R"(name="formation/informed" data="a")",
+                           R"(name="formation/informed" data=" ")"),
                 "'formation/informed': expected at least one informed drone"},
         BadCase{"drone cut off from the informed one", WithCustom("a: b; b: a", "a: b; b:"),
                 "drones b cannot be reached from any informed drone"},
@@ -154,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(
                 WithCustom(R"(<text name="formation/drones")",
                            R"(<numeric name="formation/gains" size="4" data="1 nan 4 4"/>
                               <text name="formation/drones")"),
-                "formation/gains"},
+                "formation/gains", /*mujoco_warns=*/true},
         BadCase{"negative gain",
                 WithCustom(R"(<text name="formation/drones")",
                            R"(<numeric name="formation/gains" size="4" data="1 -3 4 4"/>
@@ -243,7 +249,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"no neighbours field",
                 WithCustom(R"(<text name="formation/neighbours" data="a: b; b: a"/>)", ""),
                 "missing <custom><text name=\"formation/neighbours\">"},
-        BadCase{"no informed field", WithCustom(R"(<text name="formation/informed" data="a"/>)", ""),
+        BadCase{"no informed field",
+                WithCustom(R"(<text name="formation/informed" data="a"/>)", ""),
                 "missing <custom><text name=\"formation/informed\">"},
         BadCase{"no offsets field",
                 WithCustom(R"(<numeric name="formation/offsets" size="4" data="5 0 -5 0"/>)", ""),
@@ -251,8 +258,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"offsets too long",
                 WithCustom(R"(size="4" data="5 0 -5 0")", R"(size="6" data="5 0 -5 0 1 1")"),
                 "'formation/offsets': expected 4 numbers"},
-        BadCase{"unknown informed drone", WithCustom(R"(name="formation/informed" data="a")",
-                                                     R"(name="formation/informed" data="q")"),
+        BadCase{"unknown informed drone",
+                WithCustom(R"(name="formation/informed" data="a")",
+                           R"(name="formation/informed" data="q")"),
                 "'formation/informed': unknown drone 'q'"},
         BadCase{"informed drone listed twice",
                 WithCustom(R"(name="formation/informed" data="a")",
@@ -287,12 +295,14 @@ INSTANTIATE_TEST_SUITE_P(
                            R"(<numeric name="formation/delay_rate_bound" size="1" data="-0.1"/>
                               <text name="formation/drones")"),
                 "'formation/delay_rate_bound': expected 0 <= d < 1"},
-        BadCase{"only the empty key that <size nkey> reserves",
-                FleetXmlParts{.custom = FleetXmlParts{}.custom + R"(</custom><size nkey="1"/><custom>)",
-                              .keyframe = ""},
-                "no <keyframe>.*the first key is empty"},
-        BadCase{"zero target speed", WithCustom(R"(name="formation/target_speed" size="1" data="20")",
-                                                R"(name="formation/target_speed" size="1" data="0")"),
+        BadCase{
+            "only the empty key that <size nkey> reserves",
+            FleetXmlParts{.custom = FleetXmlParts{}.custom + R"(</custom><size nkey="1"/><custom>)",
+                          .keyframe = ""},
+            "no <keyframe>.*the first key is empty"},
+        BadCase{"zero target speed",
+                WithCustom(R"(name="formation/target_speed" size="1" data="20")",
+                           R"(name="formation/target_speed" size="1" data="0")"),
                 "'formation/target_speed': expected a speed > 0"}),
     [](const auto& info) {
       std::string name = info.param.label;
@@ -364,7 +374,8 @@ TEST(ModelTest, InitialStateFieldsFillTheReservedKey) {
 TEST(ModelTest, InitialStateFieldsNeedAReservedKeyAndEveryDrone) {
   const std::string both = R"(<numeric name="formation/initial/a" size="7" data="3 1 0 20 0 0 0"/>
       <numeric name="formation/initial/b" size="7" data="4 -1 0 21 0 0 0"/>)";
-  const std::string only_a = R"(<numeric name="formation/initial/a" size="7" data="3 1 0 20 0 0 0"/>)";
+  const std::string only_a =
+      R"(<numeric name="formation/initial/a" size="7" data="3 1 0 20 0 0 0"/>)";
   const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
       {"", both, "formation/initial/a': expected <size nkey"},
       {R"(<key name="initial" qpos="0 1 0 0 -1 0"/>)", both, "also has a <key name=\"initial\">"},
@@ -398,11 +409,13 @@ TEST(ModelTest, MissingFileIsNamed) {
 
 TEST(ModelTest, MujocoMessageCarriesTheLine) {
   try {
-    CompileMjcfString("<mujoco>\n<worldbody>\n<geom type='sphere' size='x'/>\n</worldbody>\n</mujoco>",
-                      "broken.xml");
+    CompileMjcfString(
+        "<mujoco>\n<worldbody>\n<geom type='sphere' size='x'/>\n</worldbody>\n</mujoco>",
+        "broken.xml");
     FAIL();
   } catch (const InputError& error) {
-    EXPECT_TRUE(std::regex_search(error.what(), std::regex("broken.xml[\\s\\S]*line"))) << error.what();
+    EXPECT_TRUE(std::regex_search(error.what(), std::regex("broken.xml[\\s\\S]*line")))
+        << error.what();
   }
 }
 
