@@ -4,13 +4,21 @@
 //   analysis_bench --ring        also the 20-drone ring: exact margin, one Theorem 1 SDP at
 //                                T = tau*/2 and at tau* (minutes)
 //   analysis_bench --ring-tmax   also the 20-drone Theorem 1 T_max search (tens of minutes)
+//   analysis_bench --smallgain [FLEET.xml ...]
+//                                the small-gain certificate (small_gain.h) on the pentagon
+//                                (1, 3, 4, 4) and the classic system against their Theorem 2
+//                                figures, then on each fleet file: unscaled and scaled T with
+//                                wall/CPU times, and the exact margin by the n x n sweep with
+//                                its check (targets: ring20 < 5 s and < 2 s, 100 drones < 60 s)
 #include <algorithm>
 #include <chrono>
+#include <complex>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "analysis/analysis_report.h"
@@ -18,8 +26,10 @@
 #include "analysis/blas_threads.h"
 #include "analysis/delay_margin.h"
 #include "analysis/lmi.h"
+#include "analysis/small_gain.h"
 #include "analysis/tmax.h"
 #include "delay_systems.h"
+#include "model.h"
 
 namespace formation {
 namespace {
@@ -134,6 +144,66 @@ void Ring(bool full_search) {
   }
 }
 
+void PrintSmallGain(const char* name, const SmallGainResult& r, double wall, double cpu,
+                    double reference) {
+  std::printf(
+      "%-28s small-gain %-13s T %.5f s (unscaled %.5f s, scaling %s)  wall %.2f s cpu %.2f s "
+      "(scaling %.2f s, verify %.2f s, %d Hamiltonian tests of %dx%d)",
+      name, ToString(r.status).c_str(), r.t_max_s, r.unscaled_t_s, ToString(r.scaling).c_str(),
+      wall, cpu, r.scaling_seconds, r.verify_seconds, r.hamiltonian_tests, 2 * r.states,
+      2 * r.states);
+  if (reference > 0.0) {
+    std::printf("  vs Theorem 2 %.4f s: %+.2f %%", reference, 100.0 * (r.t_max_s / reference - 1));
+  }
+  std::printf("\n");
+}
+
+void SmallGain(const std::vector<std::string>& fleets) {
+  SmallGainResult result;
+  double cpu = 0.0, wall = 0.0;
+  wall = Seconds([&] { result = SmallGainTmax(testing::Pentagon(), Gains{1, 3, 4, 4}); }, &cpu);
+  PrintSmallGain("pentagon (1, 3, 4, 4)", result, wall, cpu, 0.2235);
+  wall = Seconds([&] { result = SmallGainTmax(testing::Benchmark()); }, &cpu);
+  PrintSmallGain("classic A, B", result, wall, cpu, 0.9946);
+  for (const std::string& path : fleets) {
+    const Fleet fleet = LoadFleet(path);
+    wall = Seconds([&] { result = SmallGainTmax(fleet.topology, fleet.gains); }, &cpu);
+    PrintSmallGain(path.c_str(), result, wall, cpu, 0.0);
+    DelayMarginResult margin;
+    double margin_cpu = 0.0, check_cpu = 0.0;
+    const double margin_wall =
+        Seconds([&] { margin = ExactConsensusMargin(fleet.topology, fleet.gains); }, &margin_cpu);
+    bool checked = false;
+    const double check_wall = Seconds(
+        [&] { checked = VerifyConsensusMargin(fleet.topology, fleet.gains, margin); }, &check_cpu);
+    std::printf(
+        "%-28s exact margin %.5f s at %.4f rad/s (%d crossings located)  wall %.2f s cpu %.2f s; "
+        "check %s wall %.2f s cpu %.2f s\n",
+        "", margin.tau_s, margin.omega_rad_s, margin.crossing_frequencies, margin_wall, margin_cpu,
+        checked ? "passed" : "FAILED", check_wall, check_cpu);
+    bool below_ok = false, above_ok = false;
+    const std::complex<double> s0(0.0, margin.omega_rad_s);
+    const auto below =
+        RefineConsensusRoot(fleet.topology, fleet.gains, 0.999 * margin.tau_s, s0, &below_ok);
+    const auto above =
+        RefineConsensusRoot(fleet.topology, fleet.gains, 1.001 * margin.tau_s, s0, &above_ok);
+    std::printf(
+        "%-28s check parts: direction %.4g; root at 0.999 tau* %.3g%+.6gj (%s), at 1.001 tau* "
+        "%.3g%+.6gj (%s); right-half-plane roots %d below, %d above\n",
+        "", margin.direction, below.real(), below.imag(), below_ok ? "converged" : "not converged",
+        above.real(), above.imag(), above_ok ? "converged" : "not converged",
+        ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 0.999 * margin.tau_s),
+        ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 1.001 * margin.tau_s));
+    if (fleet.size() <= 20) {
+      DelayMarginResult generic;
+      const double generic_wall = Seconds(
+          [&] { generic = ExactDelayMargin(ReducedConsensusSystem(fleet.topology, fleet.gains)); });
+      std::printf("%-28s (3n-1)-state sweep: %.5f s, wall %.2f s\n", "", generic.tau_s,
+                  generic_wall);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace formation
 
@@ -143,6 +213,10 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("BLAS: %s, %d thread(s)\n", formation::BlasLibrary().c_str(),
               formation::BlasThreads());
+  if (argc > 1 && std::strcmp(argv[1], "--smallgain") == 0) {
+    formation::SmallGain(std::vector<std::string>(argv + 2, argv + argc));
+    return 0;
+  }
   formation::Figures();
   formation::Pentagons();
   if (ring) formation::Ring(ring_tmax);

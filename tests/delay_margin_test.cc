@@ -100,3 +100,56 @@ TEST(DelayMarginTest, PseudospectralRootsConvergeToTheCharacteristicRoots) {
 
 }  // namespace
 }  // namespace formation
+
+namespace formation {
+namespace {
+
+// The n x n characteristic matrix gives the margin of the (3n - 1)-state sweep, for the project's
+// pentagon gains and for gains that cross at another frequency.
+TEST(ConsensusMarginTest, MatchesTheStateSpaceSweep) {
+  for (const Gains& gains : {Gains{1, 3, 4, 4}, Gains{0.5, 2, 4, 4}, Gains{2.5, 10, 5.9, 10}}) {
+    const DelayMarginResult generic = ExactDelayMargin(ReducedConsensusSystem(Pentagon(), gains));
+    const DelayMarginResult scaled = ExactConsensusMargin(Pentagon(), gains);
+    ASSERT_EQ(scaled.status, DelayMarginStatus::kFound);
+    EXPECT_NEAR(scaled.tau_s, generic.tau_s, 1e-9 * generic.tau_s) << gains.k1;
+    EXPECT_NEAR(scaled.omega_rad_s, generic.omega_rad_s, 1e-6 * generic.omega_rad_s);
+    EXPECT_GT(scaled.direction, 0.0);
+    EXPECT_TRUE(VerifyConsensusMargin(Pentagon(), gains, scaled));
+  }
+}
+
+// The argument principle counts no root in Re s > 0 below the margin and the crossing pair above.
+TEST(ConsensusMarginTest, ArgumentPrincipleCountsTheCrossingPair) {
+  const Gains gains{1, 3, 4, 4};
+  const DelayMarginResult margin = ExactConsensusMargin(Pentagon(), gains);
+  EXPECT_EQ(ConsensusRightHalfPlaneRoots(Pentagon(), gains, 0.5 * margin.tau_s), 0);
+  EXPECT_EQ(ConsensusRightHalfPlaneRoots(Pentagon(), gains, 1.01 * margin.tau_s), 2);
+  // Far above, more roots have crossed (the count agrees with the pseudospectral spectrum).
+  const DelaySystem system = ReducedConsensusSystem(Pentagon(), gains);
+  const Eigen::VectorXcd roots = PseudospectralRoots(system, 3.0 * margin.tau_s, 24);
+  int right = 0;
+  for (const auto& r : roots) right += r.real() > 1e-6 ? 1 : 0;
+  EXPECT_EQ(ConsensusRightHalfPlaneRoots(Pentagon(), gains, 3.0 * margin.tau_s), right);
+}
+
+// Twin: a wrong margin (10 % low, or its frequency off) fails the check.
+TEST(ConsensusMarginTest, CheckRefusesAWrongMargin) {
+  const Gains gains{1, 3, 4, 4};
+  DelayMarginResult margin = ExactConsensusMargin(Pentagon(), gains);
+  ASSERT_TRUE(VerifyConsensusMargin(Pentagon(), gains, margin));
+  DelayMarginResult low = margin;
+  low.tau_s *= 0.9;
+  EXPECT_FALSE(VerifyConsensusMargin(Pentagon(), gains, low));
+  DelayMarginResult high = margin;
+  high.tau_s *= 1.1;
+  EXPECT_FALSE(VerifyConsensusMargin(Pentagon(), gains, high));
+}
+
+TEST(ConsensusMarginTest, UnstableWithoutDelay) {
+  const DelayMarginResult margin = ExactConsensusMargin(Pentagon(), Gains{2, 2, 2.5, 4});
+  EXPECT_EQ(margin.status, DelayMarginStatus::kUnstableWithoutDelay);
+  EXPECT_EQ(margin.tau_s, 0.0);
+}
+
+}  // namespace
+}  // namespace formation

@@ -35,13 +35,15 @@ add_library(formation_analysis STATIC
   analyze.cc
   blas_threads.cc
   delay_margin.cc
+  dense_eigen.cc
   delay_system.cc
   delay_verdict.cc
   lmi.cc
   sdp.cc
+  small_gain.cc
   tmax.cc
 )
 target_include_directories(formation_analysis PRIVATE ${CSDP_INCLUDE_DIR})
 target_link_libraries(formation_analysis
   PUBLIC formation_core Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE formation_csdp ${CMAKE_DL_LIBS})
+  PRIVATE formation_csdp LAPACK::LAPACK ${CMAKE_DL_LIBS})

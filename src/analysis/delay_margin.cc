@@ -4,9 +4,12 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "analysis/dense_eigen.h"
 
 namespace formation {
 namespace {
@@ -20,22 +23,30 @@ struct SweepPoint {
   Eigen::VectorXcd mu;
 };
 
-SweepPoint EvaluateSweep(const DelaySystem& system, double omega) {
+// The eigenvalues mu of M(omega) whose unit-circle crossings the sweep locates.
+using MuFunction = std::function<Eigen::VectorXcd(double omega)>;
+
+SweepPoint EvaluateSweep(const MuFunction& mu_of, double omega) {
+  SweepPoint point;
+  point.omega = omega;
+  point.mu = mu_of(omega);
+  point.dist = std::numeric_limits<double>::infinity();
+  for (const Complex& mu : point.mu) {
+    if (std::abs(mu) > 1.0) ++point.count;
+    point.dist = std::min(point.dist, std::abs(std::abs(mu) - 1.0));
+  }
+  return point;
+}
+
+// mu = eig (j omega I - A)^-1 B.
+Eigen::VectorXcd StateSpaceMu(const DelaySystem& system, double omega) {
   const int n = system.size();
   for (int attempt = 0;; ++attempt) {
     Eigen::MatrixXcd t = Complex(0.0, omega) * Eigen::MatrixXcd::Identity(n, n);
     t -= system.A.cast<Complex>();
     const Eigen::MatrixXcd m = t.partialPivLu().solve(system.B.cast<Complex>());
     if (m.allFinite() || attempt == 3) {
-      SweepPoint point;
-      point.omega = omega;
-      point.mu = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues();
-      point.dist = std::numeric_limits<double>::infinity();
-      for (const Complex& mu : point.mu) {
-        if (std::abs(mu) > 1.0) ++point.count;
-        point.dist = std::min(point.dist, std::abs(std::abs(mu) - 1.0));
-      }
-      return point;
+      return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues();
     }
     omega *= 1.0 + 1e-9;  // j omega is an eigenvalue of A: step off it
   }
@@ -48,23 +59,64 @@ struct Crossing {
 
 class Sweeper {
  public:
-  explicit Sweeper(const DelaySystem& system) : system_(system) {}
+  explicit Sweeper(MuFunction mu_of) : mu_of_(std::move(mu_of)) {}
 
   // A grid cell [a, b]: locate its count changes; a cell whose eigenvalues come close to the unit
   // circle at both ends without a change may hide a pair of crossings, so it is subdivided (up
   // to twice, into 4) first.
   void Cell(const SweepPoint& a, const SweepPoint& b, int depth) {
     if (a.count != b.count) {
-      Locate(a, b);
+      pending_.push_back({a, b});
     } else if (depth < 2 && std::max(a.dist, b.dist) < 0.05) {
       SweepPoint left = a;
       for (int i = 1; i <= 4; ++i) {
         const SweepPoint right =
-            i == 4 ? b : EvaluateSweep(system_, a.omega + (b.omega - a.omega) * i / 4);
+            i == 4 ? b : EvaluateSweep(mu_of_, a.omega + (b.omega - a.omega) * i / 4);
         Cell(left, right, depth + 1);
         left = right;
       }
     }
+  }
+
+  // Locates the cells whose count changed: all of them, or (prioritised) in the order of an
+  // estimate of their crossing delay, (smallest arg mu of the k + 1 eigenvalues closest to the
+  // circle at either end, k the count's change, - 0.3 rad) / the cell's upper frequency, until
+  // that estimate exceeds the smallest delay located. A heuristic (an eigenvalue's argument moves
+  // by less than 0.3 rad across a cell of the 200-per-decade grid); the check catches a miss.
+  void LocatePending(bool prioritised) {
+    if (!prioritised) {
+      for (const auto& [a, b] : pending_) Locate(a, b);
+      pending_.clear();
+      return;
+    }
+    std::vector<std::pair<double, size_t>> order;
+    for (size_t i = 0; i < pending_.size(); ++i) {
+      double estimate = std::numeric_limits<double>::infinity();
+      const auto& [a, b] = pending_[i];
+      const size_t take = std::abs(b.count - a.count) + 1;
+      for (const SweepPoint* p : {&a, &b}) {
+        std::vector<Complex> mus(p->mu.begin(), p->mu.end());
+        std::sort(mus.begin(), mus.end(), [](Complex x, Complex y) {
+          return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
+        });
+        for (size_t k = 0; k < take && k < mus.size(); ++k) {
+          double angle = std::arg(mus[k]);
+          if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+          estimate = std::min(estimate, std::max(0.0, angle - 0.3) / b.omega);
+        }
+      }
+      order.push_back({std::isfinite(estimate) ? estimate : 0.0, i});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [estimate, i] : order) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Crossing& c : crossings_) {
+        if (c.tau > 1e-12) best = std::min(best, c.tau);
+      }
+      if (estimate > best) break;
+      Locate(pending_[i].first, pending_[i].second);
+    }
+    pending_.clear();
   }
 
   const std::vector<Crossing>& crossings() const { return crossings_; }
@@ -80,14 +132,14 @@ class Sweeper {
       return;
     }
     ++evaluations_;
-    const SweepPoint m = EvaluateSweep(system_, 0.5 * (a.omega + b.omega));
+    const SweepPoint m = EvaluateSweep(mu_of_, 0.5 * (a.omega + b.omega));
     Locate(a, m);
     Locate(m, b);
   }
 
   void Record(const SweepPoint& a, const SweepPoint& b) {
     const double omega = 0.5 * (a.omega + b.omega);
-    SweepPoint p = EvaluateSweep(system_, omega);
+    SweepPoint p = EvaluateSweep(mu_of_, omega);
     const int changes = std::abs(b.count - a.count);
     std::vector<Complex> mus(p.mu.begin(), p.mu.end());
     std::sort(mus.begin(), mus.end(), [](Complex x, Complex y) {
@@ -100,10 +152,57 @@ class Sweeper {
     }
   }
 
-  const DelaySystem& system_;
+  MuFunction mu_of_;
+  std::vector<std::pair<SweepPoint, SweepPoint>> pending_;
   std::vector<Crossing> crossings_;
   int evaluations_ = 0;
 };
+
+// The sweep over [omega_max 10^-decades, omega_max] and the polish of the first crossing (see
+// the header); `refine` is Newton's method on the characteristic equation at a delay.
+using RootRefiner = std::function<Complex(double tau, Complex s0, bool* converged)>;
+
+void SweepForMargin(const MuFunction& mu_of, const RootRefiner& refine, double omega_max,
+                    const DelayMarginOptions& options, DelayMarginResult* out) {
+  DelayMarginResult& result = *out;
+  const int points = static_cast<int>(std::ceil(options.points_per_decade * options.decades));
+  Sweeper sweeper(mu_of);
+  SweepPoint previous = EvaluateSweep(mu_of, omega_max * std::pow(10.0, -options.decades));
+  for (int i = 1; i <= points; ++i) {
+    const double omega = omega_max * std::pow(10.0, -options.decades * (1.0 - double(i) / points));
+    const SweepPoint current = EvaluateSweep(mu_of, omega);
+    sweeper.Cell(previous, current, 0);
+    previous = current;
+  }
+  sweeper.LocatePending(options.prioritised);
+  result.crossing_frequencies = static_cast<int>(sweeper.crossings().size());
+  const Crossing* first = nullptr;
+  for (const Crossing& c : sweeper.crossings()) {
+    if (c.tau > 1e-12 && (first == nullptr || c.tau < first->tau)) first = &c;
+  }
+  if (first == nullptr) return;  // stable for all constant delays
+  result.status = DelayMarginStatus::kFound;
+  result.tau_s = first->tau;
+  result.omega_rad_s = first->omega;
+  // Polish on the characteristic equation: Newton for the root near j omega, its direction
+  // d Re s / d tau by central differences, and one Newton step on tau putting it on the axis.
+  bool converged = false;
+  const Complex s = refine(result.tau_s, Complex(0.0, first->omega), &converged);
+  if (converged && std::abs(s.imag() - first->omega) < 1e-6 * (1.0 + first->omega)) {
+    const double h = 1e-6 * result.tau_s;
+    bool ok_plus = false, ok_minus = false;
+    const Complex plus = refine(result.tau_s + h, s, &ok_plus);
+    const Complex minus = refine(result.tau_s - h, s, &ok_minus);
+    if (ok_plus && ok_minus) {
+      result.direction = (plus.real() - minus.real()) / (2.0 * h);
+      if (result.direction != 0.0) {
+        const double corrected = result.tau_s - s.real() / result.direction;
+        if (std::abs(corrected - result.tau_s) < 1e-6 * result.tau_s) result.tau_s = corrected;
+      }
+      result.omega_rad_s = s.imag();
+    }
+  }
+}
 
 Eigen::MatrixXd ChebyshevDifferentiation(int n, Eigen::VectorXd* nodes) {
   // Trefethen, Spectral Methods in MATLAB, cheb.m: x_j = cos(pi j / n), j = 0..n.
@@ -221,43 +320,186 @@ DelayMarginResult ExactDelayMargin(const DelaySystem& system, const DelayMarginO
   const double norm_b = svd_b.singularValues()(0);
   if (norm_b == 0.0) return result;  // no delayed term
   const double omega_max = 1.01 * (svd_a.singularValues()(0) + norm_b);
-  const int points = static_cast<int>(std::ceil(options.points_per_decade * options.decades));
-  Sweeper sweeper(system);
-  SweepPoint previous = EvaluateSweep(system, omega_max * std::pow(10.0, -options.decades));
-  for (int i = 1; i <= points; ++i) {
-    const double omega = omega_max * std::pow(10.0, -options.decades * (1.0 - double(i) / points));
-    const SweepPoint current = EvaluateSweep(system, omega);
-    sweeper.Cell(previous, current, 0);
-    previous = current;
-  }
-  result.crossing_frequencies = static_cast<int>(sweeper.crossings().size());
-  const Crossing* first = nullptr;
-  for (const Crossing& c : sweeper.crossings()) {
-    if (c.tau > 1e-12 && (first == nullptr || c.tau < first->tau)) first = &c;
-  }
-  if (first == nullptr) return result;  // stable for all constant delays
-  result.status = DelayMarginStatus::kFound;
-  result.tau_s = first->tau;
-  result.omega_rad_s = first->omega;
-  // Polish on the characteristic equation: Newton for the root near j omega, its direction
-  // d Re s / d tau by central differences, and one Newton step on tau putting it on the axis.
-  bool converged = false;
-  const Complex s = RefineRoot(system, result.tau_s, Complex(0.0, first->omega), &converged);
-  if (converged && std::abs(s.imag() - first->omega) < 1e-6 * (1.0 + first->omega)) {
-    const double h = 1e-6 * result.tau_s;
-    bool ok_plus = false, ok_minus = false;
-    const Complex plus = RefineRoot(system, result.tau_s + h, s, &ok_plus);
-    const Complex minus = RefineRoot(system, result.tau_s - h, s, &ok_minus);
-    if (ok_plus && ok_minus) {
-      result.direction = (plus.real() - minus.real()) / (2.0 * h);
-      if (result.direction != 0.0) {
-        const double corrected = result.tau_s - s.real() / result.direction;
-        if (std::abs(corrected - result.tau_s) < 1e-6 * result.tau_s) result.tau_s = corrected;
-      }
-      result.omega_rad_s = s.imag();
-    }
-  }
+  SweepForMargin([&system](double omega) { return StateSpaceMu(system, omega); },
+                 [&system](double tau, Complex s0, bool* converged) {
+                   return RefineRoot(system, tau, s0, converged);
+                 },
+                 omega_max, options, &result);
   return result;
+}
+
+namespace {
+
+// The formation loop's matrices: L, V = k2 L + k4 H, and Q(s), Q'(s), s^3 I + e^{-s tau} Q(s).
+struct ConsensusMatrices {
+  ConsensusMatrices(const Topology& topology, const Gains& g)
+      : l(InNeighbourLaplacian(topology).cast<Complex>()),
+        v(g.k2 * l + g.k4 * InformedMatrix(topology).cast<Complex>()),
+        gains(g) {}
+  Eigen::MatrixXcd Q(Complex s) const {
+    Eigen::MatrixXcd q = s * v + gains.k1 * l;
+    q.diagonal().array() += gains.k3 * s * s;
+    return q;
+  }
+  Eigen::MatrixXcd l, v;
+  Gains gains;
+};
+
+// sqrt(|M|_1 |M|_inf) >= |M|_2.
+double NormBound(const Eigen::MatrixXcd& m) {
+  const double one = m.cwiseAbs().colwise().sum().maxCoeff();
+  const double inf = m.cwiseAbs().rowwise().sum().maxCoeff();
+  return std::sqrt(one * inf);
+}
+
+// The positive root of w^3 = c2 w^2 + c1 w + c0 (all c >= 0), by bisection.
+double CubicRoot(double c2, double c1, double c0) {
+  double lo = 0.0, hi = 1.0 + c2 + std::sqrt(c1) + std::cbrt(c0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (mid * mid * mid > c2 * mid * mid + c1 * mid + c0 ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// log det of a square complex matrix (imaginary part: the phase, up to 2 pi).
+Complex LogDet(const Eigen::MatrixXcd& m) {
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(m);
+  Complex sum = lu.permutationP().determinant() < 0 ? Complex(0.0, std::numbers::pi) : 0.0;
+  for (int i = 0; i < m.rows(); ++i) sum += std::log(lu.matrixLU()(i, i));
+  return sum;
+}
+
+}  // namespace
+
+std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& gains, double tau,
+                                         std::complex<double> s0, bool* converged,
+                                         int max_iterations) {
+  const ConsensusMatrices c(topology, gains);
+  Complex s = s0;
+  bool done = false;
+  for (int k = 0; k < max_iterations && !done; ++k) {
+    const Complex delay = std::exp(-s * tau);
+    const Eigen::MatrixXcd q = c.Q(s);
+    Eigen::MatrixXcd t = delay * q;
+    t.diagonal().array() += s * s * s;
+    Eigen::MatrixXcd dq = c.v;
+    dq.diagonal().array() += 2.0 * gains.k3 * s;
+    Eigen::MatrixXcd dt = delay * (dq - tau * q);
+    dt.diagonal().array() += 3.0 * s * s;
+    const Complex trace = t.partialPivLu().solve(dt).trace();
+    if (!std::isfinite(trace.real()) || !std::isfinite(trace.imag()) || std::abs(trace) == 0.0) {
+      done = true;
+      break;
+    }
+    const Complex step = -1.0 / trace;
+    s += step;
+    done = std::abs(step) <= 1e-13 * (1.0 + std::abs(s));
+  }
+  if (converged != nullptr) *converged = done;
+  return s;
+}
+
+DelayMarginResult ExactConsensusMargin(const Topology& topology, const Gains& gains,
+                                       DelayMarginOptions options) {
+  if (options.points_per_decade < 1 || !(options.decades > 0.0)) {
+    throw std::invalid_argument("ExactConsensusMargin: points_per_decade >= 1, decades > 0");
+  }
+  const DelaySystem reduced = ReducedConsensusSystem(topology, gains);
+  DelayMarginResult result;
+  int info = 0;
+  const Eigen::MatrixXd closed = reduced.A + reduced.B;
+  const Eigen::VectorXcd eig = DenseEigenvalues(closed, &info);
+  if (info != 0) throw std::runtime_error("ExactConsensusMargin: LAPACK failed (delay-free loop)");
+  result.spectral_abscissa = eig.real().maxCoeff();
+  if (!(result.spectral_abscissa < -1e-9 * (1.0 + closed.norm()))) {
+    result.status = DelayMarginStatus::kUnstableWithoutDelay;
+    result.tau_s = 0.0;
+    return result;
+  }
+  const ConsensusMatrices c(topology, gains);
+  const double omega_max = 1.01 * CubicRoot(gains.k3, NormBound(c.v), gains.k1 * NormBound(c.l));
+  options.prioritised = true;
+  SweepForMargin(
+      [&c](double omega) {
+        const Complex s(0.0, omega);
+        const Eigen::MatrixXcd m = -c.Q(s) / (s * s * s);
+        int status = 0;
+        Eigen::VectorXcd mu = DenseEigenvalues(m, &status);
+        if (status != 0) mu = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues();
+        return mu;
+      },
+      [&](double tau, Complex s0, bool* converged) {
+        return RefineConsensusRoot(topology, gains, tau, s0, converged);
+      },
+      omega_max, options, &result);
+  return result;
+}
+
+int ConsensusRightHalfPlaneRoots(const Topology& topology, const Gains& gains, double tau) {
+  const ConsensusMatrices c(topology, gains);
+  // arg f(j w), f = det(s^3 I + e^{-s tau} Q) / det(s^3 I + Q): f(0) = 1 (the zero mode cancels)
+  // and f -> 1 as |s| -> infinity in Re s >= 0.
+  auto phase = [&](double omega) {
+    const Complex s(0.0, omega);
+    const Eigen::MatrixXcd q = c.Q(s);
+    Eigen::MatrixXcd num = std::exp(-s * tau) * q, den = q;
+    num.diagonal().array() += s * s * s;
+    den.diagonal().array() += s * s * s;
+    return (LogDet(num) - LogDet(den)).imag();
+  };
+  auto wrap = [](double a) { return std::remainder(a, 2.0 * std::numbers::pi); };
+  // Beyond omega_hi, |E| < 1 for f = det(I + E), E = (e^{-s tau} - 1) Q (s^3 I + Q)^{-1}: every
+  // eigenvalue of I + E stays in the disc |z - 1| < 1, so the remaining phase is -sum arg(1 + e_i).
+  const double omega_hi =
+      CubicRoot(4.0 * gains.k3, 4.0 * NormBound(c.v), 4.0 * gains.k1 * NormBound(c.l));
+  double omega = 1e-6 * omega_hi;
+  double total = wrap(phase(omega));  // f(j omega) ~ 1 there: the principal branch
+  double step = 1e-3 * omega;
+  double last = total;
+  for (int steps = 0; omega < omega_hi; ++steps) {
+    if (steps > 200000) return -1;
+    const double next = std::min(omega + step, omega_hi);
+    const double value = phase(next);
+    const double change = wrap(value - last);
+    if (std::abs(change) > std::numbers::pi / 8.0) {
+      step *= 0.5;
+      if (step < 1e-12 * omega) return -1;
+      continue;
+    }
+    total += change;
+    last = value;
+    omega = next;
+    step *= 1.5;
+  }
+  const Complex s(0.0, omega_hi);
+  const Eigen::MatrixXcd q = c.Q(s);
+  Eigen::MatrixXcd den = q;
+  den.diagonal().array() += s * s * s;
+  const Eigen::MatrixXcd e =
+      (std::exp(-s * tau) - 1.0) * den.transpose().partialPivLu().solve(q.transpose()).transpose();
+  int status = 0;
+  const Eigen::VectorXcd eig = DenseEigenvalues(e, &status);
+  if (status != 0) return -1;
+  double tail = 0.0;
+  for (const Complex& x : eig) tail -= std::arg(1.0 + x);
+  // The contour (the axis upwards, closed through Re s > 0) is clockwise: N = -winding; the
+  // lower half axis mirrors the upper one (real coefficients).
+  const double winding = 2.0 * (total + tail) / (2.0 * std::numbers::pi);
+  return static_cast<int>(std::lround(-winding));
+}
+
+bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
+                           const DelayMarginResult& margin) {
+  if (margin.status != DelayMarginStatus::kFound) return false;
+  const double tau = margin.tau_s;
+  const Complex s0(0.0, margin.omega_rad_s);
+  bool ok_below = false, ok_above = false;
+  const Complex below = RefineConsensusRoot(topology, gains, (1.0 - 1e-3) * tau, s0, &ok_below);
+  const Complex above = RefineConsensusRoot(topology, gains, (1.0 + 1e-3) * tau, s0, &ok_above);
+  if (!ok_below || !ok_above || !(below.real() < 0.0) || !(above.real() > 0.0)) return false;
+  return ConsensusRightHalfPlaneRoots(topology, gains, (1.0 - 1e-3) * tau) == 0 &&
+         ConsensusRightHalfPlaneRoots(topology, gains, (1.0 + 1e-3) * tau) > 0;
 }
 
 }  // namespace formation

@@ -33,6 +33,8 @@
 #include <string>
 
 #include "analysis/delay_system.h"
+#include "gains.h"
+#include "graph.h"
 
 namespace formation {
 
@@ -42,6 +44,10 @@ std::string ToString(DelayMarginStatus status);
 struct DelayMarginOptions {
   int points_per_decade = 200;  // sweep grid density
   double decades = 6.0;         // sweep over [omega_max 10^-decades, omega_max]
+  // Locate only the count changes that can hold the smallest delay (estimated from the cell's
+  // eigenvalues, see delay_margin.cc): large fleets have hundreds of crossing frequencies, of
+  // which only the first matters. crossing_frequencies then counts the located ones.
+  bool prioritised = false;
 };
 
 struct DelayMarginResult {
@@ -71,6 +77,44 @@ std::complex<double> RefineRoot(const DelaySystem& system, double tau, std::comp
 // rightmost refined by Newton.
 std::complex<double> RightmostRoot(const DelaySystem& system, double tau, int nodes = 16,
                                    int candidates = 8);
+
+// ---- The formation loop at scale: the n x n characteristic matrix ----
+//
+// For the formation loop (delay_system.h) the companion structure gives
+//
+//    det(sI - A - B e^{-s tau}) = det(s^3 I + e^{-s tau} Q(s)) = s det(sI - Ar - Br e^{-s tau}),
+//    Q(s) = k3 s^2 I + s (k2 L + k4 H) + k1 L,
+//
+// so for s = j omega != 0 the roots of the reduced (3n - 1) loop are those of the n x n matrix,
+// and the sweep runs on mu = eig(M(omega)), M(omega) = -Q(j omega) / (j omega)^3 (the nonzero
+// eigenvalues of (j omega I - A)^{-1} B; LAPACK zhseqr), prioritised. The same argument bounds the
+// sweep: |mu| <= (k3 w^2 + |k2 L + k4 H| w + k1 |L|) / w^3 < 1 above the positive root omega_max of
+// w^3 = k3 w^2 + |k2 L + k4 H| w + k1 |L| (2-norms bounded by sqrt(|.|_1 |.|_inf)). The zero mode
+// (s = 0, a root for every tau) is never on the sweep (omega > 0). Newton's method works on det of
+// the n x n matrix (step -1 / tr(T^-1 T'), T' = 3 s^2 I + e^{-s tau} (Q'(s) - tau Q(s))).
+// Cost: O(n^3) per frequency instead of O((3n)^3).
+//
+// Check at scale (VerifyConsensusMargin), replacing the O((17 n)^3) pseudospectral spectrum: the
+// crossing root, refined by Newton at (1 -+ 1e-3) tau*, lies left of the axis below tau* and right
+// of it above (so tau* is a genuine crossing, in the unstabilising direction), and the argument
+// principle along the imaginary axis counts the roots of det T(s) / det(s^3 I + Q(s)) in the
+// open right half plane at (1 - 1e-3) tau* (zero: stable below) and at (1 + 1e-3) tau* (> 0),
+// the phase tracked with steps that keep each change below pi / 8 (an independent count, not the
+// sweep's).
+DelayMarginResult ExactConsensusMargin(const Topology& topology, const Gains& gains,
+                                       DelayMarginOptions options = {});
+
+std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& gains, double tau,
+                                         std::complex<double> s0, bool* converged = nullptr,
+                                         int max_iterations = 50);
+
+// Roots of det(s^3 I + e^{-s tau} Q(s)) in Re s > 0, by the argument principle (see above);
+// -1 when the phase could not be tracked (a root on the axis or too many steps).
+int ConsensusRightHalfPlaneRoots(const Topology& topology, const Gains& gains, double tau);
+
+// The check above for a kFound margin (true when it holds).
+bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
+                           const DelayMarginResult& margin);
 
 }  // namespace formation
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/dense_eigen.h"
 #include "errors.h"
 
 namespace formation {
@@ -124,6 +125,9 @@ DelaySystem ReducedConsensusSystem(const Topology& topology, const Gains& gains)
 }
 
 double SpectralAbscissa(const DelaySystem& system) {
+  int info = 0;
+  const Eigen::VectorXcd eig = DenseEigenvalues(Eigen::MatrixXd(system.A + system.B), &info);
+  if (info == 0) return eig.real().maxCoeff();
   Eigen::EigenSolver<Eigen::MatrixXd> solver(system.A + system.B, /*computeEigenvectors=*/false);
   return solver.eigenvalues().real().maxCoeff();
 }

@@ -1,0 +1,106 @@
+#include "analysis/dense_eigen.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <vector>
+
+extern "C" {
+// LAPACK (Fortran calling convention, hidden character lengths last).
+void dgebal_(const char* job, const int* n, double* a, const int* lda, int* ilo, int* ihi,
+             double* scale, int* info, size_t job_len);
+void dgehrd_(const int* n, const int* ilo, const int* ihi, double* a, const int* lda, double* tau,
+             double* work, const int* lwork, int* info);
+void dhseqr_(const char* job, const char* compz, const int* n, const int* ilo, const int* ihi,
+             double* h, const int* ldh, double* wr, double* wi, double* z, const int* ldz,
+             double* work, const int* lwork, int* info, size_t job_len, size_t compz_len);
+void zgebal_(const char* job, const int* n, std::complex<double>* a, const int* lda, int* ilo,
+             int* ihi, double* scale, int* info, size_t job_len);
+void zgehrd_(const int* n, const int* ilo, const int* ihi, std::complex<double>* a, const int* lda,
+             std::complex<double>* tau, std::complex<double>* work, const int* lwork, int* info);
+void zhseqr_(const char* job, const char* compz, const int* n, const int* ilo, const int* ihi,
+             std::complex<double>* h, const int* ldh, std::complex<double>* w,
+             std::complex<double>* z, const int* ldz, std::complex<double>* work, const int* lwork,
+             int* info, size_t job_len, size_t compz_len);
+}
+
+namespace formation {
+
+using Complex = std::complex<double>;
+
+Eigen::VectorXcd DenseEigenvalues(const Eigen::MatrixXd& matrix, int* info) {
+  if (matrix.rows() != matrix.cols()) throw std::invalid_argument("DenseEigenvalues: not square");
+  const int n = static_cast<int>(matrix.rows());
+  Eigen::VectorXcd out(n);
+  if (n == 0) {
+    if (info != nullptr) *info = 0;
+    return out;
+  }
+  Eigen::MatrixXd a = matrix;
+  int ilo = 1, ihi = n, status = 0;
+  std::vector<double> scale(n), tau(std::max(1, n - 1)), wr(n), wi(n);
+  dgebal_("B", &n, a.data(), &n, &ilo, &ihi, scale.data(), &status, 1);
+  double query = 0.0;
+  int lwork = -1;
+  if (status == 0) dgehrd_(&n, &ilo, &ihi, a.data(), &n, tau.data(), &query, &lwork, &status);
+  std::vector<double> work(std::max<size_t>(n, static_cast<size_t>(query)));
+  lwork = static_cast<int>(work.size());
+  if (status == 0) dgehrd_(&n, &ilo, &ihi, a.data(), &n, tau.data(), work.data(), &lwork, &status);
+  double z = 0.0;
+  const int ldz = 1;
+  if (status == 0) {
+    lwork = -1;
+    dhseqr_("E", "N", &n, &ilo, &ihi, a.data(), &n, wr.data(), wi.data(), &z, &ldz, &query, &lwork,
+            &status, 1, 1);
+  }
+  if (status == 0) {
+    work.resize(std::max<size_t>(work.size(), static_cast<size_t>(query)));
+    lwork = static_cast<int>(work.size());
+    dhseqr_("E", "N", &n, &ilo, &ihi, a.data(), &n, wr.data(), wi.data(), &z, &ldz, work.data(),
+            &lwork, &status, 1, 1);
+  }
+  for (int i = 0; i < n; ++i) out(i) = Complex(wr[i], wi[i]);
+  if (info != nullptr) *info = status;
+  if (status != 0) out.setConstant(Complex(std::nan(""), std::nan("")));
+  return out;
+}
+
+Eigen::VectorXcd DenseEigenvalues(const Eigen::MatrixXcd& matrix, int* info) {
+  if (matrix.rows() != matrix.cols()) throw std::invalid_argument("DenseEigenvalues: not square");
+  const int n = static_cast<int>(matrix.rows());
+  Eigen::VectorXcd out(n);
+  if (n == 0) {
+    if (info != nullptr) *info = 0;
+    return out;
+  }
+  Eigen::MatrixXcd a = matrix;
+  int ilo = 1, ihi = n, status = 0;
+  std::vector<double> scale(n);
+  std::vector<Complex> tau(std::max(1, n - 1));
+  zgebal_("B", &n, a.data(), &n, &ilo, &ihi, scale.data(), &status, 1);
+  Complex query = 0.0;
+  int lwork = -1;
+  if (status == 0) zgehrd_(&n, &ilo, &ihi, a.data(), &n, tau.data(), &query, &lwork, &status);
+  std::vector<Complex> work(std::max<size_t>(n, static_cast<size_t>(query.real())));
+  lwork = static_cast<int>(work.size());
+  if (status == 0) zgehrd_(&n, &ilo, &ihi, a.data(), &n, tau.data(), work.data(), &lwork, &status);
+  Complex z = 0.0;
+  const int ldz = 1;
+  if (status == 0) {
+    lwork = -1;
+    zhseqr_("E", "N", &n, &ilo, &ihi, a.data(), &n, out.data(), &z, &ldz, &query, &lwork, &status,
+            1, 1);
+  }
+  if (status == 0) {
+    work.resize(std::max<size_t>(work.size(), static_cast<size_t>(query.real())));
+    lwork = static_cast<int>(work.size());
+    zhseqr_("E", "N", &n, &ilo, &ihi, a.data(), &n, out.data(), &z, &ldz, work.data(), &lwork,
+            &status, 1, 1);
+  }
+  if (info != nullptr) *info = status;
+  if (status != 0) out.setConstant(Complex(std::nan(""), std::nan("")));
+  return out;
+}
+
+}  // namespace formation
