@@ -14,7 +14,8 @@ TmaxResult Certified(double t_max_s) {
   return result;
 }
 
-// A report with Theorem 1 (d = 0.5) certified to 0.3, Theorem 2 to 0.2, exact margin 0.4.
+// A report with Theorem 1 (d = 0.5) certified to 0.3, Theorem 2 to 0.2, the small-gain bound to
+// 0.25, exact margin 0.4 (checked).
 AnalysisReport Report() {
   AnalysisReport report;
   report.d = 0.5;
@@ -23,6 +24,10 @@ AnalysisReport Report() {
   report.theorem2 = Certified(0.2);
   report.exact_margin.status = DelayMarginStatus::kFound;
   report.exact_margin.tau_s = 0.4;
+  report.margin_verified = true;
+  report.smallgain = SmallGainResult{};
+  report.smallgain->status = SmallGainStatus::kCertified;
+  report.smallgain->t_max_s = 0.25;
   return report;
 }
 
@@ -36,6 +41,8 @@ TEST(DelayVerdictTest, EachBoundDecidesWhatItCovers) {
   EXPECT_EQ(VerdictFor(report, "sin2:0.25"), DelayVerdict::kCertifiedTheorem1);
   // Faster than d: Theorem 1 does not apply, Theorem 2 (any variation) does.
   EXPECT_EQ(VerdictFor(report, "random:0.15:5:1"), DelayVerdict::kCertifiedTheorem2);
+  // Past Theorem 2, within the small-gain bound (also any variation).
+  EXPECT_EQ(VerdictFor(report, "random:0.24:5:1"), DelayVerdict::kCertifiedSmallGain);
   // A constant delay between the LMI bounds and the exact margin.
   EXPECT_EQ(VerdictFor(report, "const:0.35"), DelayVerdict::kStableExactMargin);
   EXPECT_EQ(VerdictFor(report, "none"), DelayVerdict::kCertifiedTheorem1);
@@ -46,10 +53,13 @@ TEST(DelayVerdictTest, DelaysBeyondTheBoundsAreNotCertified) {
   AnalysisReport report = Report();
   EXPECT_EQ(VerdictFor(report, "const:0.4"), DelayVerdict::kNotCertified);  // at the margin
   EXPECT_EQ(VerdictFor(report, "sin2:0.31"), DelayVerdict::kNotCertified);
-  EXPECT_EQ(VerdictFor(report, "random:0.25:5:1"), DelayVerdict::kNotCertified);
+  EXPECT_EQ(VerdictFor(report, "random:0.26:5:1"), DelayVerdict::kNotCertified);
   report.theorem1->status = TmaxStatus::kSolverFailed;  // its T_max no longer counts
   report.theorem2.reset();                              // not run
+  report.smallgain->status = SmallGainStatus::kNotCertified;
   EXPECT_EQ(VerdictFor(report, "sin2:0.1"), DelayVerdict::kNotCertified);
+  report.margin_verified = false;  // a margin whose check failed decides nothing
+  EXPECT_EQ(VerdictFor(report, "const:0.35"), DelayVerdict::kNotCertified);
   report.status = AnalysisStatus::kUnstableWithoutDelay;
   EXPECT_EQ(VerdictFor(report, "none"), DelayVerdict::kUnstableWithoutDelay);
 }
@@ -64,6 +74,7 @@ TEST(DelayVerdictTest, RealAnalysisOfTheBenchmark) {
   EXPECT_EQ(VerdictFor(report, "const:6.1"), DelayVerdict::kStableExactMargin);
   EXPECT_EQ(VerdictFor(report, "const:6.2"), DelayVerdict::kNotCertified);
   EXPECT_EQ(ToString(DelayVerdict::kStableExactMargin), "stable_exact_margin");
+  EXPECT_EQ(ToString(DelayVerdict::kCertifiedSmallGain), "certified_smallgain");
 }
 
 }  // namespace

@@ -15,11 +15,25 @@ nlohmann::json ToJson(const AnalysisReport& report) {
   json["theorem1_tmax_s"] = tmax(report.theorem1);
   json["theorem2_tmax_s"] = tmax(report.theorem2);
   json["wirtinger_tmax_s"] = tmax(report.wirtinger);
-  json["exact_margin_s"] = std::isfinite(report.exact_margin.tau_s)
+  json["smallgain_tmax_s"] = report.smallgain.has_value()
+                                 ? nlohmann::json(report.smallgain->t_max_s)
+                                 : nlohmann::json(nullptr);
+  const bool exact = report.bound_seconds.exact.has_value() ||
+                     report.exact_margin.status == DelayMarginStatus::kUnstableWithoutDelay;
+  json["exact_margin_s"] = exact && std::isfinite(report.exact_margin.tau_s)
                                ? nlohmann::json(report.exact_margin.tau_s)
                                : nlohmann::json(nullptr);
   json["d"] = report.d;
   json["status"] = ToString(report.status);
+  auto seconds = [](const std::optional<double>& s) {
+    return s.has_value() ? nlohmann::json(*s) : nlohmann::json(nullptr);
+  };
+  const BoundSeconds& b = report.bound_seconds;
+  json["seconds"] = {{"theorem1", seconds(b.theorem1)},
+                     {"theorem2", seconds(b.theorem2)},
+                     {"wirtinger", seconds(b.wirtinger)},
+                     {"smallgain", seconds(b.smallgain)},
+                     {"exact", seconds(b.exact)}};
   return json;
 }
 
@@ -31,6 +45,7 @@ nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subje
     json["gains"] = fleet.gains.AsArray();
     json["delay"] = fleet.delay;
     json["verdict"] = ToString(fleet.verdict);
+    if (!fleet.note.empty()) json["note"] = fleet.note;
   } else {
     json["system"] = subject.system_file;
   }
@@ -46,7 +61,10 @@ void PrintReport(const AnalysisReport& report, std::ostream& out) {
                 report.spectral_abscissa);
   out << line;
   const DelayMarginResult& margin = report.exact_margin;
-  if (margin.status == DelayMarginStatus::kFound) {
+  if (!report.bound_seconds.exact.has_value() &&
+      margin.status != DelayMarginStatus::kUnstableWithoutDelay) {
+    std::snprintf(line, sizeof(line), "  %-34s not computed\n", "exact constant-delay margin");
+  } else if (margin.status == DelayMarginStatus::kFound) {
     std::snprintf(line, sizeof(line), "  %-34s %.4f s  (root at %.4fj rad/s%s)\n",
                   "exact constant-delay margin", margin.tau_s, margin.omega_rad_s,
                   !report.margin_verified.has_value() ? ""
@@ -69,11 +87,22 @@ void PrintReport(const AnalysisReport& report, std::ostream& out) {
   row(name, report.theorem1);
   row("Theorem 2 T_max (any tau(t))", report.theorem2);
   row("Wirtinger T_max (constant delay)", report.wirtinger);
+  if (report.smallgain.has_value()) {
+    const SmallGainResult& r = *report.smallgain;
+    std::snprintf(line, sizeof(line),
+                  "  %-34s %.4f s  %s  (scaling %s, %d Hamiltonian tests, %.2f s)\n",
+                  "small-gain T_max (any tau(t))", r.t_max_s, ToString(r.status).c_str(),
+                  ToString(r.scaling).c_str(), r.hamiltonian_tests, r.seconds);
+    out << line;
+  }
   out << "  status: " << ToString(report.status) << "\n";
 }
 
 void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, std::ostream& out) {
   PrintReport(report, out);
+  if (subject.fleet.has_value() && !subject.fleet->note.empty()) {
+    out << "  " << subject.fleet->note << "\n";
+  }
   if (subject.fleet.has_value()) {
     out << "verdict for the model's delay " << subject.fleet->delay << ": "
         << ToString(subject.fleet->verdict) << "\n";

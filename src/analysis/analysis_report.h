@@ -19,6 +19,7 @@ struct AnalyzedFleet {
   Gains gains;
   std::string delay;  // the delay law's spec
   DelayVerdict verdict = DelayVerdict::kNotCertified;
+  std::string note;  // e.g. which bounds were skipped by default, and why
 };
 
 // What was analysed: a fleet, or the {"A", "B"} system of a JSON file.
@@ -28,13 +29,15 @@ struct AnalysisSubject {
 };
 
 // {"spectral_abscissa", "theorem1_tmax_s", "theorem2_tmax_s", "wirtinger_tmax_s",
-//  "exact_margin_s", "d", "status"}: numbers in s; a T_max is 0 when not certified and null when
+//  "smallgain_tmax_s", "exact_margin_s", "d", "status", "seconds": {"theorem1", "theorem2",
+//  "wirtinger", "smallgain", "exact"}}: numbers in s; a T_max is 0 when not certified and null when
 // not run (a T_max certified up to TmaxOptions::max_s, "capped", is only a lower bound: possible
 // only when no finite exact margin exists); exact_margin_s is null when the loop is stable for
-// every constant delay.
+// every constant delay or the margin was not computed; a "seconds" entry is null when not run.
 nlohmann::json ToJson(const AnalysisReport& report);
 
-// ToJson(report) with the subject: {"model", "gains", "delay", "verdict"} for a fleet,
+// ToJson(report) with the subject: {"model", "gains", "delay", "verdict"} (and "note" when
+// set) for a fleet,
 // {"system"} for a system file.
 nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subject);
 

@@ -1,6 +1,7 @@
 #include "analysis/analyze.h"
 
 #include <chrono>
+#include <functional>
 #include <sstream>
 
 #include "errors.h"
@@ -23,34 +24,72 @@ std::string ToString(AnalysisStatus status) {
   return "unknown";
 }
 
-AnalysisReport Analyze(const DelaySystem& system, double d, const AnalysisOptions& options) {
-  ValidateDelaySystem(system, "delay system");
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void CheckD(double d) {
   if (!(d >= 0.0 && d < 1.0)) {
     std::ostringstream text;
     text << "d (bound on the delay's rate of change): expected 0 <= d < 1, got " << d;
     throw InputError(text.str());
   }
-  const auto start = std::chrono::steady_clock::now();
+}
+
+// The report from the system (for the LMIs) and the methods that differ between a generic
+// system and a fleet: the exact margin, its check, and the small-gain bound.
+AnalysisReport AnalyzeWith(const DelaySystem& system, double d, const AnalysisOptions& options,
+                           const std::function<DelayMarginResult()>& exact_margin,
+                           const std::function<bool(const DelayMarginResult&)>& verify,
+                           const std::function<SmallGainResult()>& small_gain) {
+  const auto start = Clock::now();
   AnalysisReport report;
   report.state_dimension = system.size();
   report.d = d;
   report.spectral_abscissa = SpectralAbscissa(system);
-  report.exact_margin = ExactDelayMargin(system, options.margin);
-
   const bool unstable = !StableWithoutDelay(system);
-  if (!unstable && options.verify_margin &&
-      report.exact_margin.status == DelayMarginStatus::kFound) {
-    const double tau = report.exact_margin.tau_s;
-    report.margin_verified = RightmostRoot(system, (1.0 - 1e-3) * tau).real() < 0.0 &&
-                             RightmostRoot(system, (1.0 + 1e-3) * tau).real() > 0.0;
+  if (options.exact) {
+    const auto exact_start = Clock::now();
+    report.exact_margin = exact_margin();
+    if (!unstable && options.verify_margin &&
+        report.exact_margin.status == DelayMarginStatus::kFound) {
+      report.margin_verified = verify(report.exact_margin);
+    }
+    report.bound_seconds.exact = SecondsSince(exact_start);
+  } else {
+    report.exact_margin.spectral_abscissa = report.spectral_abscissa;
+    if (unstable) {
+      report.exact_margin.status = DelayMarginStatus::kUnstableWithoutDelay;
+      report.exact_margin.tau_s = 0.0;
+    }
   }
   TmaxOptions tmax = options.tmax;
   if (report.exact_margin.status == DelayMarginStatus::kFound) {
     tmax.upper_bound_s = report.exact_margin.tau_s;
   }
-  if (options.theorem1) report.theorem1 = FindTmax(system, DelayLmi::kTheorem1, d, tmax);
-  if (options.theorem2) report.theorem2 = FindTmax(system, DelayLmi::kTheorem2, d, tmax);
-  if (options.wirtinger) report.wirtinger = FindTmax(system, DelayLmi::kWirtinger, d, tmax);
+  auto timed = [](std::optional<double>* seconds, const auto& f) {
+    const auto bound_start = Clock::now();
+    auto value = f();
+    *seconds = SecondsSince(bound_start);
+    return value;
+  };
+  if (options.theorem1) {
+    report.theorem1 = timed(&report.bound_seconds.theorem1,
+                            [&] { return FindTmax(system, DelayLmi::kTheorem1, d, tmax); });
+  }
+  if (options.theorem2) {
+    report.theorem2 = timed(&report.bound_seconds.theorem2,
+                            [&] { return FindTmax(system, DelayLmi::kTheorem2, d, tmax); });
+  }
+  if (options.wirtinger) {
+    report.wirtinger = timed(&report.bound_seconds.wirtinger,
+                             [&] { return FindTmax(system, DelayLmi::kWirtinger, d, tmax); });
+  }
+  if (options.smallgain) report.smallgain = timed(&report.bound_seconds.smallgain, small_gain);
 
   bool any_run = false, all_certified = true, any_failed = false;
   for (const auto* result : {&report.theorem1, &report.theorem2, &report.wirtinger}) {
@@ -58,6 +97,11 @@ AnalysisReport Analyze(const DelaySystem& system, double d, const AnalysisOption
     any_run = true;
     all_certified = all_certified && (*result)->status == TmaxStatus::kCertified;
     any_failed = any_failed || (*result)->status == TmaxStatus::kSolverFailed;
+  }
+  if (report.smallgain.has_value()) {
+    any_run = true;
+    all_certified = all_certified && report.smallgain->status == SmallGainStatus::kCertified;
+    any_failed = any_failed || report.smallgain->status == SmallGainStatus::kSolverFailed;
   }
   if (unstable) {
     report.status = AnalysisStatus::kUnstableWithoutDelay;
@@ -70,8 +114,35 @@ AnalysisReport Analyze(const DelaySystem& system, double d, const AnalysisOption
   } else {
     report.status = AnalysisStatus::kNotCertified;
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = SecondsSince(start);
   return report;
+}
+
+}  // namespace
+
+AnalysisReport Analyze(const DelaySystem& system, double d, const AnalysisOptions& options) {
+  ValidateDelaySystem(system, "delay system");
+  CheckD(d);
+  return AnalyzeWith(
+      system, d, options, [&] { return ExactDelayMargin(system, options.margin); },
+      [&](const DelayMarginResult& margin) {
+        const double tau = margin.tau_s;
+        return RightmostRoot(system, (1.0 - 1e-3) * tau).real() < 0.0 &&
+               RightmostRoot(system, (1.0 + 1e-3) * tau).real() > 0.0;
+      },
+      [&] { return SmallGainTmax(system, options.small_gain); });
+}
+
+AnalysisReport AnalyzeFleet(const Topology& topology, const Gains& gains, double d,
+                            const AnalysisOptions& options) {
+  CheckD(d);
+  const DelaySystem system = ReducedConsensusSystem(topology, gains);
+  return AnalyzeWith(
+      system, d, options, [&] { return ExactConsensusMargin(topology, gains, options.margin); },
+      [&](const DelayMarginResult& margin) {
+        return VerifyConsensusMargin(topology, gains, margin);
+      },
+      [&] { return SmallGainTmax(topology, gains, options.small_gain); });
 }
 
 }  // namespace formation

@@ -20,6 +20,8 @@ std::string ToString(DelayVerdict verdict) {
       return "certified_theorem1";
     case DelayVerdict::kCertifiedTheorem2:
       return "certified_theorem2";
+    case DelayVerdict::kCertifiedSmallGain:
+      return "certified_smallgain";
     case DelayVerdict::kStableExactMargin:
       return "stable_exact_margin";
     case DelayVerdict::kNotCertified:
@@ -37,7 +39,12 @@ DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& law) {
     return DelayVerdict::kCertifiedTheorem1;
   }
   if (peak <= Certified(report.theorem2)) return DelayVerdict::kCertifiedTheorem2;
-  if (law.kind() == DelayLaw::Kind::kConstant && peak < report.exact_margin.tau_s) {
+  if (report.smallgain && report.smallgain->status == SmallGainStatus::kCertified &&
+      peak <= report.smallgain->t_max_s) {
+    return DelayVerdict::kCertifiedSmallGain;
+  }
+  if (law.kind() == DelayLaw::Kind::kConstant && report.margin_verified.value_or(false) &&
+      peak < report.exact_margin.tau_s) {
     return DelayVerdict::kStableExactMargin;
   }
   return DelayVerdict::kNotCertified;
