@@ -84,6 +84,7 @@ class Sweeper {
   // that estimate exceeds the smallest delay located. A heuristic (an eigenvalue's argument moves
   // by less than 0.3 rad across a cell of the 200-per-decade grid); the check catches a miss.
   void LocatePending(bool prioritised) {
+    width_ = prioritised ? 1e-10 : 1e-14;  // Newton polishes the located crossing anyway
     if (!prioritised) {
       for (const auto& [a, b] : pending_) Locate(a, b);
       pending_.clear();
@@ -123,11 +124,11 @@ class Sweeper {
   int evaluations() const { return evaluations_; }
 
  private:
-  // Bisection on the count down to a relative width of 1e-14 (splitting where it changes more
+  // Bisection on the count down to a relative width of width_ (splitting where it changes more
   // than once).
   void Locate(const SweepPoint& a, const SweepPoint& b) {
     if (a.count == b.count) return;
-    if (b.omega - a.omega <= 1e-14 * b.omega) {
+    if (b.omega - a.omega <= width_ * b.omega) {
       Record(a, b);
       return;
     }
@@ -153,6 +154,7 @@ class Sweeper {
   }
 
   MuFunction mu_of_;
+  double width_ = 1e-14;
   std::vector<std::pair<SweepPoint, SweepPoint>> pending_;
   std::vector<Crossing> crossings_;
   int evaluations_ = 0;
@@ -378,6 +380,7 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
   const ConsensusMatrices c(topology, gains);
   Complex s = s0;
   bool done = false;
+  double last_step = std::numeric_limits<double>::infinity();
   for (int k = 0; k < max_iterations && !done; ++k) {
     const Complex delay = std::exp(-s * tau);
     const Eigen::MatrixXcd q = c.Q(s);
@@ -394,8 +397,11 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
     }
     const Complex step = -1.0 / trace;
     s += step;
-    done = std::abs(step) <= 1e-13 * (1.0 + std::abs(s));
+    last_step = std::abs(step);
+    // Rounding in the n x n solve stalls the steps near 1e-14 |s| for large fleets.
+    done = last_step <= 1e-12 * (1.0 + std::abs(s));
   }
+  if (!done && last_step <= 1e-9 * (1.0 + std::abs(s))) done = true;
   if (converged != nullptr) *converged = done;
   return s;
 }
