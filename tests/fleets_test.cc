@@ -14,6 +14,7 @@
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
 #include "analysis/lmi.h"
+#include "analysis/small_gain.h"
 #include "graph.h"
 #include "model.h"
 #include "network.h"
@@ -34,11 +35,13 @@ struct ShippedFleet {
 void PrintTo(const ShippedFleet& f, std::ostream* os) { *os << f.file; }
 
 const ShippedFleet kFleets[] = {
-    {"pentagon5.xml", 5, 60},
-    {"hexagon6.xml", 6, 60},
-    {"ring20.xml", 20, 60},
-    {"line4.xml", 4, 60},
+    {"pentagon5.xml", 5, 60}, {"hexagon6.xml", 6, 60},   {"ring20.xml", 20, 60},
+    {"line4.xml", 4, 60},     {"swarm100.xml", 100, 60},
 };
+
+// Past this many drones the LMIs take minutes (ring20: 10 to 30 CPU-minutes): the small-gain
+// certificate (small_gain.h) certifies these fleets instead, in seconds.
+constexpr int kLmiMaxDrones = 10;
 
 std::string ModelPath(const std::string& file) {
   return std::string(FORMATION_SOURCE_DIR "/models/") + file;
@@ -85,15 +88,41 @@ TEST_P(FleetsTest, ShippedGainsAreStableWithoutDelay) {
 }
 
 // The shipped gains are certified for the fleet's own delay law: Theorem 1 at T = the law's peak
-// and the model's d (the law's rate is within d), solved by CSDP and re-checked by Eigen.
+// and the model's d (the law's rate is within d), solved by CSDP and re-checked by Eigen; for
+// large fleets the small-gain certificate (any variation of the delay) at T = the law's peak.
 TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
   const DelayLaw law = ParseDelayLaw(fleet.delay, "formation/delay");
   ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay;
+  if (fleet.size() > kLmiMaxDrones) {
+    const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
+    ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
+    EXPECT_LE(law.peak(), bound.t_max_s) << fleet.delay;
+    std::printf("%s: small-gain T_max %.4f s (unscaled %.4f s, scaling %s), %.2f s\n",
+                GetParam().file.c_str(), bound.t_max_s, bound.unscaled_t_s,
+                ToString(bound.scaling).c_str(), bound.seconds);
+    return;
+  }
   const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
   const LmiSolution lmi =
       SolveDelayLmi(system, DelayLmi::kTheorem1, law.peak(), fleet.delay_rate_bound);
   EXPECT_TRUE(lmi.certified()) << fleet.delay << ": " << lmi.check.reason;
+}
+
+// No certificate may exceed the exact constant-delay margin (a constant delay is one of the
+// delays it covers): the small-gain bound stays below it on every shipped fleet, and (twin) the
+// guaranteed test refuses the bound's scaling at 1.1 x the margin.
+TEST_P(FleetsTest, SmallGainBoundIsBelowTheExactMargin) {
+  const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
+  const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
+  ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
+  const DelayMarginResult margin = ExactConsensusMargin(fleet.topology, fleet.gains);
+  ASSERT_EQ(margin.status, DelayMarginStatus::kFound);
+  EXPECT_LT(bound.t_max_s, margin.tau_s);
+  const StateSpace loop = SmallGainLoop(ReducedConsensusSystem(fleet.topology, fleet.gains));
+  EXPECT_FALSE(VerifySmallGain(loop, bound.x, 1.1 * margin.tau_s));
+  std::printf("%s: small-gain %.4f s <= exact margin %.4f s\n", GetParam().file.c_str(),
+              bound.t_max_s, margin.tau_s);
 }
 
 TEST_P(FleetsTest, FliesToConvergenceUnderItsOwnDelayLaw) {
@@ -229,17 +258,22 @@ TEST_P(FleetsCliTest, RenderTakesTheFileUnchanged) {
   EXPECT_EQ(Summary()["drones"].size(), static_cast<size_t>(GetParam().drones));
 }
 
-// The full analysis of the 20-drone ring costs CPU-minutes; its certificate is checked above
-// (ShippedGainsAreCertifiedForTheirOwnDelayLaw), and here the command takes the file on the
-// cheap path of an unstable gain set.
+// The default analysis: the LMIs for the small fleets, the small-gain certificate and the exact
+// margin for the ring (seconds). The 100-drone fleet (its figures are checked above) takes the
+// cheap path of an unstable gain set here.
 TEST_P(FleetsCliTest, AnalyzeTakesTheFileUnchanged) {
   const bool big = GetParam().drones > 10;
+  const bool huge = GetParam().drones > 20;
   const Outcome outcome = Formation(
-      "analyze --json --model models/" + GetParam().file + (big ? " --gains 50,0.5,0.5,0.5" : ""),
+      "analyze --json --model models/" + GetParam().file + (huge ? " --gains 50,0.5,0.5,0.5" : ""),
       /*merge_stderr=*/false);
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const nlohmann::json report = nlohmann::json::parse(outcome.output);
-  EXPECT_EQ(report["verdict"], big ? "unstable_without_delay" : "certified_theorem1");
+  EXPECT_EQ(report["verdict"], huge  ? "unstable_without_delay"
+                               : big ? "certified_smallgain"
+                                     : "certified_theorem1");
+  EXPECT_EQ(report.contains("note"), big);  // the LMIs are skipped by default, and it says so
+  EXPECT_EQ(report["theorem1_tmax_s"].is_null(), big);
 }
 
 // A short design for the small fleets; for the ring, the decay search's quick refusal.
