@@ -26,6 +26,8 @@ const std::set<std::string> kKeys = {"spectral_abscissa",
                                      "theorem1_tmax_s",
                                      "theorem2_tmax_s",
                                      "wirtinger_tmax_s",
+                                     "smallgain_tmax_s",
+                                     "seconds",
                                      "exact_margin_s",
                                      "d",
                                      "status"};
