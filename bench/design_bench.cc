@@ -5,6 +5,9 @@
 //                            [--gain-bounds 0.05:20] [--starts 4] [--seed 1] [--json]
 //   build/bench/design_bench --sweep 0,0.05,0.1,...    the trade-off table of docs/gain_design.md:
 //                                                      one design per required decay rate sigma
+//   build/bench/design_bench --bound smallgain [--model models/ring20.xml]
+//                            the small-gain design against the hand-picked gains' certificate
+//                            (no random search: its baseline is Theorem 1's)
 //
 // Every T_max printed is the CSDP-certified Theorem 1 bound (tmax.h) at the printed gains.
 // Timing is reported, never asserted.
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   bool json = false;
   std::string sweep;
+  std::string bound_text = "theorem1";
   app.add_option("--model", model, "Fleet MJCF file")->capture_default_str();
   app.add_option("--d", d_text, "tau' bound (default: the model's)");
   app.add_option("--min-decay", min_decay, "Required decay rate [1/s]")->capture_default_str();
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
   app.add_option(
       "--sweep", sweep,
       "Comma-separated decay rates: the T_max-vs-sigma table instead (no random search)");
+  app.add_option("--bound", bound_text, "theorem1 or smallgain")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::fprintf(stderr, "BLAS: %s, %d thread(s)\n", formation::BlasLibrary().c_str(),
@@ -119,6 +124,27 @@ int main(int argc, char** argv) {
     return 0;
   }
   design.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  design.bound = formation::ParseDesignBound(bound_text, "--bound");
+  if (design.bound == formation::DesignBound::kSmallGain) {
+    const GainCertificate start = formation::CertifySmallGain(fleet.topology, hand, min_decay);
+    const formation::GainDesignResult r = formation::DesignGains(fleet.topology, design);
+    std::printf("%s, small-gain bound, min decay %g /s, gains in [%g, %g], %d starts\n",
+                fleet.name.c_str(), min_decay, bounds.lo, bounds.hi, starts);
+    std::printf("%-34s %-30s %9s %9s %9s %8s\n", "method", "gains k1..k4", "T_sg [s]", "decay",
+                "margin", "wall [s]");
+    auto row = [](const char* what, const GainCertificate& c, double wall_s) {
+      std::printf("%-34s %-30s %9.4f %9.4f %9.4f %8.1f\n", what, Short(c.gains).c_str(),
+                  c.certified() ? c.t_max_s() : 0.0, -c.spectral_abscissa, c.exact_margin.tau_s,
+                  wall_s);
+    };
+    row("hand-picked", start, 0.0);
+    row(("design (" + formation::ToString(r.status) + ")").c_str(), r.certificate, r.wall_s);
+    int evaluations = 0;
+    for (const auto& s : r.starts) evaluations += s.search_evaluations;
+    std::printf("design: %d starts, %d small-gain certificates in the searches\n", starts,
+                evaluations);
+    return 0;
+  }
   const formation::GainDesignResult designed = formation::DesignGains(fleet.topology, design);
 
   formation::RandomSearchOptions random;

@@ -348,6 +348,63 @@ TEST(GainDesignTest, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["theorem1_tmax_s"], r.certificate.tmax.t_max_s);
 }
 
+// --bound smallgain on a small fleet: a certified design whose re-certified small-gain bound (the
+// guaranteed test at the rounded gains, default options) is at least the start gains', never
+// above the exact constant-delay margin, at the required decay rate.
+TEST(GainDesignTest, SmallGainDesignCertifiesAtLeastItsStart) {
+  const Topology topology = Ring3();
+  GainDesignOptions o = SmallDesign();
+  o.bound = DesignBound::kSmallGain;
+  o.search_evaluations = 80;
+  const GainCertificate start = CertifySmallGain(topology, o.start_gains, o.min_decay);
+  ASSERT_TRUE(start.certified()) << start.small_gain.reason;
+  const GainDesignResult r = DesignGains(topology, o);
+  ASSERT_EQ(r.status, GainDesignStatus::kDesignedAndCertified) << r.message;
+  EXPECT_EQ(r.certificate.bound, DesignBound::kSmallGain);
+  EXPECT_GE(r.certificate.small_gain.t_max_s, start.small_gain.t_max_s);
+  EXPECT_LE(r.certificate.spectral_abscissa, -o.min_decay);
+  ASSERT_EQ(r.certificate.exact_margin.status, DelayMarginStatus::kFound);
+  EXPECT_LE(r.certificate.small_gain.t_max_s, r.certificate.exact_margin.tau_s);
+  const SmallGainResult again = SmallGainTmax(topology, r.gains);  // the reported gains
+  EXPECT_EQ(again.status, SmallGainStatus::kCertified);
+  EXPECT_EQ(again.t_max_s, r.certificate.small_gain.t_max_s);
+  for (double k : r.gains.AsArray()) {
+    EXPECT_EQ(RoundToSignificant(k, 4, o.bounds.lo, o.bounds.hi), k);
+  }
+  EXPECT_GT(r.starts[0].search_evaluations, 1);
+  EXPECT_LE(r.starts[0].search_evaluations, o.search_evaluations);
+  EXPECT_EQ(r.total_iterations, 0);  // no Ipopt
+  const nlohmann::json j = ToJson(r, o);
+  EXPECT_EQ(j["bound"], "smallgain");
+  EXPECT_EQ(j["smallgain_tmax_s"], r.certificate.small_gain.t_max_s);
+  EXPECT_FALSE(j.contains("theorem1_tmax_s"));
+}
+
+// Twin: the small-gain design refuses what it cannot meet (no start reaches the decay rate), and
+// a certificate below the decay rate is not one.
+TEST(GainDesignTest, SmallGainDesignRefusesAnUnreachableDecayRate) {
+  GainDesignOptions o = SmallDesign();
+  o.bound = DesignBound::kSmallGain;
+  o.min_decay = 5.0;
+  const GainDesignResult r = DesignGains(Ring3(), o);
+  EXPECT_EQ(r.status, GainDesignStatus::kConstraintsInfeasible) << r.message;
+  EXPECT_EQ(r.starts[0].search_evaluations, 0);
+  EXPECT_FALSE(CertifySmallGain(Ring3(), o.start_gains, 5.0).certified());
+}
+
+TEST(GainDesignTest, ParsesTheBoundNamingTheFlag) {
+  EXPECT_EQ(ParseDesignBound("theorem1", "--bound"), DesignBound::kTheorem1);
+  EXPECT_EQ(ParseDesignBound("smallgain", "--bound"), DesignBound::kSmallGain);
+  for (const char* bad : {"", "Theorem1", "small-gain", "theorem2"}) {
+    try {
+      ParseDesignBound(bad, "--bound");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--bound"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(GainDesignTest, RejectsInvalidOptions) {
   GainDesignOptions o = SmallDesign();
   o.starts = 0;
@@ -474,6 +531,8 @@ TEST(DesignCommandTest, BadFlagsExitTwoNamingTheFlag) {
       {"--gain-bounds 1", "--gain-bounds"},
       {"--starts 0", "--starts"},
       {"--starts 1.5", "--starts"},
+      {"--bound theorem2", "--bound"},
+      {"--bound", "--bound"},
   };
   for (const auto& [flags, name] : cases) {
     const Outcome o = Formation("design " + flags);
@@ -508,6 +567,28 @@ TEST(DesignCommandTest, DesignsWritesJsonAndModel) {
   const size_t at = written.find(inserted);
   ASSERT_NE(at, std::string::npos) << written;
   EXPECT_EQ(written.substr(0, at) + written.substr(at + inserted.size()), original);
+  fs::remove_all(dir);
+}
+
+// --bound smallgain end to end on the two-drone fleet: the small-gain keys, no Theorem 1 T_max,
+// and the text report names the bound.
+TEST(DesignCommandTest, SmallGainBound) {
+  const fs::path dir = fs::temp_directory_path() / ("design_cli_sg_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string model = (dir / "pair.xml").string();
+  std::ofstream(model) << testing::FleetXml();
+  const Outcome o = Formation("design --model " + model + " --bound smallgain --starts 1 --json",
+                              /*merge_stderr=*/false);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const nlohmann::json j = nlohmann::json::parse(o.output);
+  EXPECT_EQ(j["status"], "designed_and_certified");
+  EXPECT_EQ(j["bound"], "smallgain");
+  EXPECT_GT(j["smallgain_tmax_s"].get<double>(), 0.0);
+  EXPECT_LE(j["smallgain_tmax_s"].get<double>(), j["exact_margin_s"].get<double>());
+  EXPECT_FALSE(j.contains("theorem1_tmax_s"));
+  const Outcome text = Formation("design --model " + model + " --bound smallgain --starts 1");
+  ASSERT_EQ(text.status, 0) << text.output;
+  EXPECT_NE(text.output.find("small-gain T_max"), std::string::npos) << text.output;
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
-// formation design: gains that maximise the certified Theorem 1 delay bound at a required decay
-// rate (Ipopt, re-certified by CSDP; src/design/gain_design.h).
+// formation design: gains that maximise a certified delay bound (Theorem 1 by Ipopt, or the
+// small-gain certificate by Nelder-Mead) at a required decay rate, re-certified
+// (src/design/gain_design.h).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,6 +20,10 @@
 namespace formation::cli {
 namespace {
 
+// --bound auto: Theorem 1 (Ipopt on the LMI, O(n^6) per solve) up to this many drones, the
+// small-gain certificate above.
+constexpr int kAutoTheorem1MaxDrones = 6;
+
 struct DesignFlags {
   std::string model = kDefaultModel;
   std::string d;  // empty: the model's formation/delay_rate_bound
@@ -29,6 +34,7 @@ struct DesignFlags {
   std::string start_gains;  // empty: the model's
   std::string max_iterations = "300";
   std::string time_limit = "1200";
+  std::string bound = "auto";
   bool json = false;
   bool verbose = false;
   bool limited_memory = false;
@@ -64,6 +70,10 @@ GainDesignOptions ToOptions(const DesignFlags& f, const Fleet& fleet) {
     throw InputError("--time-limit: expected seconds > 0, got '" + f.time_limit + "'");
   }
   o.max_run_seconds = std::min(o.max_run_seconds, o.max_total_seconds);
+  o.bound = f.bound == "auto"
+                ? (fleet.topology.size() <= kAutoTheorem1MaxDrones ? DesignBound::kTheorem1
+                                                                   : DesignBound::kSmallGain)
+                : ParseDesignBound(f.bound, "--bound");
   o.exact_hessian = !f.limited_memory;
   o.verbose = f.verbose;
   return o;
@@ -93,6 +103,11 @@ void AddDesignCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--max-iterations", f->max_iterations, "Ipopt iterations per run")
       ->capture_default_str();
   sub->add_option("--time-limit", f->time_limit, "Wall-clock limit of all Ipopt runs [s]")
+      ->capture_default_str();
+  sub->add_option("--bound", f->bound,
+                  "Delay bound to maximise: theorem1 (tau' <= d, Ipopt on the LMI), smallgain "
+                  "(any tau(t), Nelder-Mead on the small-gain certificate), or auto (theorem1 up "
+                  "to 6 drones, smallgain above)")
       ->capture_default_str();
   sub->add_flag("--limited-memory", f->limited_memory,
                 "Ipopt's quasi-Newton Hessian instead of the exact one");

@@ -6,6 +6,7 @@ add_library(formation_design STATIC
   gain_design.cc
   ipopt_design.cc
   model_gains.cc
+  nelder_mead.cc
   random_search.cc
 )
 target_link_libraries(formation_design PUBLIC formation_analysis formation_core PkgConfig::IPOPT)

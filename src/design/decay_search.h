@@ -5,7 +5,8 @@
 // alpha <= -target. alpha is cheap (one 3n-1 eigenvalue problem) but not smooth where the
 // rightmost eigenvalues coalesce, which is where its minimisers lie: a derivative-free search is
 // the robust tool here (a Lyapunov-BMI phase in Ipopt stalled from most random starts). The
-// simplex restarts around its best point when it collapses; the number of evaluations is bounded.
+// simplex (nelder_mead.h) restarts around its best point when it collapses; the number of
+// evaluations is bounded.
 #ifndef FORMATION_SRC_DESIGN_DECAY_SEARCH_H_
 #define FORMATION_SRC_DESIGN_DECAY_SEARCH_H_
 
@@ -19,13 +20,12 @@ struct DecaySearchResult {
   std::array<double, 4> k{};
   double decay_rate = 0.0;  // -alpha(k)
   int evaluations = 0;
-  bool reached = false;     // decay_rate >= target
+  bool reached = false;  // decay_rate >= target
 };
 
 // Preconditions: 0 < lo < hi; start inside or clamped into the box.
 DecaySearchResult SearchDecayRate(const GainLinearSystem& system, std::array<double, 4> start,
-                                  double target, double lo, double hi,
-                                  int max_evaluations = 4000);
+                                  double target, double lo, double hi, int max_evaluations = 4000);
 
 }  // namespace formation
 

@@ -32,6 +32,12 @@ nlohmann::json MarginJson(const DelayMarginResult& m) {
   out << line;
 }
 
+int SearchEvaluations(const GainDesignResult& r) {
+  int total = 0;
+  for (const DesignStartReport& s : r.starts) total += s.search_evaluations;
+  return total;
+}
+
 std::string Short(const Gains& g) {
   char text[96];
   std::snprintf(text, sizeof text, "%.4g %.4g %.4g %.4g", g.k1, g.k2, g.k3, g.k4);
@@ -46,7 +52,14 @@ nlohmann::json ToJson(const GainDesignResult& r, const GainDesignOptions& o) {
   j["status"] = ToString(r.status);
   j["message"] = r.message;
   j["gains"] = ok ? GainsJson(r.gains) : nlohmann::json(nullptr);
-  j["theorem1_tmax_s"] = ok ? r.certificate.tmax.t_max_s : 0.0;
+  const bool small_gain = o.bound == DesignBound::kSmallGain;
+  j["bound"] = ToString(o.bound);
+  if (small_gain) {
+    j["smallgain_tmax_s"] = ok ? r.certificate.small_gain.t_max_s : 0.0;
+    j["search_evaluations"] = SearchEvaluations(r);
+  } else {
+    j["theorem1_tmax_s"] = ok ? r.certificate.tmax.t_max_s : 0.0;
+  }
   j["spectral_abscissa"] = ok ? nlohmann::json(r.certificate.spectral_abscissa) : nullptr;
   j["decay_rate"] = ok ? nlohmann::json(-r.certificate.spectral_abscissa) : nullptr;
   j["exact_margin_s"] = ok ? MarginJson(r.certificate.exact_margin) : nullptr;
@@ -77,10 +90,14 @@ nlohmann::json ToJson(const GainDesignResult& r, const GainDesignOptions& o) {
     e["iterations"] = s.iterations;
     e["ipopt_seconds"] = s.ipopt_seconds;
     e["ipopt_t_s"] = s.ipopt_t_s;
+    if (small_gain) {
+      e["search_evaluations"] = s.search_evaluations;
+      e["search_t_s"] = s.search_t_s;
+    }
     e["outcome"] = ToString(s.outcome);
     if (s.has_certificate()) {
       e["gains"] = GainsJson(s.certificate.gains);
-      e["theorem1_tmax_s"] = s.certificate.tmax.t_max_s;
+      e[small_gain ? "smallgain_tmax_s" : "theorem1_tmax_s"] = s.certificate.t_max_s();
       e["spectral_abscissa"] = s.certificate.spectral_abscissa;
       e["exact_margin_s"] = MarginJson(s.certificate.exact_margin);
     }
@@ -100,14 +117,28 @@ nlohmann::json ToJson(const GainDesignResult& result, const GainDesignOptions& o
 
 void PrintReport(const GainDesignResult& r, const GainDesignOptions& o,
                  const DesignSubject& subject, std::ostream& out) {
-  Print(out, "%s: %s (d = %g, min decay %g /s, gains in [%g, %g], %d start%s)\n",
-        subject.fleet_name.c_str(), ToString(r.status).c_str(), o.d, o.min_decay, o.bounds.lo,
+  const bool small_gain = o.bound == DesignBound::kSmallGain;
+  char bound[32];
+  if (small_gain) {
+    std::snprintf(bound, sizeof bound, "bound smallgain");
+  } else {
+    std::snprintf(bound, sizeof bound, "d = %g", o.d);
+  }
+  Print(out, "%s: %s (%s, min decay %g /s, gains in [%g, %g], %d start%s)\n",
+        subject.fleet_name.c_str(), ToString(r.status).c_str(), bound, o.min_decay, o.bounds.lo,
         o.bounds.hi, o.starts, o.starts == 1 ? "" : "s");
   if (r.status == GainDesignStatus::kDesignedAndCertified) {
     const GainCertificate& c = r.certificate;
     Print(out, "  gains k1..k4             %s\n", FormatGainsField(r.gains).c_str());
-    Print(out, "  theorem1 T_max           %.4f s (CSDP bisection at these gains)\n",
-          c.tmax.t_max_s);
+    if (small_gain) {
+      Print(out,
+            "  small-gain T_max         %.4f s (any tau(t); guaranteed H-inf test at these "
+            "gains, %s scaling)\n",
+            c.small_gain.t_max_s, ToString(c.small_gain.scaling).c_str());
+    } else {
+      Print(out, "  theorem1 T_max           %.4f s (CSDP bisection at these gains)\n",
+            c.tmax.t_max_s);
+    }
     if (c.exact_margin.status == DelayMarginStatus::kFound) {
       Print(out, "  exact constant margin    %.4f s\n", c.exact_margin.tau_s);
     } else {
@@ -118,17 +149,24 @@ void PrintReport(const GainDesignResult& r, const GainDesignOptions& o,
   } else {
     out << "  " << r.message << "\n";
   }
-  Print(out, "  ipopt                    %s, %d iterations (all runs %d, %.1f s)\n",
-        r.ipopt_status.empty() ? "not run" : r.ipopt_status.c_str(), r.iterations,
-        r.total_iterations, r.ipopt_seconds);
+  if (small_gain) {
+    const int best = r.best_start >= 0 ? r.starts[r.best_start].search_evaluations : 0;
+    Print(out, "  search                   Nelder-Mead, %d certificates (all starts %d)\n", best,
+          SearchEvaluations(r));
+  } else {
+    Print(out, "  ipopt                    %s, %d iterations (all runs %d, %.1f s)\n",
+          r.ipopt_status.empty() ? "not run" : r.ipopt_status.c_str(), r.iterations,
+          r.total_iterations, r.ipopt_seconds);
+  }
   Print(out, "  wall time                %.1f s\n", r.wall_s);
   Print(out, "  %-5s %-28s %-28s %-10s %s\n", "start", "from", "to (rounded)", "T_max [s]",
         "outcome");
   for (size_t s = 0; s < r.starts.size(); ++s) {
     const DesignStartReport& e = r.starts[s];
     char t_max[32] = "-";
-    if (e.has_certificate())
-      std::snprintf(t_max, sizeof(t_max), "%.4f", e.certificate.tmax.t_max_s);
+    if (e.has_certificate()) {
+      std::snprintf(t_max, sizeof(t_max), "%.4f", e.certificate.t_max_s());
+    }
     Print(out, "  %-5zu %-28s %-28s %-10s %s\n", s, Short(e.start).c_str(),
           e.has_certificate() ? FormatGainsField(e.certificate.gains).c_str() : "-", t_max,
           ToString(e.outcome).c_str());

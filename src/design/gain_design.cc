@@ -14,6 +14,7 @@
 #include "design/decay_search.h"
 #include "design/design_nlp.h"
 #include "design/ipopt_design.h"
+#include "design/nelder_mead.h"
 #include "errors.h"
 #include "parse.h"
 
@@ -62,6 +63,9 @@ void CheckOptions(const Topology& topology, const GainDesignOptions& o) {
   if (o.significant_digits < 1 || o.significant_digits > 15) {
     throw std::invalid_argument("DesignGains: significant_digits in [1, 15]");
   }
+  if (o.search_evaluations < 1) {
+    throw std::invalid_argument("DesignGains: need search_evaluations >= 1");
+  }
 }
 
 }  // namespace
@@ -96,6 +100,30 @@ std::string ToString(GainDesignStatus status) {
       return "not_certified";
   }
   return "unknown";
+}
+
+std::string ToString(DesignBound bound) {
+  switch (bound) {
+    case DesignBound::kTheorem1:
+      return "theorem1";
+    case DesignBound::kSmallGain:
+      return "smallgain";
+  }
+  return "unknown";
+}
+
+DesignBound ParseDesignBound(const std::string& text, const std::string& what) {
+  if (text == "theorem1") return DesignBound::kTheorem1;
+  if (text == "smallgain") return DesignBound::kSmallGain;
+  throw InputError(what + ": expected theorem1 or smallgain, got '" + text + "'");
+}
+
+SmallGainOptions SearchSmallGainOptions() {
+  SmallGainOptions options;
+  options.norm.tolerance = 1e-3;
+  options.scaling_points_per_decade = 10;
+  options.diagonal_iterations = 20;
+  return options;
 }
 
 GainBounds ParseGainBounds(const std::string& text, const std::string& what) {
@@ -256,6 +284,76 @@ void MaximiseTheorem1(const Topology& topology, const GainLinearSystem& system,
       std::to_string(-report->certificate.spectral_abscissa));
 }
 
+// The rounded gains of k (to the design's significant digits, inside the bounds).
+Gains Rounded(const std::array<double, 4>& k, const GainDesignOptions& o) {
+  std::array<double, 4> rounded = k;
+  for (double& ki : rounded) {
+    ki = RoundToSignificant(ki, o.significant_digits, o.bounds.lo, o.bounds.hi);
+  }
+  return ToGains(rounded);
+}
+
+// Phases 2 and 3 of the small-gain design for gains k at decay rate sigma (gain_design.h): the
+// Nelder-Mead search over log k, within the total time limit counted from start_time, then the
+// rounded gains re-certified (and, when they certify less than the start did in the search,
+// the rounded start gains too; the better is kept). Fills the search and certificate fields and
+// the outcome of *report.
+void MaximiseSmallGain(const Topology& topology, const GainLinearSystem& system,
+                       const std::array<double, 4>& k, double sigma, const GainDesignOptions& o,
+                       Clock::time_point start_time, DesignStartReport* report, const Log& log) {
+  auto gains = [](const Point4& u) {
+    std::array<double, 4> g;
+    for (int i = 0; i < 4; ++i) g[i] = std::exp(u[i]);
+    return g;
+  };
+  double best_t = 0.0, start_t = 0.0;
+  const auto objective = [&](const Point4& u) {
+    const std::array<double, 4> g = gains(u);
+    const double decay = -SpectralAbscissa({system.A, system.DelayedMatrix(g)});
+    double value = sigma - decay;  // > 0: short of the rate
+    if (decay >= sigma) {
+      const SmallGainResult sg = SmallGainTmax(topology, ToGains(g), o.search_small_gain);
+      const double t = sg.status == SmallGainStatus::kCertified ? sg.t_max_s : 0.0;
+      if (report->search_evaluations == 0) start_t = t;
+      best_t = std::max(best_t, t);
+      value = -t;
+    }
+    ++report->search_evaluations;
+    return value;
+  };
+  NelderMeadOptions nm;
+  nm.lo = std::log(o.bounds.lo);
+  nm.hi = std::log(o.bounds.hi);
+  nm.step = 0.25;
+  nm.collapse_diameter = 1e-3;
+  nm.restarts = 0;
+  Point4 u0;
+  for (int i = 0; i < 4; ++i) u0[i] = std::log(k[i]);
+  const NelderMeadResult search = MinimiseNelderMead(objective, u0, nm, [&] {
+    return report->search_evaluations >= o.search_evaluations ||
+           Since(start_time) >= o.max_total_seconds;
+  });
+  report->search_t_s = best_t;
+  const Gains designed = Rounded(gains(search.best), o);
+  report->certificate = CertifySmallGain(topology, designed, o.min_decay, o.small_gain);
+  const std::string rounded_note = "rounded " + Describe(designed) + ": small-gain T_max " +
+                                   std::to_string(report->certificate.small_gain.t_max_s) + " s";
+  if (report->certificate.t_max_s() < start_t) {
+    const GainCertificate start =
+        CertifySmallGain(topology, Rounded(k, o), o.min_decay, o.small_gain);
+    if (start.certified() && start.t_max_s() > report->certificate.t_max_s()) {
+      report->certificate = start;
+    }
+  }
+  report->outcome = report->certificate.certified() ? DesignStartOutcome::kCertified
+                                                    : DesignStartOutcome::kNotCertified;
+  log("  search (small-gain T): " + std::to_string(report->search_evaluations) + " certificates" +
+      (search.collapsed ? " (converged)" : "") + ", best T " + std::to_string(best_t) + " s; " +
+      rounded_note + "; kept " + Describe(report->certificate.gains) + ": certified T_max " +
+      std::to_string(report->certificate.t_max_s()) + " s, decay " +
+      std::to_string(-report->certificate.spectral_abscissa));
+}
+
 // The best certified start, the status and its message, from the starts' reports.
 void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result) {
   bool any_phase2 = false, any_candidate = false, all_decay_infeasible = true;
@@ -271,7 +369,7 @@ void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result
     }
     if (!r.certificate.certified()) continue;
     if (result->best_start < 0 ||
-        r.certificate.tmax.t_max_s > result->starts[result->best_start].certificate.tmax.t_max_s) {
+        r.certificate.t_max_s() > result->starts[result->best_start].certificate.t_max_s()) {
       result->best_start = s;
     }
   }
@@ -283,7 +381,8 @@ void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result
     result->certificate = best.certificate;
     result->ipopt_status = best.ipopt_status;
     result->iterations = best.iterations;
-    message << "certified T_max " << best.certificate.tmax.t_max_s << " s at decay rate "
+    message << "certified " << (o.bound == DesignBound::kSmallGain ? "small-gain " : "") << "T_max "
+            << best.certificate.t_max_s() << " s at decay rate "
             << -best.certificate.spectral_abscissa << " /s (start " << result->best_start << ")";
   } else if (all_decay_infeasible) {
     result->status = GainDesignStatus::kConstraintsInfeasible;
@@ -292,8 +391,9 @@ void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result
             << o.bounds.hi << "]";
   } else if (any_candidate) {
     result->status = GainDesignStatus::kNotCertified;
-    message << "Ipopt returned gains, but none certified a T_max > 0 at decay rate >= "
-            << o.min_decay << " /s";
+    message << (o.bound == DesignBound::kSmallGain ? "the search" : "Ipopt")
+            << " returned gains, but none certified a T_max > 0 at decay rate >= " << o.min_decay
+            << " /s";
   } else {
     result->status = GainDesignStatus::kIpoptFailed;
     message << (any_phase2 ? "Ipopt failed on every start" : "no start reached Ipopt's phase 2");
@@ -307,6 +407,23 @@ void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result
 }
 
 }  // namespace
+
+GainCertificate CertifySmallGain(const Topology& topology, const Gains& gains, double min_decay,
+                                 const SmallGainOptions& options) {
+  GainCertificate c;
+  c.gains = gains;
+  c.bound = DesignBound::kSmallGain;
+  c.spectral_abscissa = SpectralAbscissa(ReducedConsensusSystem(topology, gains));
+  c.meets_decay = -c.spectral_abscissa >= min_decay;
+  c.exact_margin = ExactConsensusMargin(topology, gains);
+  if (!c.meets_decay) {
+    c.small_gain.status = c.spectral_abscissa >= 0.0 ? SmallGainStatus::kUnstableWithoutDelay
+                                                     : SmallGainStatus::kNotCertified;
+    return c;
+  }
+  c.small_gain = SmallGainTmax(topology, gains, options);
+  return c;
+}
 
 GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& o) {
   CheckOptions(topology, o);
@@ -323,7 +440,9 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
   phase2_config.gain_lo = o.bounds.lo;
   phase2_config.gain_hi = o.bounds.hi;
   phase2_config.epsilon = o.epsilon;
-  const DesignNlp phase2(system, phase2_config);
+  // The Theorem 1 NLP (its structure is O(n^4) in memory: not built for small-gain designs).
+  std::optional<DesignNlp> phase2;
+  if (o.bound == DesignBound::kTheorem1) phase2.emplace(system, phase2_config);
 
   IpoptRunOptions ipopt;
   ipopt.max_iterations = o.max_iterations;
@@ -345,7 +464,11 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
       report.outcome = DesignStartOutcome::kDecayInfeasible;
       continue;
     }
-    MaximiseTheorem1(topology, system, phase2, *k, sigma, o, ipopt, start_time, &report, log);
+    if (o.bound == DesignBound::kSmallGain) {
+      MaximiseSmallGain(topology, system, *k, sigma, o, start_time, &report, log);
+    } else {
+      MaximiseTheorem1(topology, system, *phase2, *k, sigma, o, ipopt, start_time, &report, log);
+    }
   }
   Conclude(o, sigma, &result);
   result.wall_s = Since(start_time);

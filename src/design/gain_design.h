@@ -20,6 +20,23 @@
 //      Ipopt's own T is kept for the record (ipopt_t_s) and never used as the answer.
 // The best certified start wins. Reports (JSON, text): design_report.h.
 //
+// With bound = smallgain, the bound maximised is instead the rate-free small-gain certificate
+// (small_gain.h: any tau(t) in [0, T], O(n^3) per frequency, so fleets of 20 drones and more can
+// be designed). Phases 2-3 become one derivative-free search: Nelder-Mead (nelder_mead.h) over
+// log k in the box, from the phase-1 gains, on f(k) = -T_sg(k) where the decay rate is at least
+// min_decay + decay_margin, else the rate's shortfall (> 0, worse than any certified point);
+// T_sg is the guaranteed-test certificate computed with the cheaper `search_small_gain`
+// options; the search ends when the simplex collapses (1e-3 in log k, finer than the rounding),
+// after search_evaluations, or at the time limit. Why not Ipopt: T_sg(k) is the reciprocal of an
+// H-infinity norm, a maximum over frequencies, hence not differentiable where two peaks are
+// equal (at the optimum, typically), and each value is a bisection of guaranteed tests; a
+// 4-dimensional derivative-free search needs no gradients and is already in the project (the
+// decay search). Re-certification as above: the rounded gains' decay rate, their exact margin
+// (ExactConsensusMargin, the n x n method) and their small-gain certificate with the full
+// `small_gain` options; when that certifies less than the search's value at the start, the
+// rounded start gains are certified too and the better of the two is the start's result, so a
+// design never reports less than its (decay-feasible) start.
+//
 // Status: designed_and_certified (some start certified a positive T_max at decay >= min_decay);
 // constraints_infeasible (no start reached the decay rate: with these bounds the requirement
 // could not be met); ipopt_failed (Ipopt failed on every start that reached phase 2 and left no
@@ -36,6 +53,7 @@
 #include <vector>
 
 #include "analysis/delay_margin.h"
+#include "analysis/small_gain.h"
 #include "analysis/tmax.h"
 #include "gains.h"
 #include "graph.h"
@@ -58,6 +76,21 @@ struct GainBounds {
 // "LO:HI" with 0 < LO < HI, both finite. Throws InputError naming `what` (e.g. "--gain-bounds").
 GainBounds ParseGainBounds(const std::string& text, const std::string& what);
 
+// The delay bound a design maximises and certifies.
+enum class DesignBound {
+  kTheorem1,   // Theorem 1's T_max at d (tau' <= d), Ipopt on the LMI
+  kSmallGain,  // the small-gain T_max (any tau(t)), Nelder-Mead on the certificate
+};
+std::string ToString(DesignBound bound);  // "theorem1", "smallgain"
+
+// "theorem1" or "smallgain". Throws InputError naming `what` (e.g. "--bound").
+DesignBound ParseDesignBound(const std::string& text, const std::string& what);
+
+// The search's certificate options: the default ones with a coarser scaling search (fewer
+// grid points and BFGS iterations) and a looser norm tolerance, several times cheaper; still the
+// guaranteed test, so every value the search sees is a certified bound.
+SmallGainOptions SearchSmallGainOptions();
+
 struct GainDesignOptions {
   double d = 0.5;           // tau' bound of Theorem 1, 0 <= d < 1
   double min_decay = 0.15;  // required delay-free decay rate [1/s], >= 0
@@ -75,18 +108,30 @@ struct GainDesignOptions {
   double epsilon = 1e-6;              // strictness margin of the factorised inequalities
   double certify_tolerance_s = 1e-4;  // bisection tolerance of the re-certification
   bool verbose = false;               // Ipopt's iteration log on stderr
+  DesignBound bound = DesignBound::kTheorem1;
+  int search_evaluations = 200;  // smallgain: certificates per start's search (>= 1)
+  SmallGainOptions search_small_gain = SearchSmallGainOptions();  // smallgain: the search's
+  SmallGainOptions small_gain;                       // smallgain: the re-certification's
   std::function<void(const std::string&)> progress;  // one line per stage, if set
 };
 
-// The independent verdict on one gain set: decay rate, exact margin, certified T_max.
+// The independent verdict on one gain set: decay rate, exact margin, certified T_max of `bound`.
 struct GainCertificate {
   Gains gains;
+  DesignBound bound = DesignBound::kTheorem1;
   double spectral_abscissa = 0.0;  // max Re eig(reduced A + B)
   bool meets_decay = false;        // -spectral_abscissa >= min_decay
   DelayMarginResult exact_margin;
-  TmaxResult tmax;  // Theorem 1 at d (not run when the decay is not met)
+  TmaxResult tmax;             // theorem1: Theorem 1 at d (not run when the decay is not met)
+  SmallGainResult small_gain;  // smallgain: the certificate (not run when the decay is not met)
+  double t_max_s() const {
+    return bound == DesignBound::kTheorem1 ? tmax.t_max_s : small_gain.t_max_s;
+  }
   bool certified() const {
-    return meets_decay && tmax.status == TmaxStatus::kCertified && tmax.t_max_s > 0.0;
+    const bool bound_certified = bound == DesignBound::kTheorem1
+                                     ? tmax.status == TmaxStatus::kCertified
+                                     : small_gain.status == SmallGainStatus::kCertified;
+    return meets_decay && bound_certified && t_max_s() > 0.0;
   }
 };
 
@@ -94,6 +139,11 @@ struct GainCertificate {
 // not_certified, no solve) when the decay rate is below min_decay.
 GainCertificate CertifyGains(const Topology& topology, const Gains& gains, double d,
                              double min_decay, double tolerance_s = 1e-4);
+
+// The small-gain certificate (SmallGainTmax for the formation loop) and the exact margin by the
+// n x n method (ExactConsensusMargin), skipped (status not_certified) below min_decay.
+GainCertificate CertifySmallGain(const Topology& topology, const Gains& gains, double min_decay,
+                                 const SmallGainOptions& options = {});
 
 // Rounds to `digits` significant digits, staying inside [lo, hi].
 double RoundToSignificant(double value, int digits, double lo, double hi);
@@ -123,6 +173,8 @@ struct DesignStartReport {
   int iterations = 0;          // Ipopt's
   double ipopt_seconds = 0.0;
   double ipopt_t_s = 0.0;       // Ipopt's T (not certified)
+  int search_evaluations = 0;   // smallgain: certificates the search computed
+  double search_t_s = 0.0;      // smallgain: its best T (search options, unrounded gains)
   GainCertificate certificate;  // of the rounded gains (certified, not_certified only)
   DesignStartOutcome outcome = DesignStartOutcome::kSkipped;
   bool has_certificate() const {
@@ -146,7 +198,7 @@ struct GainDesignResult {
 };
 
 // Preconditions (std::invalid_argument): topology valid with n >= 2, 0 <= d < 1,
-// min_decay >= 0 finite, 0 < lo < hi finite, starts >= 1.
+// min_decay >= 0 finite, 0 < lo < hi finite, starts >= 1, search_evaluations >= 1.
 GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& options);
 
 }  // namespace formation
