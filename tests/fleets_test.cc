@@ -279,9 +279,11 @@ TEST_P(FleetsCliTest, AnalyzeTakesTheFileUnchanged) {
 // A short design for the small fleets; for the ring, the decay search's quick refusal.
 TEST_P(FleetsCliTest, DesignTakesTheFileUnchanged) {
   const bool big = GetParam().drones > 10;
-  const Outcome outcome = Formation("design --json --starts 1 --max-iterations 20 --model models/" +
-                                        GetParam().file + (big ? " --min-decay 5" : ""),
-                                    /*merge_stderr=*/false);
+  // A swarm's decay search (one 3n-1 eigenvalue problem per point) is cut by the time limit.
+  const Outcome outcome =
+      Formation("design --json --starts 1 --max-iterations 20 --model models/" + GetParam().file +
+                    (big ? " --min-decay 5 --time-limit 10" : ""),
+                /*merge_stderr=*/false);
   ASSERT_EQ(outcome.status, big ? 4 : 0) << outcome.output;
   const nlohmann::json result = nlohmann::json::parse(outcome.output);
   EXPECT_EQ(result["status"], big ? "constraints_infeasible" : "designed_and_certified");

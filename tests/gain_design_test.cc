@@ -1,21 +1,21 @@
 // Gain design: the NLP's derivatives, its CSDP-built start, the decay search, the design's
 // statuses, the model surgery and the command's flags. Small fleets keep every test fast; the
 // pentagon design itself is in the documented command and bench/design_bench.cc.
-#include <unistd.h>
+#include "design/gain_design.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <Eigen/Eigenvalues>
-#include <nlohmann/json.hpp>
 
 #include "analysis/delay_system.h"
 #include "analysis/lmi.h"
@@ -23,7 +23,6 @@
 #include "design/decay_search.h"
 #include "design/design_nlp.h"
 #include "design/design_report.h"
-#include "design/gain_design.h"
 #include "design/ipopt_design.h"
 #include "design/model_gains.h"
 #include "design/random_search.h"
@@ -186,8 +185,7 @@ TEST(DesignNlpTest, CsdpStartPointIsFeasible) {
   nlp.Constraints(x.data(), g.data());
   EXPECT_LT(Eigen::Map<Eigen::VectorXd>(g.data(), g.size()).cwiseAbs().maxCoeff(), 1e-12);
   // Omega agrees with the analysis library's dense evaluation, up to the trace scaling.
-  const double scale = lmi.matrices.P.trace() + lmi.matrices.Q.trace() +
-                       lmi.matrices.R.trace() / t;
+  const double scale = lmi.matrices.P.trace() + lmi.matrices.Q.trace() + lmi.matrices.R.trace() / t;
   const Eigen::MatrixXd reference =
       EvaluateOmega(loop, DelayLmi::kTheorem1, t, 0.5, lmi.matrices) / scale;
   const Eigen::MatrixXd omega = nlp.Omega(x.data());
@@ -217,8 +215,8 @@ TEST(GainBoundsTest, ParsesValidBounds) {
 }
 
 TEST(GainBoundsTest, RejectsMalformedBoundsNamingTheFlag) {
-  for (const char* bad : {"5:1", "1:1", "0:1", "-1:2", "abc", "1:", ":2", "1:2:3", "nan:2",
-                          "1:inf", ""}) {
+  for (const char* bad :
+       {"5:1", "1:1", "0:1", "-1:2", "abc", "1:", ":2", "1:2:3", "nan:2", "1:inf", ""}) {
     try {
       ParseGainBounds(bad, "--gain-bounds");
       ADD_FAILURE() << "accepted '" << bad << "'";
@@ -378,6 +376,35 @@ TEST(GainDesignTest, SmallGainDesignCertifiesAtLeastItsStart) {
   EXPECT_EQ(j["bound"], "smallgain");
   EXPECT_EQ(j["smallgain_tmax_s"], r.certificate.small_gain.t_max_s);
   EXPECT_FALSE(j.contains("theorem1_tmax_s"));
+}
+
+// The total time limit also ends phase 1 (a swarm's decay search costs one 3n-1 eigenvalue
+// problem per point), and the message says that the limit, not the search, ended it. Twin: with
+// time to spare the same unreachable rate spends the search's whole budget.
+TEST(GainDesignTest, TimeLimitEndsTheDecaySearch) {
+  Topology ring;  // 20 drones, each hearing both sides: 59 states per eigenvalue problem
+  for (int i = 0; i < 20; ++i) {
+    ring.neighbours.push_back({(i + 19) % 20, (i + 1) % 20});
+    ring.informed.push_back(i % 5 == 0);
+  }
+  GainDesignOptions o = SmallDesign();
+  o.bound = DesignBound::kSmallGain;
+  o.min_decay = 5.0;
+  o.max_total_seconds = 0.05;
+  o.max_run_seconds = 0.05;
+  const GainDesignResult cut = DesignGains(ring, o);
+  EXPECT_EQ(cut.status, GainDesignStatus::kConstraintsInfeasible);
+  EXPECT_TRUE(cut.starts[0].timed_out);
+  EXPECT_LT(cut.starts[0].phase1_evaluations, 2000);  // the full search spends 4000
+  EXPECT_NE(cut.message.find("before the time limit"), std::string::npos) << cut.message;
+
+  o.max_total_seconds = 600;
+  o.max_run_seconds = 600;
+  const GainDesignResult full = DesignGains(ring, o);
+  EXPECT_EQ(full.status, GainDesignStatus::kConstraintsInfeasible);
+  EXPECT_FALSE(full.starts[0].timed_out);
+  EXPECT_EQ(full.starts[0].phase1_evaluations, 4000);
+  EXPECT_EQ(full.message.find("time limit"), std::string::npos) << full.message;
 }
 
 // Twin: the small-gain design refuses what it cannot meet (no start reaches the decay rate), and

@@ -1,16 +1,17 @@
 #include "design/decay_search.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/delay_system.h"
 #include "design/nelder_mead.h"
 
 namespace formation {
 
 DecaySearchResult SearchDecayRate(const GainLinearSystem& system, std::array<double, 4> start,
-                                  double target, double lo, double hi, int max_evaluations) {
+                                  double target, double lo, double hi, int max_evaluations,
+                                  const std::function<bool()>& stop) {
   if (!(lo > 0.0 && lo < hi)) throw std::invalid_argument("SearchDecayRate: need 0 < lo < hi");
   auto gains = [](const Point4& u) {
     Point4 k;
@@ -21,8 +22,7 @@ DecaySearchResult SearchDecayRate(const GainLinearSystem& system, std::array<dou
   // f(u) = alpha(exp(u)); keeps the best point seen.
   auto f = [&](const Point4& u) {
     const Point4 k = gains(u);
-    Eigen::EigenSolver<Eigen::MatrixXd> eig(system.A + system.DelayedMatrix(k), false);
-    const double alpha = eig.eigenvalues().real().maxCoeff();
+    const double alpha = SpectralAbscissa({system.A, system.DelayedMatrix(k)});
     ++best.evaluations;
     if (best.evaluations == 1 || -alpha > best.decay_rate) {
       best.decay_rate = -alpha;
@@ -36,7 +36,7 @@ DecaySearchResult SearchDecayRate(const GainLinearSystem& system, std::array<dou
   options.lo = std::log(lo);
   options.hi = std::log(hi);
   MinimiseNelderMead(f, u0, options, [&] {
-    return best.decay_rate >= target || best.evaluations >= max_evaluations;
+    return best.decay_rate >= target || best.evaluations >= max_evaluations || (stop && stop());
   });
   best.reached = best.decay_rate >= target;
   return best;

@@ -6,11 +6,12 @@
 // rightmost eigenvalues coalesce, which is where its minimisers lie: a derivative-free search is
 // the robust tool here (a Lyapunov-BMI phase in Ipopt stalled from most random starts). The
 // simplex (nelder_mead.h) restarts around its best point when it collapses; the number of
-// evaluations is bounded.
+// evaluations is bounded, and `stop` (if set) ends the search early (a caller's time limit).
 #ifndef FORMATION_SRC_DESIGN_DECAY_SEARCH_H_
 #define FORMATION_SRC_DESIGN_DECAY_SEARCH_H_
 
 #include <array>
+#include <functional>
 
 #include "design/design_nlp.h"
 
@@ -25,7 +26,8 @@ struct DecaySearchResult {
 
 // Preconditions: 0 < lo < hi; start inside or clamped into the box.
 DecaySearchResult SearchDecayRate(const GainLinearSystem& system, std::array<double, 4> start,
-                                  double target, double lo, double hi, int max_evaluations = 4000);
+                                  double target, double lo, double hi, int max_evaluations = 4000,
+                                  const std::function<bool()>& stop = nullptr);
 
 }  // namespace formation
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -181,8 +182,9 @@ using Log = std::function<void(const std::string&)>;
 // *report; returns the gains at decay rate >= sigma, or nothing (decay_infeasible).
 std::optional<std::array<double, 4>> ReachDecayRate(const GainLinearSystem& system, int s,
                                                     double sigma, const GainDesignOptions& o,
-                                                    std::mt19937_64* rng, DesignStartReport* report,
-                                                    const Log& log) {
+                                                    std::mt19937_64* rng,
+                                                    Clock::time_point start_time,
+                                                    DesignStartReport* report, const Log& log) {
   const int draws = s == 0 ? 1 : kMaxDraws;
   for (int draw = 0; draw < draws; ++draw) {
     Gains start = s == 0 ? o.start_gains : RandomGains(rng, o.bounds);
@@ -198,13 +200,18 @@ std::optional<std::array<double, 4>> ReachDecayRate(const GainLinearSystem& syst
     if (report->start_decay >= sigma) return k;
     // Phase 1: reach the decay rate (with headroom for the phase-2 Lyapunov start).
     report->phase1 = true;
-    const DecaySearchResult search =
-        SearchDecayRate(system, k, sigma + kPhase1Headroom, o.bounds.lo, o.bounds.hi);
+    const DecaySearchResult search = SearchDecayRate(
+        system, k, sigma + kPhase1Headroom, o.bounds.lo, o.bounds.hi,
+        /*max_evaluations=*/4000, [&] { return Since(start_time) >= o.max_total_seconds; });
     report->phase1_evaluations += search.evaluations;
     report->phase1_decay = search.decay_rate;
     log("  phase 1 (decay search): " + std::to_string(search.evaluations) +
         " evaluations, decay rate " + std::to_string(search.decay_rate));
     if (search.decay_rate >= sigma) return search.k;
+    if (Since(start_time) >= o.max_total_seconds) {
+      report->timed_out = true;
+      break;
+    }
   }
   return std::nullopt;
 }
@@ -307,7 +314,13 @@ void MaximiseSmallGain(const Topology& topology, const GainLinearSystem& system,
     return g;
   };
   double best_t = 0.0, start_t = 0.0;
+  const auto spent = [&] {
+    return report->search_evaluations >= o.search_evaluations ||
+           Since(start_time) >= o.max_total_seconds;
+  };
   const auto objective = [&](const Point4& u) {
+    // An iteration asks for up to four points; past the budget they are refused uncomputed.
+    if (spent()) return std::numeric_limits<double>::infinity();
     const std::array<double, 4> g = gains(u);
     const double decay = -SpectralAbscissa({system.A, system.DelayedMatrix(g)});
     double value = sigma - decay;  // > 0: short of the rate
@@ -329,10 +342,7 @@ void MaximiseSmallGain(const Topology& topology, const GainLinearSystem& system,
   nm.restarts = 0;
   Point4 u0;
   for (int i = 0; i < 4; ++i) u0[i] = std::log(k[i]);
-  const NelderMeadResult search = MinimiseNelderMead(objective, u0, nm, [&] {
-    return report->search_evaluations >= o.search_evaluations ||
-           Since(start_time) >= o.max_total_seconds;
-  });
+  const NelderMeadResult search = MinimiseNelderMead(objective, u0, nm, spent);
   report->search_t_s = best_t;
   const Gains designed = Rounded(gains(search.best), o);
   report->certificate = CertifySmallGain(topology, designed, o.min_decay, o.small_gain);
@@ -356,13 +366,14 @@ void MaximiseSmallGain(const Topology& topology, const GainLinearSystem& system,
 
 // The best certified start, the status and its message, from the starts' reports.
 void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result) {
-  bool any_phase2 = false, any_candidate = false, all_decay_infeasible = true;
+  bool any_phase2 = false, any_candidate = false, all_decay_infeasible = true, timed_out = false;
   for (int s = 0; s < static_cast<int>(result->starts.size()); ++s) {
     const DesignStartReport& r = result->starts[s];
     result->total_iterations += r.iterations;
     result->ipopt_seconds += r.ipopt_seconds;
     any_phase2 = any_phase2 || !r.ipopt_status.empty();
     any_candidate = any_candidate || r.has_certificate();
+    timed_out = timed_out || r.timed_out || r.outcome == DesignStartOutcome::kSkipped;
     if (r.outcome != DesignStartOutcome::kDecayInfeasible &&
         r.outcome != DesignStartOutcome::kSkipped) {
       all_decay_infeasible = false;
@@ -389,6 +400,7 @@ void Conclude(const GainDesignOptions& o, double sigma, GainDesignResult* result
     message << "no start reached the decay rate " << sigma << " /s (min-decay " << o.min_decay
             << " + margin " << o.decay_margin << ") with gains in [" << o.bounds.lo << ", "
             << o.bounds.hi << "]";
+    if (timed_out) message << " before the time limit (" << o.max_total_seconds << " s)";
   } else if (any_candidate) {
     result->status = GainDesignStatus::kNotCertified;
     message << (o.bound == DesignBound::kSmallGain ? "the search" : "Ipopt")
@@ -459,7 +471,7 @@ GainDesignResult DesignGains(const Topology& topology, const GainDesignOptions& 
       continue;
     }
     const std::optional<std::array<double, 4>> k =
-        ReachDecayRate(system, s, sigma, o, &rng, &report, log);
+        ReachDecayRate(system, s, sigma, o, &rng, start_time, &report, log);
     if (!k) {
       report.outcome = DesignStartOutcome::kDecayInfeasible;
       continue;

@@ -169,7 +169,7 @@ struct DesignStartReport {
   double start_t_s = 0.0;      // T0 of the CSDP start point (0: none found)
   std::string ipopt_status;    // phase 2 ("" if not reached)
   bool stalled = false;        // Ipopt stopped by the stall rule
-  bool timed_out = false;      // Ipopt stopped by the time limit
+  bool timed_out = false;      // phase 1 or Ipopt stopped by the time limit
   int iterations = 0;          // Ipopt's
   double ipopt_seconds = 0.0;
   double ipopt_t_s = 0.0;       // Ipopt's T (not certified)
