@@ -1,9 +1,15 @@
 // Physics agrees with theory: the exact constant-delay margin that the analysis computes from the
-// model's graph and gains separates the MuJoCo runs that form from those that diverge.
+// model's graph and gains separates the MuJoCo runs that form from those that diverge, on the
+// pentagon and on the 100-drone swarm; and a delay law whose peak is the small-gain certificate
+// (any tau(t) up to it) lets the swarm form.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
+#include "analysis/small_gain.h"
 #include "model.h"
 #include "simulation.h"
 
@@ -11,6 +17,7 @@ namespace formation {
 namespace {
 
 const std::string kPentagon = FORMATION_SOURCE_DIR "/models/pentagon5.xml";
+const std::string kSwarm100 = FORMATION_SOURCE_DIR "/models/swarm100.xml";
 
 double ExactMargin(const Fleet& fleet) {
   const DelayMarginResult margin =
@@ -19,13 +26,24 @@ double ExactMargin(const Fleet& fleet) {
   return margin.tau_s;
 }
 
-RunSummary FlyWithConstantDelay(const Fleet& fleet, double tau) {
+// The n x n method of fleets (the 3n-1-state sweep is slow at 100 drones), checked.
+double ExactFleetMargin(const Fleet& fleet) {
+  const DelayMarginResult margin = ExactConsensusMargin(fleet.topology, fleet.gains);
+  EXPECT_EQ(margin.status, DelayMarginStatus::kFound);
+  return margin.tau_s;
+}
+
+RunSummary FlyWithDelay(const Fleet& fleet, const std::string& delay) {
   SimulationOptions options;
   options.duration_s = 60;
+  options.delay = delay;
+  return Simulate(fleet, options).summary;
+}
+
+RunSummary FlyWithConstantDelay(const Fleet& fleet, double tau) {
   char spec[64];
   std::snprintf(spec, sizeof spec, "const:%.6f", tau);
-  options.delay = spec;
-  return Simulate(fleet, options).summary;
+  return FlyWithDelay(fleet, spec);
 }
 
 TEST(PhysicsTheoryTest, FormsBelowTheExactMargin) {
@@ -42,6 +60,40 @@ TEST(PhysicsTheoryTest, DivergesAboveTheExactMargin) {
   const RunSummary s = FlyWithConstantDelay(fleet, 1.15 * ExactMargin(fleet));
   EXPECT_TRUE(s.diverged);
   EXPECT_LT(s.end_time_s, 60.0);
+}
+
+TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
+  const Fleet fleet = LoadFleet(kSwarm100);
+  const RunSummary s = FlyWithConstantDelay(fleet, 0.9 * ExactFleetMargin(fleet));
+  EXPECT_FALSE(s.diverged) << s.divergence_reason;
+  EXPECT_TRUE(s.settle_time_s.has_value());
+  EXPECT_LE(s.final.formation_error_m, 0.1);
+  EXPECT_LE(s.final_velocity_error_mps, 0.05);
+}
+
+// Twin. At 1.15 x the margin the crossing mode grows slowly (its real part is small), so after
+// 60 s the swarm has not yet tripped the divergence check but is far from any formation: flying
+// at a target speed of 50 m/s, its velocity error exceeds 10 m/s.
+TEST(PhysicsTheoryTest, SwarmDoesNotFormAboveTheExactMargin) {
+  const Fleet fleet = LoadFleet(kSwarm100);
+  const RunSummary s = FlyWithConstantDelay(fleet, 1.15 * ExactFleetMargin(fleet));
+  EXPECT_FALSE(s.settle_time_s.has_value());
+  EXPECT_GT(s.final.formation_error_m, 10.0);
+  EXPECT_GT(s.final_velocity_error_mps, 10.0);
+}
+
+TEST(PhysicsTheoryTest, SwarmFormsUnderARandomDelayPeakingAtTheSmallGainBound) {
+  const Fleet fleet = LoadFleet(kSwarm100);
+  const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
+  ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
+  char spec[64];
+  // Rounded down: the peak never exceeds the certified bound.
+  std::snprintf(spec, sizeof spec, "random:%.6f:0.5:1", std::floor(bound.t_max_s * 1e6) / 1e6);
+  const RunSummary s = FlyWithDelay(fleet, spec);
+  EXPECT_FALSE(s.diverged) << s.divergence_reason;
+  EXPECT_TRUE(s.settle_time_s.has_value());
+  EXPECT_LE(s.final.formation_error_m, 0.1);
+  EXPECT_LE(s.final_velocity_error_mps, 0.05);
 }
 
 }  // namespace
