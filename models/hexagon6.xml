@@ -1,8 +1,8 @@
 <!-- Six drones of different builds (1.0 to 2.5 kg, different yaw inertias) flown into a regular
     hexagon (circumradius 25 m) at 50 m/s, heading 45 degrees, on a directed graph with one
     informed drone (d1) and a time-varying random delay. Laid out with the generator's FleetXml()
-    (src/fleet_generator.h), so the drone definition is the one of pentagon5.xml; only the hulls
-    differ. The formation/* custom fields are documented in models/README.md. -->
+    (src/fleet_generator.h): every drone is the standard drone of drone.xml, with its own mass
+    and size on the hull geom. The formation/* custom fields are documented in models/README.md. -->
 <mujoco model="hexagon6">
   <compiler angle="radian" autolimits="true"/>
   <!-- Planar flight at a fixed altitude: no gravity, no contacts. -->
@@ -30,34 +30,10 @@
     <material name="d4" rgba="0.20 0.45 0.95 1" specular="0.3"/>
     <material name="d5" rgba="0.70 0.30 0.85 1" specular="0.3"/>
     <material name="d6" rgba="0.90 0.56 0.15 1" specular="0.3"/>
-    <material name="frame" rgba="0.18 0.18 0.2 1"/>
-    <material name="nose" rgba="0.95 0.95 0.95 1"/>
   </asset>
 
-  <default>
-    <!-- The one drone definition: every drone body uses these classes. Mass 1.5 kg in all. -->
-    <default class="drone">
-      <joint armature="0" damping="0" limited="false"/>
-      <geom contype="0" conaffinity="0" group="1"/>
-      <site group="3"/>
-      <default class="slide_x"><joint type="slide" axis="1 0 0"/></default>
-      <default class="slide_y"><joint type="slide" axis="0 1 0"/></default>
-      <default class="yaw"><joint type="hinge" axis="0 0 1"/></default>
-      <default class="hull"><geom type="box" size="0.45 0.45 0.15" mass="1.1"/></default>
-      <default class="nose"><geom type="box" pos="0.6 0 0.05" size="0.3 0.12 0.08" mass="0" material="nose"/></default>
-      <default class="arm"><geom type="capsule" size="0.08" mass="0.05" material="frame"/></default>
-      <default class="rotor"><geom type="cylinder" size="0.65 0.03" mass="0.05"/></default>
-      <!-- Thrust acts along the body x axis: the heading. -->
-      <default class="thrust"><site type="sphere" size="0.1"/></default>
-    </default>
-    <!-- Yaw torque tau_i [N m] on the hinge. -->
-    <default class="torque"><motor gear="1" ctrlrange="-2000 2000"/></default>
-    <!-- Thrust rate alpha_i [N/s]: an integrator whose activation is the thrust F_i [N]. -->
-    <default class="thrust_rate">
-      <general dyntype="integrator" gaintype="fixed" gainprm="1" biastype="none"
-               gear="1 0 0 0 0 0" ctrlrange="-5000 5000" actlimited="true" actrange="-1000 1000"/>
-    </default>
-  </default>
+  <!-- The standard drone's classes and materials (models/README.md). -->
+  <include file="drone.xml"/>
 
   <custom>
     <text name="formation/drones" data="d1 d2 d3 d4 d5 d6"/>

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "drone_colours.h"
 #include "frame_plan.h"
 #include "model.h"
 
@@ -24,17 +25,15 @@ struct RenderQuality {
   double znear_m = 2;   // clipping planes in metres (MuJoCo's are fractions of the extent)
   double zfar_m = 8000;
   // At most 12 slices and 6 stacks for round geoms and one quad per box face: llvmpipe pays
-  // per vertex (5 ms a frame here with MuJoCo's 28/16/4), and the drones are small on screen.
+  // per vertex (docs/rendering.md), and the drones are small on screen.
   bool coarse_tessellation = true;
-  bool trilinear_textures = false;  // else GL_LINEAR_MIPMAP_NEAREST: 4 ms less a 720p frame
+  bool trilinear_textures = false;  // else GL_LINEAR_MIPMAP_NEAREST, cheaper on llvmpipe
   bool markers = true;              // trails, ghosts, marker discs
   // Drones are drawn up to this much larger than they are when the camera is far (a 5 m drone
   // in a 150 m wide picture is a dot); 1 draws them at their true size.
   double max_drone_scale = 3;
   bool hud = true;
 };
-
-using Rgba = std::array<float, 4>;
 
 // Throws InputError naming the fleet file and <visual><global offwidth offheight> when the
 // model's offscreen buffer is smaller than width x height (MuJoCo would silently clip the
@@ -45,9 +44,6 @@ void CheckOffscreenBuffer(const Fleet& fleet, int width, int height);
 // The HUD (mjr_overlay, top-left) shows t, tau(t), the formation error and the speed and
 // heading spreads: on five lines, or on three below 400 px.
 double HudHeightFraction(int height);
-
-// Each drone's identifying colour: the most saturated colour among its body's geoms.
-std::vector<Rgba> DroneColours(const Fleet& fleet);
 
 class FleetRenderer {
  public:
@@ -64,9 +60,9 @@ class FleetRenderer {
   // Reads the last frame: RGB, width * height * 3 bytes, rows bottom-up as OpenGL stores them
   // (mjr_readPixels).
   void ReadPixels(unsigned char* rgb);
-  // The same frame in BGR order, as the video encoder takes it: swscale converts BGR24 to
-  // yuv420p in half the time it takes from RGB24 (1.0 against 2.1 ms a 720p frame here), and
-  // llvmpipe reads back either order at the same cost (0.68 ms).
+  // The same frame in BGR order, as the video encoder takes it: swscale's fast path to yuv420p
+  // starts from BGR24, and llvmpipe reads back either order at the same cost
+  // (docs/rendering.md).
   void ReadPixelsBgr(unsigned char* bgr);
 
   int width() const { return width_; }

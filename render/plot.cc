@@ -32,7 +32,8 @@ using json = nlohmann::json;
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// Tableau 10: distinct on white and for the common colour-vision deficiencies.
+// For summaries without the model's "colours": Tableau 10, distinct on white and for the
+// common colour-vision deficiencies.
 constexpr std::array<std::array<std::uint8_t, 3>, 10> kPalette = {{{31, 119, 180},
                                                                    {255, 127, 14},
                                                                    {44, 160, 44},
@@ -57,7 +58,8 @@ constexpr double kTextScale = 0.8;
 constexpr double kTitleScale = 1.0;
 constexpr double kLegendScale = 0.75;
 
-PLINT DroneColourIndex(size_t i) { return kFirstDrone + static_cast<PLINT>(i % kPalette.size()); }
+// Drone i is cmap0 entry kFirstDrone + i, set to DroneColour(in, i) by Figure.
+PLINT DroneColourIndex(size_t i) { return kFirstDrone + static_cast<PLINT>(i); }
 
 // PLplot's state is global (current stream, driver table); one figure at a time.
 std::mutex& PlplotMutex() {
@@ -222,7 +224,8 @@ bool HavePngCairo() {
 
 class Figure {
  public:
-  Figure(const fs::path& out_dir, const std::string& name) : final_path_(out_dir / name) {
+  Figure(const FigureInputs& in, const fs::path& out_dir, const std::string& name)
+      : final_path_(out_dir / name) {
     std::string pattern = (out_dir / ("." + name + ".XXXXXX")).string();
     const int fd = mkstemp(pattern.data());
     if (fd < 0) {
@@ -240,15 +243,16 @@ class Figure {
     pls_->spause(false);
     pls_->scolbg(255, 255, 255);
     pls_->init();
-    pls_->scmap0n(kFirstDrone + static_cast<PLINT>(kPalette.size()));
+    const size_t drones = in.telemetry.drone_names.size();
+    pls_->scmap0n(kFirstDrone + static_cast<PLINT>(drones));
     pls_->scol0(kBackground, 255, 255, 255);
     pls_->scol0(kInk, 0, 0, 0);
     pls_->scol0(kGrid, 220, 220, 220);
     pls_->scol0(kMuted, 110, 110, 110);
     pls_->scol0(kHalo, 195, 200, 210);
-    for (size_t i = 0; i < kPalette.size(); ++i) {
-      pls_->scol0(kFirstDrone + static_cast<PLINT>(i), kPalette[i][0], kPalette[i][1],
-                  kPalette[i][2]);
+    for (size_t i = 0; i < drones; ++i) {
+      const std::array<std::uint8_t, 3> c = DroneColour(in, i);
+      pls_->scol0(DroneColourIndex(i), c[0], c[1], c[2]);
     }
     pls_->adv(0);
     pls_->schr(0, kTextScale);
@@ -438,7 +442,7 @@ std::string Compact(double value) {
 }
 
 std::string TrajectoryFigure(const FigureInputs& in, const Series& s, const fs::path& dir) {
-  Figure figure(dir, "trajectories.png");
+  Figure figure(in, dir, "trajectories.png");
   plstream& pls = figure.pls();
   const size_t n = s.x.size();
 
@@ -523,7 +527,7 @@ TimePlot NewTimePlot(std::string file, std::string title, std::string ylabel) {
 
 std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& plot,
                        const fs::path& dir) {
-  Figure figure(dir, plot.file);
+  Figure figure(in, dir, plot.file);
   plstream& pls = figure.pls();
   const size_t n = plot.per_drone ? plot.per_drone->size() : 0;
 
@@ -601,7 +605,9 @@ std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& 
 
 }  // namespace
 
-std::array<std::uint8_t, 3> DroneColour(size_t i) { return kPalette[i % kPalette.size()]; }
+std::array<std::uint8_t, 3> DroneColour(const FigureInputs& in, size_t i) {
+  return i < in.colours.size() ? in.colours[i] : kPalette[i % kPalette.size()];
+}
 
 std::string DefaultSummaryPath(const std::string& telemetry_csv) {
   return (fs::path(telemetry_csv).parent_path() / "summary.json").string();
@@ -633,6 +639,28 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
                      " entries, but the telemetry has " + std::to_string(n) + " drones");
   }
 
+  // The model's drone colours (optional: older summaries have none), in the order of 'drones'.
+  std::vector<std::array<std::uint8_t, 3>> colours;
+  if (const auto found = summary.find("colours"); found != summary.end()) {
+    const std::string where = file + ": key 'colours'";
+    if (!found->is_array() || found->size() != listed.size()) {
+      throw InputError(where + ": expected " + std::to_string(listed.size()) +
+                       " [r, g, b] in [0, 1], one per entry of 'offsets', got " + found->dump());
+    }
+    for (const json& c : *found) {
+      if (!c.is_array() || c.size() != 3 || !std::all_of(c.begin(), c.end(), [](const json& v) {
+            return v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 1;
+          })) {
+        throw InputError(where + ": expected [r, g, b] in [0, 1], got " + c.dump());
+      }
+      std::array<std::uint8_t, 3> rgb;
+      for (int k = 0; k < 3; ++k) {
+        rgb[k] = static_cast<std::uint8_t>(std::lround(255 * c[k].get<double>()));
+      }
+      colours.push_back(rgb);
+    }
+  }
+
   FigureInputs in;
   const auto drones = summary.find("drones");
   if (drones != summary.end()) {
@@ -648,10 +676,13 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
         throw InputError(where + ": has no drone " + Quote(name) +
                          ", which the telemetry has; the summary is of another run?");
       }
-      in.offsets.push_back(listed[static_cast<size_t>(found - drones->begin())]);
+      const auto k = static_cast<size_t>(found - drones->begin());
+      in.offsets.push_back(listed[k]);
+      if (!colours.empty()) in.colours.push_back(colours[k]);
     }
   } else {
     in.offsets = listed;
+    in.colours = colours;
   }
   in.target_velocity =
       JsonPoint(key("target_velocity", "[vx, vy] in m/s"), file + ": key 'target_velocity'");

@@ -20,6 +20,9 @@ struct FigureInputs {
   Telemetry telemetry;
   std::vector<Eigen::Vector2d> offsets;  // Delta_i in telemetry drone order [m]
   Eigen::Vector2d target_velocity = Eigen::Vector2d::Zero();  // xi* [m/s]
+  // Each drone's colour in the model (drone_colours.h), in telemetry drone order; empty: a
+  // fixed palette.
+  std::vector<std::array<std::uint8_t, 3>> colours;
 };
 
 // Figure size in pixels.
@@ -29,9 +32,10 @@ inline constexpr int kFigureHeight = 800;
 // The summary JSON that `run` writes beside the telemetry: <folder of telemetry_csv>/summary.json.
 std::string DefaultSummaryPath(const std::string& telemetry_csv);
 
-// Reads `offsets` ([[x, y], ...] in drone order) and `target_velocity` ([vx, vy]) from the run's
-// summary JSON. If the summary has `drones` (names), the offsets are matched to the telemetry's
-// drones by name. Throws InputError naming the file and the key on any problem.
+// Reads `offsets` ([[x, y], ...] in drone order), `target_velocity` ([vx, vy]) and, if present,
+// `colours` ([[r, g, b], ...] in [0, 1], the model's drone colours) from the run's summary JSON. If
+// the summary has `drones` (names), the offsets are matched to the telemetry's drones by name.
+// Throws InputError naming the file and the key on any problem.
 FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_json);
 
 // Reads the telemetry CSV and its summary; an empty summary_json means DefaultSummaryPath().
@@ -43,8 +47,9 @@ FigureInputs LoadFigureInputs(const std::string& telemetry_csv, const std::strin
 // created or written, or if the inputs are inconsistent (no samples, drone counts that differ).
 std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string& out_dir);
 
-// The colour of drone i in every figure (8-bit RGB); the palette repeats after 10 drones.
-std::array<std::uint8_t, 3> DroneColour(size_t i);
+// The colour of drone i in every figure (8-bit RGB): in.colours[i], the model's; without them
+// a fixed palette that repeats after 10 drones.
+std::array<std::uint8_t, 3> DroneColour(const FigureInputs& in, size_t i);
 
 }  // namespace formation
 

@@ -40,9 +40,9 @@ std::string Names(const std::vector<std::string>& names) {
 }
 
 // llvmpipe already rasterizes each frame on every core, so on two cores one render thread
-// (plus the encoding thread) keeps both busy: a second context measured no faster over 1800
-// frames (85-94 % of bare rendering against 90-95 % with one) and starts 0.3 s later. More
-// cores: two, to hide the serial part of a frame (scene update, vertex work, read-back).
+// (plus the encoding thread) keeps both busy: a second context was no faster and starts later
+// (docs/rendering.md). More cores: two, to hide the serial part of a frame (scene update,
+// vertex work, read-back).
 int DefaultRenderThreads() { return std::thread::hardware_concurrency() <= 2 ? 1 : 2; }
 
 // Lowers the calling thread's priority (on Linux, nice values are per thread). A hint: where it

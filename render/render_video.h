@@ -9,9 +9,7 @@
 // The encoding thread runs niced (RenderOptions::encoder_niceness). A frame of llvmpipe has
 // serial stretches (scene update, draw calls, read-back) in which its raster threads leave a
 // core idle; a niced encoder works in those gaps instead of preempting a raster thread, which
-// holds up the whole frame. In paired runs on two cores (bench/render_bench.cc, 600 frames) the
-// pipeline made 77-88 % of bare rendering's frame rate with the encoder at normal priority and
-// 86-90 % with it niced.
+// holds up the whole frame (docs/rendering.md has the paired runs of bench/render_bench.cc).
 #ifndef FORMATION_RENDER_RENDER_VIDEO_H_
 #define FORMATION_RENDER_RENDER_VIDEO_H_
 
@@ -36,8 +34,7 @@ struct RenderOptions {
   double camera_elevation_deg = -55;
   // The encoder competes with the renderer for two cores, so it is the cheapest x264 that
   // still looks right: ultrafast with the deblocking filter back (no blocking at crf 23),
-  // Constrained Baseline. Per 720p frame here: 3.2 ms of x264 and 1.1 ms of conversion,
-  // 26 MB a minute; CABAC would save 14 % of the bytes for 0.9 ms more.
+  // Constrained Baseline (costs and sizes: docs/rendering.md).
   std::string codec = "libx264";
   std::string preset = "ultrafast";
   std::string x264_params = "deblock=1";

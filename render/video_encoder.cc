@@ -223,8 +223,8 @@ void VideoEncoder::AddFrame(const uint8_t* pixels, bool bottom_up) {
   if (s.finished) throw std::logic_error("VideoEncoder::AddFrame after Finish");
   Check(av_frame_make_writable(s.frame), "frame not writable");
   const int stride = 3 * s.options.width;
-  // A negative stride walks the rows from the last one up: the flip needs no copy (the
-  // conversion takes 0.2 ms longer a 720p frame).
+  // A negative stride walks the rows from the last one up: the flip needs no copy (at a small
+  // conversion cost, docs/rendering.md).
   const uint8_t* source[1] = {
       bottom_up ? pixels + static_cast<size_t>(s.options.height - 1) * stride : pixels};
   const int source_stride[1] = {bottom_up ? -stride : stride};

@@ -14,11 +14,16 @@ cd "$(dirname "$0")/.."
 BUILD=build-fuzz
 CXX=${FUZZ_CXX:-clang++-14}
 FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-       -fno-sanitize-recover=all -Isrc -isystem /usr/include/eigen3
+       -fno-sanitize-recover=all -Isrc -Itests -isystem /usr/include/eigen3
        -DFORMATION_SOURCE_DIR=\"$PWD\")
-SOURCES=(src/parse.cc src/gains.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
-         src/fleet_generator.cc tests/fuzz/parsers_fuzzer.cc)
 mkdir -p "$BUILD/obj" "$BUILD/corpus" "$BUILD/artifacts"
+# The standard drone compiled in, generated as CMake does (src/standard_drone.cmake).
+drone_cc="$BUILD/standard_drone.cc"
+if [[ ! -f $drone_cc || models/drone.xml -nt $drone_cc || src/standard_drone.cc.in -nt $drone_cc ]]; then
+  cmake -DFORMATION_STANDARD_DRONE_CC="$PWD/$drone_cc" -P src/standard_drone.cmake
+fi
+SOURCES=(src/parse.cc src/gains.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
+         src/atomic_file.cc src/fleet_generator.cc "$drone_cc" tests/fuzz/parsers_fuzzer.cc)
 
 # Incremental build: recompile a source when it or any header under src/ is newer.
 objects=()

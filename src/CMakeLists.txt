@@ -1,8 +1,15 @@
+# The standard drone, models/drone.xml, compiled in (standard_drone.h); CMake re-reads it when it
+# changes.
+set(FORMATION_STANDARD_DRONE_CC ${CMAKE_CURRENT_BINARY_DIR}/standard_drone.cc)
+include(standard_drone.cmake)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FORMATION_DRONE_XML})
+
 # The core: model, network, protocol, actuation map, simulation loop, telemetry.
 add_library(formation_core
   actuation.cc
   atomic_file.cc
   demand.cc
+  drone_colours.cc
   fleet_generator.cc
   gains.cc
   graph.cc
@@ -14,6 +21,7 @@ add_library(formation_core
   protocol.cc
   simulation.cc
   telemetry.cc
+  ${FORMATION_STANDARD_DRONE_CC}
 )
 target_include_directories(formation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # FORMATION_DEMAND's messages name files relative to the repository.

@@ -4,15 +4,19 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <set>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "errors.h"
 #include "model.h"
 #include "network.h"
 #include "parse.h"
 #include "split_mix64.h"
+#include "standard_drone.h"
 
 namespace formation {
 namespace {
@@ -197,40 +201,13 @@ std::string XmlAttribute(const std::string& text) {
   return out;
 }
 
-std::string DroneDefaultsXml() {
-  return R"(  <default>
-    <!-- The one drone definition: every drone body uses these classes. Mass 1.5 kg in all. -->
-    <default class="drone">
-      <joint armature="0" damping="0" limited="false"/>
-      <geom contype="0" conaffinity="0" group="1"/>
-      <site group="3"/>
-      <default class="slide_x"><joint type="slide" axis="1 0 0"/></default>
-      <default class="slide_y"><joint type="slide" axis="0 1 0"/></default>
-      <default class="yaw"><joint type="hinge" axis="0 0 1"/></default>
-      <default class="hull"><geom type="box" size="0.45 0.45 0.15" mass="1.1"/></default>
-      <default class="nose"><geom type="box" pos="0.6 0 0.05" size="0.3 0.12 0.08" mass="0" material="nose"/></default>
-      <default class="arm"><geom type="capsule" size="0.08" mass="0.05" material="frame"/></default>
-      <default class="rotor"><geom type="cylinder" size="0.65 0.03" mass="0.05"/></default>
-      <!-- Thrust acts along the body x axis: the heading. -->
-      <default class="thrust"><site type="sphere" size="0.1"/></default>
-    </default>
-    <!-- Yaw torque tau_i [N m] on the hinge. -->
-    <default class="torque"><motor gear="1" ctrlrange="-2000 2000"/></default>
-    <!-- Thrust rate alpha_i [N/s]: an integrator whose activation is the thrust F_i [N]. -->
-    <default class="thrust_rate">
-      <general dyntype="integrator" gaintype="fixed" gainprm="1" biastype="none"
-               gear="1 0 0 0 0 0" ctrlrange="-5000 5000" actlimited="true" actrange="-1000 1000"/>
-    </default>
-  </default>
-)";
-}
-
 std::string DroneBodyXml(const DroneSpec& d, double altitude) {
   const std::string& n = d.name;
   std::string hull = "      <geom class=\"hull\" material=\"" + n + "\"";
-  if (d.hull_mass != kDefaultHullMass) hull += " mass=\"" + Num(d.hull_mass) + "\"";
-  if (d.hull_half_width != kDefaultHullHalfWidth) {
-    hull += " size=\"" + Num(d.hull_half_width) + " " + Num(d.hull_half_width) + " 0.15\"";
+  if (d.hull_mass) hull += " mass=\"" + Num(*d.hull_mass) + "\"";
+  // Two of the box's three sizes: MuJoCo keeps the class's height for the third.
+  if (d.hull_half_width) {
+    hull += " size=\"" + Num(*d.hull_half_width) + " " + Num(*d.hull_half_width) + "\"";
   }
   hull += "/>\n";
   std::string xml = "    <body name=\"" + n + "\" pos=\"0 0 " + Num(altitude) +
@@ -255,34 +232,17 @@ std::string DroneBodyXml(const DroneSpec& d, double altitude) {
   return xml;
 }
 
-std::string FleetXml(const FleetSpec& spec) {
-  const int n = static_cast<int>(spec.drones.size());
-  std::string names, neighbours, informed, offsets, qpos, qvel, act;
-  Eigen::Vector2d start = Eigen::Vector2d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const DroneSpec& d = spec.drones[i];
-    const std::string sep = i ? " " : "";
-    names += sep + d.name;
-    offsets += (i ? "  " : "") + Num(d.offset.x()) + " " + Num(d.offset.y());
-    const double theta = d.heading_deg * kDegree;
-    qpos += sep + Num(d.position.x()) + " " + Num(d.position.y()) + " " + Num(theta);
-    qvel += sep + Num(d.speed * std::cos(theta)) + " " + Num(d.speed * std::sin(theta)) + " 0";
-    act += sep + "0";
-    start += d.position / n;
-    if (!spec.topology.neighbours[i].empty()) {
-      neighbours += std::string(neighbours.empty() ? "" : "; ") + d.name + ":";
-      for (int j : spec.topology.neighbours[i]) neighbours += " " + spec.drones[j].name;
-    }
-    if (spec.topology.informed[i]) informed += (informed.empty() ? "" : " ") + d.name;
-  }
-  // The ground covers a minute of flight at the target velocity, and then some.
-  const double psi = spec.target_heading_deg * kDegree;
-  const Eigen::Vector2d travel =
-      60 * spec.target_speed * Eigen::Vector2d(std::cos(psi), std::sin(psi));
-  const Eigen::Vector2d ground = start + travel / 2;
-  const double ground_size = std::max(3000.0, 0.5 * travel.norm() + 1500.0);
+namespace {
 
-  std::string xml;
+// The sections of a fleet file, in file order (FleetXml).
+
+// MuJoCo 2.2 reads at most kMaxKeyValues numbers into a <key>: a larger fleet reserves the key
+// and gives each drone's part of it in formation/initial/NAME (model.h).
+bool KeyInFields(const FleetSpec& spec) {
+  return 3 * static_cast<int>(spec.drones.size()) > kMaxKeyValues;
+}
+
+std::string HeaderXml(const FleetSpec& spec) {
   std::string comment = spec.comment;
   if (!spec.command.empty()) {
     comment +=
@@ -291,14 +251,12 @@ std::string FleetXml(const FleetSpec& spec) {
             "The exact command that wrote this file is the custom text generator/command below (an "
             "XML comment cannot hold its double dashes).");
   }
+  std::string xml;
   if (!comment.empty()) xml += "<!-- " + XmlComment(comment) + " -->\n";
   xml += "<mujoco model=\"" + spec.model_name + "\">\n";
-  // MuJoCo 2.2 reads at most kMaxKeyValues numbers into a <key>: a larger fleet reserves the key
-  // and gives each drone's part of it in formation/initial/NAME (model.h).
-  const bool key_in_fields = 3 * n > kMaxKeyValues;
   xml += R"(  <compiler angle="radian" autolimits="true"/>
 )";
-  if (key_in_fields) {
+  if (KeyInFields(spec)) {
     xml += "  <!-- The initial key, filled from formation/initial/* by the loader. -->\n";
     xml += "  <size nkey=\"1\"/>\n";
   }
@@ -315,66 +273,97 @@ std::string FleetXml(const FleetSpec& spec) {
     <rgba haze="0.75 0.82 0.9 1"/>
   </visual>
 
-  <asset>
+)";
+  return xml;
+}
+
+// The ground's and the sky's textures and one material per drone, then the standard drone.
+std::string AssetXml(const FleetSpec& spec) {
+  std::string xml = R"(  <asset>
     <texture name="grid" type="2d" builtin="checker" width="512" height="512"
              rgb1="0.52 0.58 0.52" rgb2="0.44 0.50 0.44" mark="edge" markrgb="0.35 0.4 0.35"/>
     <material name="ground" texture="grid" texrepeat="250 250" reflectance="0"/>
     <texture name="sky" type="skybox" builtin="gradient" width="256" height="256"
              rgb1="0.75 0.85 0.95" rgb2="0.35 0.5 0.75"/>
 )";
-  for (int i = 0; i < n; ++i) {
-    xml += "    <material name=\"" + spec.drones[i].name + "\" rgba=\"" + Rgba(i) +
-           "\" specular=\"0.3\"/>\n";
+  for (size_t i = 0; i < spec.drones.size(); ++i) {
+    xml += "    <material name=\"" + spec.drones[i].name + "\" rgba=\"" +
+           Rgba(static_cast<int>(i)) + "\" specular=\"0.3\"/>\n";
   }
-  xml += R"(    <material name="frame" rgba="0.18 0.18 0.2 1"/>
-    <material name="nose" rgba="0.95 0.95 0.95 1"/>
-  </asset>
+  xml += "  </asset>\n\n";
+  xml += "  <!-- The standard drone's classes and materials (models/README.md). -->\n";
+  xml += std::string("  <include file=\"") + kStandardDroneFile + "\"/>\n";
+  return xml;
+}
 
-)";
-  xml += DroneDefaultsXml();
+std::string CustomXml(const FleetSpec& spec) {
+  const int n = static_cast<int>(spec.drones.size());
+  std::string names, neighbours, informed, offsets;
+  for (int i = 0; i < n; ++i) {
+    const DroneSpec& d = spec.drones[i];
+    names += (i ? " " : "") + d.name;
+    offsets += (i ? "  " : "") + Num(d.offset.x()) + " " + Num(d.offset.y());
+    if (!spec.topology.neighbours[i].empty()) {
+      neighbours += std::string(neighbours.empty() ? "" : "; ") + d.name + ":";
+      for (int j : spec.topology.neighbours[i]) neighbours += " " + spec.drones[j].name;
+    }
+    if (spec.topology.informed[i]) informed += (informed.empty() ? "" : " ") + d.name;
+  }
+  auto numeric = [](const std::string& name, int size, const std::string& data) {
+    return "    <numeric name=\"formation/" + name + "\" size=\"" + std::to_string(size) +
+           "\" data=\"" + data + "\"/>\n";
+  };
   const Gains& k = spec.gains;
-  xml += "\n  <custom>\n";
+  std::string xml = "\n  <custom>\n";
   xml += "    <text name=\"formation/drones\" data=\"" + names + "\"/>\n";
   xml += "    <!-- N_i: whom each drone hears. -->\n";
   xml += "    <text name=\"formation/neighbours\" data=\"" + neighbours + "\"/>\n";
   xml += "    <text name=\"formation/informed\" data=\"" + informed + "\"/>\n";
   if (2 * n <= kMaxNumericSize) {
-    xml += "    <numeric name=\"formation/offsets\" size=\"" + std::to_string(2 * n) +
-           "\" data=\"" + offsets + "\"/>\n";
+    xml += numeric("offsets", 2 * n, offsets);
   } else {
     xml += "    <!-- Delta_i per drone: MuJoCo 2.2 holds at most " +
            std::to_string(kMaxNumericSize) + " numbers in one field. -->\n";
     for (const DroneSpec& d : spec.drones) {
-      xml += "    <numeric name=\"formation/offset/" + d.name + "\" size=\"2\" data=\"" +
-             Num(d.offset.x()) + " " + Num(d.offset.y()) + "\"/>\n";
+      xml += numeric("offset/" + d.name, 2, Num(d.offset.x()) + " " + Num(d.offset.y()));
     }
   }
-  xml += "    <numeric name=\"formation/target_speed\" size=\"1\" data=\"" +
-         Num(spec.target_speed) + "\"/>\n";
-  xml += "    <numeric name=\"formation/target_heading\" size=\"1\" data=\"" +
-         Num(spec.target_heading_deg) + "\"/>\n";
-  xml += "    <numeric name=\"formation/gains\" size=\"4\" data=\"" + Num(k.k1) + " " + Num(k.k2) +
-         " " + Num(k.k3) + " " + Num(k.k4) + "\"/>\n";
+  xml += numeric("target_speed", 1, Num(spec.target_speed));
+  xml += numeric("target_heading", 1, Num(spec.target_heading_deg));
+  xml += numeric("gains", 4, Num(k.k1) + " " + Num(k.k2) + " " + Num(k.k3) + " " + Num(k.k4));
   xml += "    <text name=\"formation/delay\" data=\"" + XmlAttribute(spec.delay) + "\"/>\n";
-  xml += "    <numeric name=\"formation/delay_rate_bound\" size=\"1\" data=\"" +
-         Num(spec.delay_rate_bound) + "\"/>\n";
-  xml += "    <numeric name=\"formation/sideslip_damping\" size=\"1\" data=\"" +
-         Num(spec.sideslip_damping) + "\"/>\n";
-  if (key_in_fields) {
+  xml += numeric("delay_rate_bound", 1, Num(spec.delay_rate_bound));
+  xml += numeric("sideslip_damping", 1, Num(spec.sideslip_damping));
+  if (KeyInFields(spec)) {
     xml += "    <!-- Initial state per drone: x y heading, vx vy omega, thrust (the key). -->\n";
     for (const DroneSpec& d : spec.drones) {
       const double theta = d.heading_deg * kDegree;
-      xml += "    <numeric name=\"formation/initial/" + d.name + "\" size=\"" +
-             std::to_string(kInitialStateSize) + "\" data=\"" + Num(d.position.x()) + " " +
-             Num(d.position.y()) + " " + Num(theta) + " " + Num(d.speed * std::cos(theta)) + " " +
-             Num(d.speed * std::sin(theta)) + " 0 0\"/>\n";
+      xml += numeric("initial/" + d.name, kInitialStateSize,
+                     Num(d.position.x()) + " " + Num(d.position.y()) + " " + Num(theta) + " " +
+                         Num(d.speed * std::cos(theta)) + " " + Num(d.speed * std::sin(theta)) +
+                         " 0 0");
     }
   }
   if (!spec.command.empty()) {
     xml += "    <!-- The command that wrote this file. -->\n";
     xml += "    <text name=\"generator/command\" data=\"" + XmlAttribute(spec.command) + "\"/>\n";
   }
-  xml += "  </custom>\n\n  <worldbody>\n";
+  xml += "  </custom>\n\n";
+  return xml;
+}
+
+// The light, a ground under a minute of flight at the target velocity (and then some), and the
+// drones' bodies.
+std::string WorldbodyXml(const FleetSpec& spec) {
+  const double n = static_cast<double>(spec.drones.size());
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  for (const DroneSpec& d : spec.drones) start += d.position / n;
+  const double psi = spec.target_heading_deg * kDegree;
+  const Eigen::Vector2d travel =
+      60 * spec.target_speed * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+  const Eigen::Vector2d ground = start + travel / 2;
+  const double ground_size = std::max(3000.0, 0.5 * travel.norm() + 1500.0);
+  std::string xml = "  <worldbody>\n";
   xml +=
       R"(    <light name="sun" directional="true" pos="0 0 100" dir="-0.3 -0.2 -1" castshadow="true"/>
 )";
@@ -385,7 +374,12 @@ std::string FleetXml(const FleetSpec& spec) {
   xml += "    <!-- Drones fly at " + Num(spec.altitude) +
          " m; the slide joints carry x, y from the keyframe. -->\n";
   for (const DroneSpec& d : spec.drones) xml += DroneBodyXml(d, spec.altitude);
-  xml += "  </worldbody>\n\n  <actuator>\n";
+  xml += "  </worldbody>\n\n";
+  return xml;
+}
+
+std::string ActuatorXml(const FleetSpec& spec) {
+  std::string xml = "  <actuator>\n";
   xml +=
       "    <!-- MuJoCo wants stateless actuators (torques) before stateful ones (thrust rates). "
       "-->\n";
@@ -398,15 +392,58 @@ std::string FleetXml(const FleetSpec& spec) {
            d.name + "_thrust\"/>\n";
   }
   xml += "  </actuator>\n";
-  if (!key_in_fields) {
-    xml += "\n  <keyframe>\n";
-    xml += "    <!-- Positions [m], speed along heading [m/s], heading; F = omega = 0. -->\n";
-    xml += "    <key name=\"initial\"\n         qpos=\"" + qpos + "\"\n         qvel=\"" + qvel +
-           "\"\n         act=\"" + act + "\"/>\n";
-    xml += "  </keyframe>\n";
-  }
-  xml += "</mujoco>\n";
   return xml;
+}
+
+// Positions, world velocity from speed and heading, zero thrust; none if the key is in fields.
+std::string KeyframeXml(const FleetSpec& spec) {
+  if (KeyInFields(spec)) return "";
+  std::string qpos, qvel, act;
+  for (size_t i = 0; i < spec.drones.size(); ++i) {
+    const DroneSpec& d = spec.drones[i];
+    const std::string sep = i ? " " : "";
+    const double theta = d.heading_deg * kDegree;
+    qpos += sep + Num(d.position.x()) + " " + Num(d.position.y()) + " " + Num(theta);
+    qvel += sep + Num(d.speed * std::cos(theta)) + " " + Num(d.speed * std::sin(theta)) + " 0";
+    act += sep + "0";
+  }
+  std::string xml = "\n  <keyframe>\n";
+  xml += "    <!-- Positions [m], speed along heading [m/s], heading; F = omega = 0. -->\n";
+  xml += "    <key name=\"initial\"\n         qpos=\"" + qpos + "\"\n         qvel=\"" + qvel +
+         "\"\n         act=\"" + act + "\"/>\n";
+  xml += "  </keyframe>\n";
+  return xml;
+}
+
+}  // namespace
+
+std::string FleetXml(const FleetSpec& spec) {
+  return HeaderXml(spec) + AssetXml(spec) + CustomXml(spec) + WorldbodyXml(spec) +
+         ActuatorXml(spec) + KeyframeXml(spec) + "</mujoco>\n";
+}
+
+namespace {
+
+std::string StandardDronePathBeside(const std::string& fleet_path) {
+  return (std::filesystem::path(fleet_path).parent_path() / kStandardDroneFile).string();
+}
+
+}  // namespace
+
+void WriteStandardDroneBeside(const std::string& fleet_path, const std::string& what) {
+  const std::string path = StandardDronePathBeside(fleet_path);
+  std::ifstream existing(path, std::ios::binary);
+  if (!existing) {
+    WriteFileAtomically(path, StandardDroneXml(), what);
+    return;
+  }
+  std::ostringstream text;
+  text << existing.rdbuf();
+  if (text.str() != StandardDroneXml()) {
+    Fail(what, path +
+                   " exists and is not the standard drone (models/drone.xml), which the fleet "
+                   "includes; write the fleet into another folder or remove that file");
+  }
 }
 
 FleetShape ParseFleetShape(const std::string& text, const std::string& what) {

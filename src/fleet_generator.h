@@ -1,8 +1,9 @@
 // The fleet generator: MJCF fleet files (models/README.md) from a handful of numbers.
 //
 // Two layers. FleetXml() writes any fleet described drone by drone (FleetSpec): every drone is
-// the one drone definition of DroneDefaultsXml() (the default classes of models/pentagon5.xml)
-// and only its named body, actuators and keyframe entries are repeated. GenerateFleetSpec()
+// the standard drone of models/drone.xml, taken with <include file="drone.xml"/> (so the file
+// needs drone.xml beside it: WriteStandardDroneBeside), and only its named body, actuators and
+// keyframe entries are repeated. GenerateFleetSpec()
 // lays out such a fleet from GeneratorOptions, the flags of `formation generate`:
 //
 //   shape     offsets Delta_i (centroid at 0, world frame, drawn for the target heading psi):
@@ -35,6 +36,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,10 +48,6 @@ namespace formation {
 
 inline constexpr int kMinGeneratedDrones = 2;
 inline constexpr int kMaxGeneratedDrones = 1000;
-// The drone definition's mass split (DroneDefaultsXml): hull + 4 arms + 4 rotors = 1.5 kg.
-inline constexpr double kDefaultHullMass = 1.1;        // kg
-inline constexpr double kDroneMassWithoutHull = 0.4;   // kg
-inline constexpr double kDefaultHullHalfWidth = 0.45;  // m, the hull box's x and y half-size
 
 // One drone of a fleet file.
 struct DroneSpec {
@@ -58,8 +56,9 @@ struct DroneSpec {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // initial xi_i [m]
   double speed = 0;                                    // initial forward speed [m/s]
   double heading_deg = 0;                              // initial heading [degrees from +x]
-  double hull_mass = kDefaultHullMass;                 // [kg]; the drone weighs this + 0.4 kg
-  double hull_half_width = kDefaultHullHalfWidth;      // [m]; sets the yaw inertia with the mass
+  // Unset: the standard drone's (models/drone.xml); set: written on this drone's hull geom.
+  std::optional<double> hull_mass;        // [kg]
+  std::optional<double> hull_half_width;  // [m] the box's x and y half-size; sets J with the mass
 };
 
 // A whole fleet file.
@@ -79,8 +78,10 @@ struct FleetSpec {
   double altitude = 10;                               // [m]
 };
 
-// The one drone definition: the <default> classes every drone body uses (models/README.md).
-std::string DroneDefaultsXml();
+// Writes the standard drone (models/drone.xml) as drone.xml in the folder of `fleet_path`, so
+// the fleet file written there finds its include. An identical drone.xml there is kept; a
+// different one is an InputError naming `what` (e.g. "--out"), and nothing is written.
+void WriteStandardDroneBeside(const std::string& fleet_path, const std::string& what);
 // `text` escaped for an XML attribute value (& < > ").
 std::string XmlAttribute(const std::string& text);
 // One drone's <body>, using those classes and the material `name`'s colour.

@@ -6,14 +6,16 @@
 #include <map>
 #include <cctype>
 #include <iterator>
-#include <optional>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "errors.h"
 #include "network.h"
 #include "parse.h"
+#include "standard_drone.h"
 
 namespace formation {
 namespace {
@@ -502,16 +504,27 @@ ModelPtr CompileMjcfFile(const std::string& path) {
 
 ModelPtr CompileMjcfString(const std::string& xml, const std::string& name) {
   CheckNumericSizes(xml, name);
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("cannot create a virtual file for '" + name + "'");
-  }
-  const int file = mj_findFileVFS(&vfs, name.c_str());
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[file]));
+  // mjVFS holds its file table inline (megabytes): on the heap, not on a thread's stack.
+  struct VfsDeleter {
+    void operator()(mjVFS* vfs) const {
+      mj_deleteVFS(vfs);
+      delete vfs;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  auto add = [&](const std::string& file, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(text.size())) != 0) {
+      throw std::runtime_error("cannot create a virtual file for '" + file + "'");
+    }
+    const int id = mj_findFileVFS(vfs.get(), file.c_str());
+    std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[id]));
+  };
+  add(name, xml);
+  // <include file="drone.xml"/> finds the standard drone without a file beside `name`.
+  add(kStandardDroneFile, StandardDroneXml());
   char error[kErrorLength] = "";
-  ModelPtr model(mj_loadXML(name.c_str(), &vfs, error, kErrorLength));
-  mj_deleteVFS(&vfs);
+  ModelPtr model(mj_loadXML(name.c_str(), vfs.get(), error, kErrorLength));
   if (!model) {
     throw InputError("model file '" + name + "': MuJoCo could not compile it: " + error);
   }

@@ -36,7 +36,8 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Compiles an MJCF file. Throws InputError naming the file, with MuJoCo's own message.
 ModelPtr CompileMjcfFile(const std::string& path);
-// Compiles MJCF text (tests, generated fleets); `name` stands for the file in messages.
+// Compiles MJCF text (tests, generated fleets); `name` stands for the file in messages. The text
+// may <include file="drone.xml"/>: the standard drone (standard_drone.h) is provided in memory.
 ModelPtr CompileMjcfString(const std::string& xml, const std::string& name);
 
 // Addresses of one drone in mjModel/mjData.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "actuation.h"
+#include "drone_colours.h"
 #include "errors.h"
 #include "network.h"
 #include "protocol.h"
@@ -373,6 +374,8 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
   nlohmann::json offsets = nlohmann::json::array();
   for (const Eigen::Vector2d& offset : fleet.offsets) offsets.push_back({offset.x(), offset.y()});
   auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
+  nlohmann::json colours = nlohmann::json::array();
+  for (const Rgba& c : DroneColours(fleet)) colours.push_back({c[0], c[1], c[2]});
   nlohmann::json summary = {
       {"model", fleet.source},
       {"drones", drones},
@@ -381,6 +384,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
       {"gains", s.gains.AsArray()},
       {"delay", s.delay},
       {"offsets", offsets},
+      {"colours", colours},
       {"target_velocity", {fleet.target_velocity.x(), fleet.target_velocity.y()}},
       {"final",
        {{"formation_error_m", finite_or_null(s.final.formation_error_m)},

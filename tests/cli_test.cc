@@ -13,6 +13,7 @@
 
 #include "fleet_xml.h"
 #include "subprocess.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -24,11 +25,6 @@ using formation::testing::Shell;
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   std::string Outputs(const std::string& stem) const {
     return " --telemetry " + Path(stem + ".csv") + " --summary " + Path(stem + ".json");
@@ -42,7 +38,8 @@ class CliTest : public ::testing::Test {
     std::sort(entries.begin(), entries.end());
     return entries;
   }
-  fs::path dir_;
+  formation::testing::TempDir tmp_{"cli_test"};  // removed after each test
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(CliTest, RunConvergesAndWritesBothFiles) {

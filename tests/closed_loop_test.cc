@@ -11,6 +11,7 @@
 #include "analysis/delay_system.h"
 #include "delay_systems.h"
 #include "errors.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -110,8 +111,14 @@ TEST(ClosedLoopTest, RejectsBadTopologies) {
 
 // --- JSON input -----------------------------------------------------------------------------
 
+// The JSON inputs of this file's tests, removed at exit.
+const formation::testing::TempDir& InputDir() {
+  static const formation::testing::TempDir dir("closed_loop_test");
+  return dir;
+}
+
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = InputDir().Path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -170,7 +177,7 @@ TEST(DelaySystemJsonTest, EveryMalformedInputIsNamed) {
 }
 
 TEST(DelaySystemJsonTest, MissingFileIsAnInputError) {
-  EXPECT_THROW(LoadDelaySystemJson(::testing::TempDir() + "/no_such_file.json"), InputError);
+  EXPECT_THROW(LoadDelaySystemJson(InputDir().Path("no_such_file.json")), InputError);
 }
 
 }  // namespace

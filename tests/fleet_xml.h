@@ -17,16 +17,22 @@ struct FleetXmlParts {
   std::string drone_b_joints = R"(<joint name="b_x" type="slide" axis="1 0 0"/>
       <joint name="b_y" type="slide" axis="0 1 0"/>
       <joint name="b_yaw" type="hinge" axis="0 0 1"/>)";
-  std::string drone_b_actuators =
-      R"(<motor name="b_torque" joint="b_yaw"/>
-      <general name="b_thrust_rate" site="b_site" dyntype="integrator" gear="1 0 0 0 0 0"/>)";
+  // MuJoCo 2.2 wants stateless actuators (motors) before stateful ones (integrators), so drone
+  // b's come in two parts, each placed after drone a's of the same kind.
+  std::string drone_b_motor = R"(<motor name="b_torque" joint="b_yaw"/>)";
+  std::string drone_b_thrust =
+      R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator" gear="1 0 0 0 0 0"/>)";
   std::string keyframe = R"(<key name="initial" qpos="0 1 0 0 -1 0" qvel="20 0 0 21 0 0"/>)";
+  std::string size;  // a <size .../> element, e.g. the fuzzer's small buffers
 };
 
 inline std::string FleetXml(const FleetXmlParts& p = {}) {
   return R"(<mujoco model="pair">
   <option timestep="0.001" gravity="0 0 0"><flag contact="disable"/></option>
-  <custom>)" + p.custom + R"(</custom>
+  )" + p.size +
+         R"(
+  <custom>)" +
+         p.custom + R"(</custom>
   <worldbody>
     <body name="a" pos="0 0 1">
       <joint name="a_x" type="slide" axis="1 0 0"/>
@@ -36,21 +42,22 @@ inline std::string FleetXml(const FleetXmlParts& p = {}) {
       <site name="a_site"/>
     </body>
     <body name="b" pos="0 0 1">
-      )" + p.drone_b_joints + R"(
+      )" +
+         p.drone_b_joints + R"(
       <geom type="box" size="0.3 0.3 0.05" mass="2.5"/>
       <site name="b_site"/>
     </body>
   </worldbody>
   <actuator>
     <motor name="a_torque" joint="a_yaw"/>
-    )" + p.drone_b_actuators.substr(0, p.drone_b_actuators.find("<general")) + R"(
+    )" + p.drone_b_motor +
+         R"(
     <general name="a_thrust_rate" site="a_site" dyntype="integrator" gear="1 0 0 0 0 0"/>
-    )" + (p.drone_b_actuators.find("<general") == std::string::npos
-              ? std::string()
-              : p.drone_b_actuators.substr(p.drone_b_actuators.find("<general"))) +
+    )" + p.drone_b_thrust +
          R"(
   </actuator>
-  <keyframe>)" + p.keyframe + R"(</keyframe>
+  <keyframe>)" +
+         p.keyframe + R"(</keyframe>
 </mujoco>)";
 }
 

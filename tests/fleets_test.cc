@@ -20,6 +20,7 @@
 #include "network.h"
 #include "simulation.h"
 #include "subprocess.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -213,11 +214,6 @@ using testing::Outcome;
 
 class FleetsCliTest : public ::testing::TestWithParam<ShippedFleet> {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("fleets_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string Outputs() const {
     return " --telemetry " + (dir_ / "run.csv").string() + " --summary " +
            (dir_ / "summary.json").string();
@@ -226,7 +222,8 @@ class FleetsCliTest : public ::testing::TestWithParam<ShippedFleet> {
     std::ifstream in(dir_ / "summary.json");
     return nlohmann::json::parse(in);
   }
-  fs::path dir_;
+  formation::testing::TempDir tmp_{"fleets_test"};  // removed after each test
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_P(FleetsCliTest, RunTakesTheFileUnchanged) {

@@ -30,6 +30,7 @@
 #include "fleet_xml.h"
 #include "model.h"
 #include "subprocess.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -488,15 +489,14 @@ TEST(ModelGainsTest, ReplacesOnlyTheGainsData) {
 }
 
 TEST(ModelGainsTest, WrittenModelLoadsWithTheDesignedGains) {
-  const fs::path dir = fs::temp_directory_path() / ("gain_design_test_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const formation::testing::TempDir tmp("gain_design_test");
+  const fs::path& dir = tmp.path();
   const std::string out = (dir / "designed.xml").string();
   WriteModelWithGains(FORMATION_SOURCE_DIR "/models/pentagon5.xml",
                       Gains{0.3269, 1.191, 2.325, 0.9025}, out, "--write-model");
   const Fleet fleet = LoadFleet(out);
   EXPECT_DOUBLE_EQ(fleet.gains.k1, 0.3269);
   EXPECT_DOUBLE_EQ(fleet.gains.k4, 0.9025);
-  fs::remove_all(dir);
 }
 
 TEST(ModelGainsTest, IgnoresACommentedOutField) {
@@ -571,8 +571,8 @@ TEST(DesignCommandTest, BadFlagsExitTwoNamingTheFlag) {
 // End to end on the two-drone fleet of tests/fleet_xml.h: JSON keys, exit 0, and the written
 // model differs from the input only in the inserted gains field.
 TEST(DesignCommandTest, DesignsWritesJsonAndModel) {
-  const fs::path dir = fs::temp_directory_path() / ("design_cli_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const formation::testing::TempDir tmp("design_cli");
+  const fs::path& dir = tmp.path();
   const std::string model = (dir / "pair.xml").string();
   const std::string out = (dir / "designed.xml").string();
   std::ofstream(model) << testing::FleetXml();
@@ -594,7 +594,6 @@ TEST(DesignCommandTest, DesignsWritesJsonAndModel) {
   const size_t at = written.find(inserted);
   ASSERT_NE(at, std::string::npos) << written;
   EXPECT_EQ(written.substr(0, at) + written.substr(at + inserted.size()), original);
-  fs::remove_all(dir);
 }
 
 // --bound smallgain end to end on the two-drone fleet: the small-gain keys, no Theorem 1 T_max,
@@ -621,14 +620,13 @@ TEST(DesignCommandTest, SmallGainBound) {
 
 // Twin: an unreachable decay rate exits non-zero with the status, and writes no model.
 TEST(DesignCommandTest, InfeasibleDesignWritesNothing) {
-  const fs::path dir = fs::temp_directory_path() / ("design_cli_bad_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const formation::testing::TempDir tmp("design_cli_bad");
+  const fs::path& dir = tmp.path();
   const std::string out = (dir / "designed.xml").string();
   const Outcome o = Formation("design --min-decay 5 --starts 1 --json --write-model " + out);
   EXPECT_EQ(o.status, 4) << o.output;
   EXPECT_NE(o.output.find("constraints_infeasible"), std::string::npos) << o.output;
   EXPECT_FALSE(fs::exists(out));
-  fs::remove_all(dir);
 }
 
 }  // namespace

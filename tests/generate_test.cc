@@ -18,6 +18,7 @@
 #include "fleet_generator.h"
 #include "model.h"
 #include "subprocess.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -312,11 +313,6 @@ std::string Read(const fs::path& path) {
 
 class GenerateCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("generate_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // No file anywhere under the folder: no output and no temporary file. (A folder the command
   // created for its output may remain: render makes --out's folder before checking flags.)
@@ -326,7 +322,8 @@ class GenerateCliTest : public ::testing::Test {
     }
     return true;
   }
-  fs::path dir_;
+  formation::testing::TempDir tmp_{"generate_test"};  // removed after each test
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
@@ -346,13 +343,34 @@ TEST_F(GenerateCliTest, WritesAFileThatMujocoAndRunTake) {
   std::ifstream in(Path("v6.json"));
   const nlohmann::json summary = nlohmann::json::parse(in);
   EXPECT_LE(summary["final"]["formation_error_m"].get<double>(), 0.1);
-  // Nothing but the outputs: no temporary file left beside them.
+  // Nothing but the outputs (and the standard drone the fleet includes): no temporary file.
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
     ++files;
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
+  EXPECT_EQ(Read(Path("drone.xml")), Read(FORMATION_SOURCE_DIR "/models/drone.xml"));
+}
+
+// The fleet includes drone.xml: an identical one beside --out is kept, ...
+TEST_F(GenerateCliTest, KeepsAnIdenticalStandardDroneBesideTheFleet) {
+  fs::copy_file(FORMATION_SOURCE_DIR "/models/drone.xml", Path("drone.xml"));
+  const Outcome outcome = Formation("generate --n 3 --out " + Path("three.xml"));
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_EQ(LoadFleet(Path("three.xml")).size(), 3);
+}
+
+// ... and a different one is refused, naming --out, with nothing written.
+TEST_F(GenerateCliTest, RefusesAFolderWhoseDroneXmlDiffers) {
+  const std::string foreign = "<mujoco model=\"someone else's drone\"/>\n";
+  std::ofstream(Path("drone.xml")) << foreign;
+  const Outcome outcome = Formation("generate --n 3 --out " + Path("three.xml"));
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find("--out"), std::string::npos) << outcome.output;
+  EXPECT_NE(outcome.output.find("drone.xml"), std::string::npos) << outcome.output;
+  EXPECT_FALSE(fs::exists(Path("three.xml")));
+  EXPECT_EQ(Read(Path("drone.xml")), foreign);
 }
 
 // Twin of the mujoco-testxml check: a broken file is not accepted by it.

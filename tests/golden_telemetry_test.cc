@@ -61,6 +61,7 @@ std::string RunHash(const Fleet& fleet, const SimulationOptions& options) {
   }
   nlohmann::json json = SummaryJson(fleet, options, result);
   json.erase("model");  // the fleet file's path depends on where the checkout is
+  json.erase("colours");  // the model's drone colours: presentation, recorded after the goldens
   const std::string summary = json.dump();
   hash.Add(summary.data(), summary.size());
   return hash.Hex() + " " + std::to_string(result.telemetry.samples.size());

@@ -73,6 +73,12 @@ FleetXmlParts With(std::string FleetXmlParts::*field, std::string value) {
   parts.*field = std::move(value);
   return parts;
 }
+FleetXmlParts WithActuators(std::string motor, std::string thrust) {
+  FleetXmlParts parts;
+  parts.drone_b_motor = std::move(motor);
+  parts.drone_b_thrust = std::move(thrust);
+  return parts;
+}
 FleetXmlParts WithCustom(const std::string& from, const std::string& to) {
   FleetXmlParts parts;
   parts.custom.replace(parts.custom.find(from), from.size(), to);
@@ -85,8 +91,7 @@ FleetXmlParts NoYawHinge() {
   parts.drone_b_joints = R"(<joint name="b_x" type="slide" axis="1 0 0"/>
       <joint name="b_y" type="slide" axis="0 1 0"/>
       <joint name="b_turn" type="hinge" axis="0 0 1"/>)";
-  parts.drone_b_actuators = R"(<motor name="b_torque" joint="b_turn"/>
-      <general name="b_thrust_rate" site="b_site" dyntype="integrator" gear="1 0 0 0 0 0"/>)";
+  parts.drone_b_motor = R"(<motor name="b_torque" joint="b_turn"/>)";
   return parts;
 }
 
@@ -116,26 +121,22 @@ INSTANTIATE_TEST_SUITE_P(
                         <joint name="b_y" type="slide" axis="0 1 0"/>
                         <joint name="b_yaw" type="hinge" axis="0 0 1"/>)"),
                 "joint 'b_x': expected a slide joint along world x"},
-        BadCase{
-            "no thrust actuator",
-            With(&FleetXmlParts::drone_b_actuators, R"(<motor name="b_torque" joint="b_yaw"/>)"),
-            "actuator 'b_thrust_rate' not found"},
+        BadCase{"no thrust actuator",
+                WithActuators(R"(<motor name="b_torque" joint="b_yaw"/>)", ""),
+                "actuator 'b_thrust_rate' not found"},
         BadCase{"thrust without integrator",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" site="b_site" dyntype="filter"
+                WithActuators(R"(<motor name="b_torque" joint="b_yaw"/>)",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="filter"
                                  gear="1 0 0 0 0 0"/>)"),
                 "actuator 'b_thrust_rate': expected a <general dyntype=\"integrator\">"},
         BadCase{"thrust sideways",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators(R"(<motor name="b_torque" joint="b_yaw"/>)",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="0 1 0 0 0 0"/>)"),
                 "thrust along the heading"},
         BadCase{"torque on a slide",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_x"/>
-                        <general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators(R"(<motor name="b_torque" joint="b_x"/>)",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"),
                 "actuator 'b_torque': expected a <motor> on joint 'b_yaw'"},
         BadCase{"no drones field", WithCustom(R"(<text name="formation/drones" data="a b"/>)", ""),
@@ -179,49 +180,49 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"no keyframe", With(&FleetXmlParts::keyframe, ""), "no <keyframe>"},
         // Issue 5 (swappable fleets): the rest of the schema in models/README.md.
         BadCase{"no torque actuator",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators("",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"),
                 "actuator 'b_torque' not found"},
         BadCase{"torque is a thrust-like integrator",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators("",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>
                         <general name="b_torque" joint="b_yaw" dyntype="integrator"/>)"),
                 "actuator 'b_torque': expected a <motor> on joint 'b_yaw'"},
         BadCase{"torque with gear 3",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_yaw" gear="3"/>
-                        <general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators(R"(<motor name="b_torque" joint="b_yaw" gear="3"/>)",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"),
                 "actuator 'b_torque': expected gear=\"1\""},
         BadCase{"thrust with gear 2",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" site="b_site" dyntype="integrator"
+                WithActuators(R"(<motor name="b_torque" joint="b_yaw"/>)",
+                              R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator"
                                  gear="2 0 0 0 0 0"/>)"),
                 "actuator 'b_thrust_rate': expected gear=\"1 0 0 0 0 0\" and gainprm"},
-        BadCase{"thrust on a joint, not a site",
-                With(&FleetXmlParts::drone_b_actuators,
-                     R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" joint="b_x" dyntype="integrator"/>)"),
-                "actuator 'b_thrust_rate': expected a <general dyntype=\"integrator\"> on a site"},
-        BadCase{"thrust site beside the yaw axis",
-                FleetXmlParts{.drone_b_joints = FleetXmlParts{}.drone_b_joints +
-                                                R"(<site name="b_wing" pos="0 0.4 0"/>)",
-                              .drone_b_actuators =
-                                  R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" site="b_wing" dyntype="integrator"
+        BadCase{
+            "thrust on a joint, not a site",
+            WithActuators(R"(<motor name="b_torque" joint="b_yaw"/>)",
+                          R"(<general name="b_thrust_rate" joint="b_x" dyntype="integrator"/>)"),
+            "actuator 'b_thrust_rate': expected a <general dyntype=\"integrator\"> on a site"},
+        BadCase{
+            "thrust site beside the yaw axis",
+            FleetXmlParts{.drone_b_joints = FleetXmlParts{}.drone_b_joints +
+                                            R"(<site name="b_wing" pos="0 0.4 0"/>)",
+                          .drone_b_motor = R"(<motor name="b_torque" joint="b_yaw"/>)",
+                          .drone_b_thrust =
+                              R"(<general name="b_thrust_rate" site="b_wing" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"},
-                "site 'b_wing': expected it on the body's x axis"},
-        BadCase{"thrust site turned off the heading",
-                FleetXmlParts{.drone_b_joints = FleetXmlParts{}.drone_b_joints +
-                                                R"(<site name="b_skew" euler="0 0 0.3"/>)",
-                              .drone_b_actuators =
-                                  R"(<motor name="b_torque" joint="b_yaw"/>
-                        <general name="b_thrust_rate" site="b_skew" dyntype="integrator"
+            "site 'b_wing': expected it on the body's x axis"},
+        BadCase{
+            "thrust site turned off the heading",
+            FleetXmlParts{.drone_b_joints = FleetXmlParts{}.drone_b_joints +
+                                            R"(<site name="b_skew" euler="0 0 0.3"/>)",
+                          .drone_b_motor = R"(<motor name="b_torque" joint="b_yaw"/>)",
+                          .drone_b_thrust =
+                              R"(<general name="b_thrust_rate" site="b_skew" dyntype="integrator"
                                  gear="1 0 0 0 0 0"/>)"},
-                "site 'b_skew': expected .*the body's x direction"},
+            "site 'b_skew': expected .*the body's x direction"},
         BadCase{"centre of mass off the yaw axis",
                 With(&FleetXmlParts::drone_b_joints,
                      FleetXmlParts{}.drone_b_joints +

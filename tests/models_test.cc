@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "subprocess.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -15,12 +16,9 @@ namespace fs = std::filesystem;
 
 // Whether mujoco-testxml accepts `model`, run in a scratch folder; its output in *output.
 bool Loads(const fs::path& model, std::string* output) {
-  const fs::path dir = fs::temp_directory_path() / ("models_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const bool accepted =
-      formation::testing::MujocoTestxmlAccepts(dir.string(), fs::absolute(model).string(), output);
-  fs::remove_all(dir);
-  return accepted;
+  const formation::testing::TempDir dir("models_test");
+  return formation::testing::MujocoTestxmlAccepts(dir.path().string(), fs::absolute(model).string(),
+                                                  output);
 }
 
 TEST(ModelsTest, EveryShippedFleetLoadsInMujocoTestxml) {
@@ -35,11 +33,11 @@ TEST(ModelsTest, EveryShippedFleetLoadsInMujocoTestxml) {
 }
 
 TEST(ModelsTest, BrokenFileIsReportedByMujocoTestxml) {
-  const fs::path broken = fs::temp_directory_path() / "models_test_broken.xml";
+  const formation::testing::TempDir dir("models_test");
+  const fs::path broken = dir.path() / "broken.xml";
   std::ofstream(broken) << "<mujoco><worldbody><geom size='x'/></worldbody></mujoco>";
   std::string output;
   EXPECT_FALSE(Loads(broken, &output)) << output;
-  fs::remove(broken);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "errors.h"
 #include "telemetry.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -31,6 +32,8 @@ FigureInputs SyntheticRun(double duration_s = 4.0, double dt = 0.02) {
   const double decay = 0.6;
   FigureInputs in;
   in.target_velocity = target;
+  // The pentagon's drone materials, as the summary carries them (255 x rgba).
+  in.colours = {{230, 51, 51}, {242, 153, 26}, {51, 191, 64}, {51, 115, 242}, {179, 77, 217}};
   for (int i = 0; i < 5; ++i) {
     const double angle = kPi / 2 + 2 * kPi * i / 5;
     in.offsets.push_back(20.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
@@ -58,21 +61,7 @@ FigureInputs SyntheticRun(double duration_s = 4.0, double dt = 0.02) {
   return in;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::path(::testing::TempDir()) / "plot_test.XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using formation::testing::TempDir;
 
 struct Image {
   int width = 0, height = 0;
@@ -125,7 +114,7 @@ size_t CountNear(const Image& image, std::array<std::uint8_t, 3> colour, int tol
   return count;
 }
 
-void ExpectReadableFigure(const std::string& path, bool has_drone_curves) {
+void ExpectReadableFigure(const std::string& path, bool has_drone_curves, const FigureInputs& in) {
   SCOPED_TRACE(path);
   ASSERT_TRUE(fs::is_regular_file(path));
   const Image image = DecodePng(path);
@@ -145,30 +134,31 @@ void ExpectReadableFigure(const std::string& path, bool has_drone_curves) {
   EXPECT_GT(CountNear(image, {0, 0, 0}, 40), 2000u) << "no axes or text";
   if (has_drone_curves) {
     for (size_t i = 0; i < 5; ++i) {
-      EXPECT_GT(CountNear(image, DroneColour(i), 10), 150u) << "drone " << i << "'s colour";
+      EXPECT_GT(CountNear(image, DroneColour(in, i), 10), 150u) << "drone " << i << "'s colour";
     }
   }
 }
 
 TEST(PlotTest, WritesFiveReadableFigures) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const fs::path out = tmp.path() / "nested" / "figures";  // created on demand
   ::testing::internal::CaptureStdout();
-  const std::vector<std::string> paths = WriteFigures(SyntheticRun(), out.string());
+  const FigureInputs in = SyntheticRun();
+  const std::vector<std::string> paths = WriteFigures(in, out.string());
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "") << "PLplot wrote to stdout";
   const std::vector<std::string> names = {"trajectories.png", "speed.png", "heading.png",
                                           "formation_error.png", "delay.png"};
   ASSERT_EQ(paths.size(), names.size());
   for (size_t k = 0; k < names.size(); ++k) {
     EXPECT_EQ(fs::path(paths[k]), out / names[k]);
-    ExpectReadableFigure(paths[k], names[k] != "delay.png");
+    ExpectReadableFigure(paths[k], names[k] != "delay.png", in);
   }
   // No temporary files left behind.
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 5);
 }
 
 TEST(PlotTest, SerializesConcurrentCallsAndRewrites) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const FigureInputs in = SyntheticRun(1.0, 0.05);
   std::vector<std::string> a, b;
   std::thread first([&] { a = WriteFigures(in, (tmp.path() / "a").string()); });
@@ -186,7 +176,7 @@ TEST(PlotTest, SerializesConcurrentCallsAndRewrites) {
 }
 
 TEST(PlotTest, DivergedSamplesDoNotBreakThePlots) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   FigureInputs in = SyntheticRun(1.0, 0.05);
   in.telemetry.samples[5].drones[2].x = NAN;
   in.telemetry.samples[6].drones[1].v = INFINITY;
@@ -197,7 +187,7 @@ TEST(PlotTest, DivergedSamplesDoNotBreakThePlots) {
 }
 
 TEST(PlotTest, OutDirUnderARegularFileIsAnInputErrorAndWritesNothing) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const fs::path file = tmp.path() / "not_a_folder";
   std::ofstream(file) << "x";
   const std::string out = (file / "figures").string();
@@ -213,7 +203,7 @@ TEST(PlotTest, OutDirUnderARegularFileIsAnInputErrorAndWritesNothing) {
 }
 
 TEST(PlotTest, InconsistentInputsAreInputErrors) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   FigureInputs in = SyntheticRun(1.0, 0.1);
   in.offsets.pop_back();
   EXPECT_THROW(WriteFigures(in, tmp.path().string()), InputError);
@@ -255,7 +245,7 @@ std::string InputErrorOf(F load) {
 }
 
 TEST(PlotSummaryTest, ReadsOffsetsAndVelocityMatchingDronesByName) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const std::string path = WriteText(tmp.path() / "summary.json",
                                      Summary(R"(["d5","d4","d3","d2","d1"])", kOffsets, "[3, 4]"));
   const FigureInputs in = LoadFigureInputs(SyntheticRun(0.2).telemetry, path);
@@ -266,8 +256,21 @@ TEST(PlotSummaryTest, ReadsOffsetsAndVelocityMatchingDronesByName) {
   EXPECT_EQ(in.telemetry.samples.size(), SyntheticRun(0.2).telemetry.samples.size());
 }
 
+// The model's colours (the summary's "colours", in the order of "drones") colour the figures.
+TEST(PlotSummaryTest, ReadsTheModelsDroneColoursMatchingDronesByName) {
+  TempDir tmp{"plot_test"};
+  std::string text = Summary(R"(["d5","d4","d3","d2","d1"])", kOffsets, "[3, 4]");
+  text.insert(1, R"("colours": [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0], [1, 1, 0.2]], )");
+  const FigureInputs in =
+      LoadFigureInputs(SyntheticRun(0.2).telemetry, WriteText(tmp.path() / "c.json", text));
+  ASSERT_EQ(in.colours.size(), 5u);
+  EXPECT_EQ(in.colours[0], (std::array<std::uint8_t, 3>{255, 255, 51}));  // d1 is listed last
+  EXPECT_EQ(in.colours[4], (std::array<std::uint8_t, 3>{255, 0, 0}));
+  EXPECT_EQ(DroneColour(in, 4), (std::array<std::uint8_t, 3>{255, 0, 0}));
+}
+
 TEST(PlotSummaryTest, ReadsTelemetryCsvAndTheSummaryBesideIt) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const FigureInputs run = SyntheticRun(0.5);
   const std::string csv = (tmp.path() / "run.csv").string();
   WriteTelemetryCsv(run.telemetry, csv);
@@ -280,7 +283,7 @@ TEST(PlotSummaryTest, ReadsTelemetryCsvAndTheSummaryBesideIt) {
 }
 
 TEST(PlotSummaryTest, RejectsMissingOrMalformedKeysNamingFileAndKey) {
-  TempDir tmp;
+  TempDir tmp{"plot_test"};
   const Telemetry telemetry = SyntheticRun(0.2).telemetry;
   struct Case {
     std::string name, json, key;
@@ -296,6 +299,13 @@ TEST(PlotSummaryTest, RejectsMissingOrMalformedKeysNamingFileAndKey) {
       {"unknown_drone", Summary(R"(["d1","d2","d3","d4","x9"])", kOffsets), "'drones'"},
       {"short_drones", Summary(R"(["d1","d2"])", kOffsets), "'drones'"},
       {"not_json", "{\"offsets\": [", "not valid JSON"},
+      {"colour_out_of_range",
+       "{\"colours\": [[1,0,0],[1,0,0],[1,0,0],[1,0,0],[2,0,0]], " +
+           Summary("", kOffsets).substr(1),
+       "'colours'"},
+      {"four_colours",
+       "{\"colours\": [[1,0,0],[1,0,0],[1,0,0],[1,0,0]], " + Summary("", kOffsets).substr(1),
+       "'colours'"},
   };
   for (const Case& c : cases) {
     const std::string path = WriteText(tmp.path() / (c.name + ".json"), c.json);

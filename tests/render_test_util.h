@@ -14,38 +14,9 @@
 #include <string>
 
 #include "image.h"
+#include "temp_dir.h"
 
 namespace formation::testing {
-
-// A fresh folder under the system temporary directory, removed with its contents at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              (name + "-" + std::to_string(getpid()) + "-" + std::to_string(counter_++))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-  // Number of entries in the folder, recursively.
-  int CountFiles() const {
-    int n = 0;
-    for (auto it = std::filesystem::recursive_directory_iterator(path_);
-         it != std::filesystem::recursive_directory_iterator(); ++it) {
-      ++n;
-    }
-    return n;
-  }
-
- private:
-  static inline int counter_ = 0;
-  std::filesystem::path path_;
-};
 
 // Runs a shell command; returns its stdout, and its exit status in *status.
 inline std::string RunCommand(const std::string& command, int* status) {

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "errors.h"
+#include "temp_dir.h"
 
 namespace formation {
 namespace {
@@ -14,16 +15,12 @@ namespace fs = std::filesystem;
 
 class TelemetryTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telemetry_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   void Write(const std::string& name, const std::string& text) const {
     std::ofstream(Path(name)) << text;
   }
-  fs::path dir_;
+  formation::testing::TempDir tmp_{"telemetry_test"};  // removed after each test
+  const fs::path& dir_ = tmp_.path();
 };
 
 Telemetry Sample() {

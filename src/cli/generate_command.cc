@@ -13,6 +13,7 @@
 #include "model.h"
 #include "output_paths.h"
 #include "parse.h"
+#include "standard_drone.h"
 
 namespace formation::cli {
 namespace {
@@ -178,10 +179,13 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
     } catch (const InputError& error) {
       throw std::logic_error(std::string("the generated fleet does not validate: ") + error.what());
     }
+    // The fleet includes the standard drone: drone.xml goes beside it (kept if identical).
+    EnsureParentDirectory(f->out, "--out");
+    WriteStandardDroneBeside(f->out, "--out");
     WriteFileAtomically(f->out, xml, "--out");
-    std::printf("%s: %d drones (%s, %s), model '%s'\n", f->out.c_str(), fleet.size(),
-                ToString(options.shape).c_str(), ToString(options.topology).c_str(),
-                fleet.name.c_str());
+    std::printf("%s: %d drones (%s, %s), model '%s', with %s beside it\n", f->out.c_str(),
+                fleet.size(), ToString(options.shape).c_str(), ToString(options.topology).c_str(),
+                fleet.name.c_str(), kStandardDroneFile);
     return kExitOk;
   });
 }

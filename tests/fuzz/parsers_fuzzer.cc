@@ -23,6 +23,7 @@
 
 #include "errors.h"
 #include "fleet_generator.h"
+#include "fleet_xml.h"
 #include "gains.h"
 #include "model.h"
 #include "network.h"
@@ -37,37 +38,13 @@ using namespace formation;
   std::abort();
 }
 
-// The fleet around the custom section: drones a and b as in tests/fleet_xml.h.
+// The tests' two-drone fleet (tests/fleet_xml.h) around the custom section, with small MuJoCo
+// buffers: the fuzzer compiles thousands of them.
 std::string FleetXml(const std::string& custom) {
-  return R"(<mujoco model="fuzz">
-  <option timestep="0.001" gravity="0 0 0"><flag contact="disable"/></option>
-  <size nstack="2000" nconmax="1" njmax="1"/>
-  <custom>)" +
-         custom + R"(</custom>
-  <worldbody>
-    <body name="a" pos="0 0 1">
-      <joint name="a_x" type="slide" axis="1 0 0"/>
-      <joint name="a_y" type="slide" axis="0 1 0"/>
-      <joint name="a_yaw" type="hinge" axis="0 0 1"/>
-      <geom type="box" size="0.3 0.3 0.05" mass="1.5"/>
-      <site name="a_site"/>
-    </body>
-    <body name="b" pos="0 0 1">
-      <joint name="b_x" type="slide" axis="1 0 0"/>
-      <joint name="b_y" type="slide" axis="0 1 0"/>
-      <joint name="b_yaw" type="hinge" axis="0 0 1"/>
-      <geom type="box" size="0.3 0.3 0.05" mass="2.5"/>
-      <site name="b_site"/>
-    </body>
-  </worldbody>
-  <actuator>
-    <motor name="a_torque" joint="a_yaw"/>
-    <motor name="b_torque" joint="b_yaw"/>
-    <general name="a_thrust_rate" site="a_site" dyntype="integrator" gear="1 0 0 0 0 0"/>
-    <general name="b_thrust_rate" site="b_site" dyntype="integrator" gear="1 0 0 0 0 0"/>
-  </actuator>
-  <keyframe><key name="initial" qpos="0 1 0 0 -1 0" qvel="20 0 0 21 0 0"/></keyframe>
-</mujoco>)";
+  formation::testing::FleetXmlParts parts;
+  parts.custom = custom;
+  parts.size = R"(<size nstack="2000" nconmax="1" njmax="1"/>)";
+  return formation::testing::FleetXml(parts);
 }
 
 // NUL cannot appear in XML at all; the rest is escaped as the generator does.
