@@ -50,3 +50,16 @@ formation_add_test(gain_design_test LIBS formation_design)
 add_dependencies(gain_design_test formation)
 # Issue 14: the loop's telemetry, bit for bit, against goldens recorded before its speed work.
 formation_add_test(golden_telemetry_test LIBS formation_core)
+
+# Docs that cannot drift: every figure README.md, models/README.md and docs/ quote from the tool
+# is what build/formation prints now (scripts/docs_figures.py lists them), and its twin shows that
+# a changed figure fails that check.
+# Debian's interpreter (the script needs only the standard library).
+find_program(FORMATION_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME docs_figures
+         COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py --check
+                 --build ${PROJECT_BINARY_DIR})
+add_test(NAME docs_figures_catches_a_changed_figure
+         COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py --self-test
+                 --build ${PROJECT_BINARY_DIR})
+set_tests_properties(docs_figures docs_figures_catches_a_changed_figure PROPERTIES TIMEOUT 600)

@@ -1,0 +1,256 @@
+#!/usr/bin/python3
+"""Regenerates (or checks) every figure the docs quote from the tool.
+
+A quoted figure lives in a marked block of a Markdown file:
+
+    <!-- docs_figures: NAME -->
+    ...text printed by a command...
+    <!-- /docs_figures -->
+
+FIGURES below is the one place that says which command fills which block. Run
+
+    scripts/docs_figures.py            rewrite every block from the commands (all of them)
+    scripts/docs_figures.py --check    fail, with a diff, where a committed block differs
+
+from anywhere; commands run in the repository root with build/formation (or --build DIR).
+--check skips the figures marked slow (ring20's LMIs take 10+ CPU minutes) unless --all is
+given; their committed text is kept. To quote a new figure: add a block to the doc and one
+Figure(...) line here; `ctest -R docs_figures` then keeps it true.
+"""
+
+import argparse
+import dataclasses
+import difflib
+import json
+import os
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+from typing import Callable, List, Optional
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BEGIN = re.compile(r"^<!-- docs_figures: (\S+) -->\n", re.M)
+END = "<!-- /docs_figures -->"
+
+
+class Tool:
+    """build/formation, run in the repository root."""
+
+    def __init__(self, build: str):
+        self.binary = os.path.join(build, "formation")
+
+    def run(self, args: str, ok=(0,)) -> str:
+        """Its output (stdout and stderr); {tmp} in args is a scratch folder for outputs."""
+        with tempfile.TemporaryDirectory() as tmp:
+            result = subprocess.run([self.binary] + shlex.split(args.replace("{tmp}", tmp)),
+                                    cwd=ROOT, text=True, stdout=subprocess.PIPE,
+                                    stderr=subprocess.STDOUT, check=False)
+        if result.returncode not in ok:
+            sys.exit(f"docs_figures: 'build/formation {args}' exited {result.returncode}:\n"
+                     f"{result.stdout}")
+        return result.stdout
+
+
+def drop_seconds(text: str) -> str:
+    """Wall times vary from run to run: '(10 SDPs, 0.58 s)' is quoted as '(10 SDPs)'."""
+    return re.sub(r"(\(\d+ SDPs?), [0-9.]+ s\)", r"\1)", text)
+
+
+# Runs write their outputs to a scratch folder, not into the repository.
+RUN_OUTPUTS = " --telemetry {tmp}/run.csv --summary {tmp}/summary.json"
+
+
+def shell(args: str, filters=(drop_seconds,), ok=(0,), indent="", tail=None, shown=None):
+    """A command and what it prints, as a terminal shows it; `shown` is the command line quoted
+    (default: args without RUN_OUTPUTS)."""
+
+    def make(tool: Tool) -> str:
+        out = tool.run(args, ok=ok)
+        for f in filters:
+            out = f(out)
+        lines = out.rstrip("\n").split("\n")
+        if tail is not None:
+            lines = lines[-tail:]
+        text = [f"$ {shown or 'build/formation ' + args.replace(RUN_OUTPUTS, '')}"] + lines
+        return "".join(indent + line + "\n" for line in text)
+
+    return make
+
+
+def fenced(make):
+    return lambda tool: "```\n" + make(tool) + "```\n"
+
+
+def model_fields(path: str) -> dict:
+    """formation/gains, delay, delay_rate_bound of a fleet file, as written in it."""
+    text = open(os.path.join(ROOT, path)).read()
+    fields = {}
+    for kind, name, data in re.findall(
+            r'<(text|numeric) name="formation/(\w+)"[^>]*?data="([^"]*)"', text):
+        fields[name] = data
+    return fields
+
+
+@dataclasses.dataclass
+class FleetRow:
+    file: str
+    slow: bool = False  # analyze takes minutes: --check keeps the committed row
+
+
+FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml", slow=True),
+          FleetRow("line4.xml")]
+FLEET_HEADER = (
+    "| file | gains k1 k2 k3 k4 | delay law | d | delay-free abscissa | "
+    "exact constant-delay margin | certified T_max (Theorem 1 at d / Theorem 2) |\n"
+    "|---|---|---|---|---|---|---|\n")
+
+
+def seconds(value: Optional[float]) -> str:
+    return "none" if value is None else f"{value:.3f} s"
+
+
+def fleet_row(tool: Tool, row: FleetRow) -> str:
+    path = "models/" + row.file
+    report = json.loads(tool.run(f"analyze --json --model {path}"))
+    fields = model_fields(path)
+    gains = " ".join(f"{k:.4g}" for k in report["gains"])
+    d = fields.get("delay_rate_bound", "0.5")
+    return (f"| `{row.file}` | {gains} | `{report['delay']}` | {d} | "
+            f"{report['spectral_abscissa']:.3f} | {seconds(report['exact_margin_s'])} | "
+            f"{seconds(report['theorem1_tmax_s'])} / {seconds(report['theorem2_tmax_s'])} |\n")
+
+
+def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
+    kept = {}
+    for line in committed.split("\n"):
+        m = re.match(r"\| `([\w.]+)` \|", line)
+        if m:
+            kept[m.group(1)] = line + "\n"
+    rows = []
+    for row in FLEETS:
+        if row.slow and not all_rows:
+            if row.file not in kept:
+                sys.exit(f"docs_figures: no committed row for {row.file}; run without --check")
+            rows.append(kept[row.file])
+        else:
+            rows.append(fleet_row(tool, row))
+    return FLEET_HEADER + "".join(rows)
+
+
+@dataclasses.dataclass
+class Figure:
+    doc: str  # relative to the repository root
+    name: str
+    make: Callable  # (tool) -> text, or (tool, committed, all_rows) -> text when `partial`
+    slow: bool = False
+    partial: bool = False
+
+
+FIGURES: List[Figure] = [
+    Figure("README.md", "default-run", fenced(shell("run" + RUN_OUTPUTS, tail=1))),
+    Figure("README.md", "default-analyze", fenced(shell("analyze"))),
+    Figure("models/README.md", "fleet-table", fleet_table, partial=True),
+    Figure("docs/errata.md", "paper-gains-analyze",
+           shell("analyze --gains 2,2,2.5,4 --json", indent="    ",
+                 shown="build/formation analyze --gains 2,2,2.5,4 --json | "
+                       "grep -E 'spectral|status'",
+                 filters=(lambda t: "".join(l + "\n" for l in t.split("\n")
+                                            if re.search("spectral|status", l)),))),
+    Figure("docs/errata.md", "paper-gains-run",
+           shell("run --gains 2,2,2.5,4" + RUN_OUTPUTS, indent="    ", ok=(3,),
+                 filters=(lambda t: re.sub(r" \(telemetry .*\)$", " (...)", t, flags=re.M),))),
+    Figure("docs/errata.md", "hand-picked-analyze",
+           shell("analyze --gains 1,3,4,4", indent="    ")),
+]
+
+
+def blocks(text: str, doc: str):
+    """(name, start, end) of each marked block's content."""
+    for m in BEGIN.finditer(text):
+        end = text.find(END, m.end())
+        if end < 0:
+            sys.exit(f"docs_figures: {doc}: block '{m.group(1)}' has no {END}")
+        yield m.group(1), m.end(), end
+
+
+def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) -> bool:
+    """Rewrites (or compares) every block; returns whether all matched."""
+    matched = True
+    by_doc = {}
+    for figure in figures or FIGURES:
+        by_doc.setdefault(figure.doc, []).append(figure)
+    for doc, figures in by_doc.items():
+        path = os.path.join(root, doc)
+        text = open(path).read()
+        found = {name: (start, end) for name, start, end in blocks(text, doc)}
+        listed = {f.name for f in FIGURES if f.doc == doc}
+        for name in found:
+            if name not in listed:
+                sys.exit(f"docs_figures: {doc}: block '{name}' is not listed in FIGURES")
+        new_text = text
+        for figure in figures:
+            if figure.name not in found:
+                sys.exit(f"docs_figures: {doc}: no block '{figure.name}' "
+                         f"(<!-- docs_figures: {figure.name} --> ... {END})")
+            start, end = found[figure.name]
+            committed = text[start:end]
+            if figure.slow and check and not all_figures:
+                continue
+            made = (figure.make(tool, committed, all_figures or not check) if figure.partial
+                    else figure.make(tool))
+            if made != committed:
+                matched = False
+                if check:
+                    sys.stdout.writelines(difflib.unified_diff(
+                        committed.splitlines(True), made.splitlines(True),
+                        f"{doc} ({figure.name}, committed)",
+                        f"{doc} ({figure.name}, from the tool)"))
+                new_text = new_text.replace(committed, made, 1)
+        if not check and new_text != text:
+            with tempfile.NamedTemporaryFile("w", dir=os.path.dirname(path), delete=False) as f:
+                f.write(new_text)
+            os.replace(f.name, path)
+            print(f"docs_figures: rewrote {doc}")
+    return matched
+
+
+def self_test(tool: Tool) -> None:
+    """The check's twin: a copy of the docs with one figure changed must fail the check."""
+    with tempfile.TemporaryDirectory() as copy:
+        for figure in FIGURES:
+            os.makedirs(os.path.join(copy, os.path.dirname(figure.doc)), exist_ok=True)
+            text = open(os.path.join(ROOT, figure.doc)).read()
+            open(os.path.join(copy, figure.doc), "w").write(text)
+        first = FIGURES[0]
+        path = os.path.join(copy, first.doc)
+        text = open(path).read()
+        name, start, end = next(b for b in blocks(text, first.doc) if b[0] == first.name)
+        stale = re.sub(r"\d", lambda m: str((int(m.group()) + 1) % 10), text[start:end], 1)
+        open(path, "w").write(text[:start] + stale + text[end:])
+        if update(tool, check=True, all_figures=False, root=copy, figures=[first]):
+            sys.exit("docs_figures: --self-test: a changed figure passed the check")
+    print("docs_figures: --self-test: a changed figure is caught")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--check", action="store_true", help="compare, do not write")
+    parser.add_argument("--all", action="store_true", help="with --check: the slow ones too")
+    parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="the build folder")
+    parser.add_argument("--self-test", action="store_true",
+                        help="show that --check fails on a changed figure")
+    args = parser.parse_args()
+    tool = Tool(os.path.abspath(args.build))
+    if args.self_test:
+        self_test(tool)
+        return
+    if not update(tool, args.check, args.all, ROOT):
+        if args.check:
+            sys.exit("docs_figures: the docs above differ from what the tool prints; "
+                     "run scripts/docs_figures.py to rewrite them")
+
+
+if __name__ == "__main__":
+    main()
