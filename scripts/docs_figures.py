@@ -9,12 +9,12 @@ A quoted figure lives in a marked block of a Markdown file:
 
 FIGURES below is the one place that says which command fills which block. Run
 
-    scripts/docs_figures.py            rewrite every block from the commands (all of them)
+    scripts/docs_figures.py            rewrite every block from the commands
     scripts/docs_figures.py --check    fail, with a diff, where a committed block differs
 
 from anywhere; commands run in the repository root with build/formation (or --build DIR).
---check skips the figures marked slow (ring20's LMIs take 10+ CPU minutes) unless --all is
-given; their committed text is kept. To quote a new figure: add a block to the doc and one
+Both skip the parts marked slow (ring20's LMIs take 10+ CPU minutes), keeping their committed
+text, unless --all is given. To quote a new figure: add a block to the doc and one
 Figure(...) line here; `ctest -R docs_figures` then keeps it true.
 """
 
@@ -196,9 +196,9 @@ def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) 
                          f"(<!-- docs_figures: {figure.name} --> ... {END})")
             start, end = found[figure.name]
             committed = text[start:end]
-            if figure.slow and check and not all_figures:
+            if figure.slow and not all_figures:
                 continue
-            made = (figure.make(tool, committed, all_figures or not check) if figure.partial
+            made = (figure.make(tool, committed, all_figures) if figure.partial
                     else figure.make(tool))
             if made != committed:
                 matched = False
@@ -237,7 +237,7 @@ def self_test(tool: Tool) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--check", action="store_true", help="compare, do not write")
-    parser.add_argument("--all", action="store_true", help="with --check: the slow ones too")
+    parser.add_argument("--all", action="store_true", help="the slow figures too")
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="the build folder")
     parser.add_argument("--self-test", action="store_true",
                         help="show that --check fails on a changed figure")
