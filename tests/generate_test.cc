@@ -486,6 +486,7 @@ TEST_F(GenerateCliTest, UnwritableOutExitsTwoAndLeavesNothing) {
 
 // `run` on broken fleet files: exit 2, one message naming the file and what was expected.
 TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
+  fs::copy_file(FORMATION_SOURCE_DIR "/models/drone.xml", Path("drone.xml"));  // it includes
   const std::string good = Read(kPentagon);
   const size_t key_begin = good.find("<keyframe>");
   const std::string keyframe = good.substr(key_begin, good.find("</keyframe>") + 11 - key_begin);
@@ -543,6 +544,7 @@ TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
 
 // Twin: the untouched pentagon copy runs.
 TEST_F(GenerateCliTest, TheUntouchedCopyRuns) {
+  fs::copy_file(FORMATION_SOURCE_DIR "/models/drone.xml", Path("drone.xml"));  // it includes
   std::ofstream(Path("fleet.xml")) << Read(kPentagon);
   const Outcome outcome =
       Formation("run --duration 1 --model " + Path("fleet.xml") + " --telemetry " + Path("o.csv") +
