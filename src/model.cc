@@ -1,11 +1,11 @@
 #include "model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <cctype>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>

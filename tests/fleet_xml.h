@@ -23,7 +23,7 @@ struct FleetXmlParts {
   std::string drone_b_thrust =
       R"(<general name="b_thrust_rate" site="b_site" dyntype="integrator" gear="1 0 0 0 0 0"/>)";
   std::string keyframe = R"(<key name="initial" qpos="0 1 0 0 -1 0" qvel="20 0 0 21 0 0"/>)";
-  std::string size;  // a <size .../> element, e.g. the fuzzer's small buffers
+  std::string size = "";  // a <size .../> element, e.g. the fuzzer's small buffers
 };
 
 inline std::string FleetXml(const FleetXmlParts& p = {}) {

@@ -497,6 +497,37 @@ TEST(ModelGainsTest, WrittenModelLoadsWithTheDesignedGains) {
   const Fleet fleet = LoadFleet(out);
   EXPECT_DOUBLE_EQ(fleet.gains.k1, 0.3269);
   EXPECT_DOUBLE_EQ(fleet.gains.k4, 0.9025);
+  // pentagon5 includes the standard drone: the copy took it along.
+  std::ifstream copied(dir / "drone.xml"), shipped(FORMATION_SOURCE_DIR "/models/drone.xml");
+  std::ostringstream a, b;
+  a << copied.rdbuf();
+  b << shipped.rdbuf();
+  EXPECT_EQ(a.str(), b.str());
+}
+
+// Twin: a different drone.xml where the copy goes is refused, and nothing is written.
+TEST(ModelGainsTest, ADifferentIncludedFileBesideTheCopyIsRefused) {
+  const formation::testing::TempDir tmp("gain_design_test");
+  const fs::path& dir = tmp.path();
+  std::ofstream(dir / "drone.xml") << "<mujoco/>\n";
+  const std::string out = (dir / "designed.xml").string();
+  try {
+    WriteModelWithGains(FORMATION_SOURCE_DIR "/models/pentagon5.xml", Gains{1, 2, 3, 4}, out,
+                        "--write-model");
+    FAIL() << "accepted a foreign drone.xml";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--write-model"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("drone.xml exists and differs"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ModelGainsTest, IncludedFilesSkipComments) {
+  const std::string text =
+      "<mujoco><!-- <include file=\"old.xml\"/> --><include file=\"drone.xml\"/>"
+      "<include file='b/c.xml'/></mujoco>";
+  EXPECT_EQ(IncludedFiles(text, "t.xml"), (std::vector<std::string>{"drone.xml", "b/c.xml"}));
 }
 
 TEST(ModelGainsTest, IgnoresACommentedOutField) {

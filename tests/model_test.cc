@@ -296,11 +296,9 @@ INSTANTIATE_TEST_SUITE_P(
                            R"(<numeric name="formation/delay_rate_bound" size="1" data="-0.1"/>
                               <text name="formation/drones")"),
                 "'formation/delay_rate_bound': expected 0 <= d < 1"},
-        BadCase{
-            "only the empty key that <size nkey> reserves",
-            FleetXmlParts{.custom = FleetXmlParts{}.custom + R"(</custom><size nkey="1"/><custom>)",
-                          .keyframe = ""},
-            "no <keyframe>.*the first key is empty"},
+        BadCase{"only the empty key that <size nkey> reserves",
+                FleetXmlParts{.keyframe = "", .size = R"(<size nkey="1"/>)"},
+                "no <keyframe>.*the first key is empty"},
         BadCase{"zero target speed",
                 WithCustom(R"(name="formation/target_speed" size="1" data="20")",
                            R"(name="formation/target_speed" size="1" data="0")"),

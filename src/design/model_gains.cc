@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -164,13 +165,66 @@ std::string ReplaceGainsInMjcf(const std::string& mjcf, const Gains& gains,
   throw InputError(source + ": no <custom> section to hold formation/gains");
 }
 
-void WriteModelWithGains(const std::string& model_path, const Gains& gains,
-                         const std::string& out_path, const std::string& what) {
-  std::ifstream in(model_path, std::ios::binary);
-  if (!in) throw InputError(model_path + ": cannot read the model file");
+std::vector<std::string> IncludedFiles(const std::string& mjcf, const std::string& source) {
+  std::vector<std::string> files;
+  for (const Tag& tag : ScanTags(mjcf, source)) {
+    if (tag.name != "include") continue;
+    if (const Attribute* file = tag.Find("file")) files.push_back(AttributeValue(mjcf, *file));
+  }
+  return files;
+}
+
+namespace {
+
+std::optional<std::string> ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
   std::ostringstream text;
   text << in.rdbuf();
-  WriteFileAtomically(out_path, ReplaceGainsInMjcf(text.str(), gains, model_path), what);
+  return text.str();
+}
+
+}  // namespace
+
+void WriteModelWithGains(const std::string& model_path, const Gains& gains,
+                         const std::string& out_path, const std::string& what) {
+  namespace fs = std::filesystem;
+  const auto text = ReadWholeFile(model_path);
+  if (!text) throw InputError(model_path + ": cannot read the model file");
+  const std::string edited = ReplaceGainsInMjcf(*text, gains, model_path);
+  // MuJoCo resolves an include from the including file's folder: the copy needs each relative
+  // one beside it (e.g. drone.xml). All are checked before anything is written.
+  const fs::path from = fs::path(model_path).parent_path();
+  const fs::path to = fs::path(out_path).parent_path();
+  std::vector<std::pair<std::string, std::string>> missing;  // path beside the copy, its text
+  for (const std::string& file : IncludedFiles(*text, model_path)) {
+    if (fs::path(file).is_absolute()) continue;
+    const std::string source = (from / file).string();
+    const auto included = ReadWholeFile(source);
+    if (!included) {
+      throw InputError(model_path + ": cannot read its <include file=\"" + file + "\"> (" + source +
+                       ")");
+    }
+    const std::string beside = (to / file).string();
+    if (const auto existing = ReadWholeFile(beside)) {
+      if (*existing != *included) {
+        throw InputError(what + ": " + beside + " exists and differs from " + source +
+                         ", which the model includes; write the model into another folder or "
+                         "remove that file");
+      }
+      continue;
+    }
+    missing.emplace_back(beside, *included);
+  }
+  WriteFileAtomically(out_path, edited, what);
+  try {
+    for (const auto& [path, contents] : missing) WriteFileAtomically(path, contents, what);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(out_path, ignored);
+    for (const auto& [path, contents] : missing) fs::remove(path, ignored);
+    throw;
+  }
 }
 
 }  // namespace formation

@@ -6,6 +6,7 @@
 #define FORMATION_SRC_DESIGN_MODEL_GAINS_H_
 
 #include <string>
+#include <vector>
 
 #include "gains.h"
 
@@ -20,8 +21,14 @@ std::string FormatGainsField(const Gains& gains);
 std::string ReplaceGainsInMjcf(const std::string& mjcf, const Gains& gains,
                                const std::string& source);
 
-// Reads `model_path`, writes the edited copy to `out_path` atomically (atomic_file.h). Throws
-// InputError naming the model file, or `what` (the flag) and `out_path` on write failure.
+// The file attribute of every <include> of the text, in order (comments skipped).
+std::vector<std::string> IncludedFiles(const std::string& mjcf, const std::string& source);
+
+// Reads `model_path`, writes the edited copy to `out_path` atomically (atomic_file.h), and beside
+// it a copy of each file the model includes by a relative path (drone.xml), so the copy compiles
+// to the same model; an identical file already there is kept. Throws InputError naming the model
+// file, or `what` (the flag) and the path: on a write failure, or when a file of that name
+// beside `out_path` differs from the one the model includes (then nothing is written).
 void WriteModelWithGains(const std::string& model_path, const Gains& gains,
                          const std::string& out_path, const std::string& what);
 
