@@ -5,8 +5,8 @@
 //   build/bench/startup_bench [--repeats 5] [--sizes 200,500,1000] [MODEL.xml ...]
 //
 // The shipped pentagon5 and ring20 are measured, then generated polygons of --sizes drones
-// (knn:4, radius 10 m per drone / 2 pi, written to a temporary file and loaded from it like a
-// shipped one). Median wall times of --repeats loads; reported, never asserted.
+// (knn:4, radius 10 m per drone / 2 pi, written with drone.xml to a temporary folder and loaded
+// from it like a shipped one). Median wall times of --repeats loads; reported, never asserted.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,10 @@ int Main(int argc, char** argv) {
   for (const std::string& model : models) {
     Measure(std::filesystem::path(model).stem().string(), model, repeats);
   }
-  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("startup_bench_" + std::to_string(std::random_device{}()));
+  std::filesystem::create_directories(dir);
   for (int n : sizes) {
     GeneratorOptions options;
     options.n = n;
@@ -82,11 +86,13 @@ int Main(int argc, char** argv) {
     const double generate_ms = MsSince(start);
     const std::string path = (dir / ("startup_bench_" + std::to_string(n) + ".xml")).string();
     std::ofstream(path) << xml;
+    WriteStandardDroneBeside(path, "startup_bench");  // the fleet includes it
     std::printf("polygon%-5d generated in %.1f ms (%zu kB of MJCF)\n", n, generate_ms,
                 xml.size() / 1024);
     Measure("polygon" + std::to_string(n), path, repeats);
     std::filesystem::remove(path);
   }
+  std::filesystem::remove_all(dir);
   return 0;
 }
 
