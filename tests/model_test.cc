@@ -108,7 +108,9 @@ TEST_P(ModelErrorTest, NamesFileAndField) {
     EXPECT_TRUE(std::regex_search(error.what(), std::regex(c.expected))) << error.what();
     EXPECT_TRUE(std::string(error.what()).find("pair.xml") != std::string::npos) << error.what();
   }
-  if (warnings) EXPECT_GE(warnings->count(), 1) << "MuJoCo no longer warns: drop mujoco_warns";
+  if (warnings) {
+    EXPECT_GE(warnings->count(), 1) << "MuJoCo no longer warns: drop mujoco_warns";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
