@@ -54,8 +54,10 @@ class Tool:
 
 
 def drop_seconds(text: str) -> str:
-    """Wall times vary from run to run: '(10 SDPs, 0.58 s)' is quoted as '(10 SDPs)'."""
-    return re.sub(r"(\(\d+ SDPs?), [0-9.]+ s\)", r"\1)", text)
+    """Wall times vary from run to run: '(10 SDPs, 0.58 s)' is quoted as '(10 SDPs)', and
+    '(scaling full, 3 Hamiltonian tests, 0.84 s)' as '(scaling full, 3 Hamiltonian tests)'."""
+    return re.sub(r"(\((?:\d+ SDPs?|scaling \w+, \d+ Hamiltonian tests?)), [0-9.]+ s\)", r"\1)",
+                  text)
 
 
 # Runs write their outputs to a scratch folder, not into the repository.
@@ -99,16 +101,19 @@ class FleetRow:
     slow: bool = False  # analyze takes minutes: --check keeps the committed row
 
 
-FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml", slow=True),
-          FleetRow("line4.xml")]
+# analyze skips the LMIs past 20 states (ring20, swarm100: "not computed"); swarm100's exact
+# margin and small-gain certificate take a CPU-minute, so its row is kept unless --all.
+FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml"),
+          FleetRow("swarm100.xml", slow=True), FleetRow("line4.xml")]
 FLEET_HEADER = (
     "| file | gains k1 k2 k3 k4 | delay law | d | delay-free abscissa | "
-    "exact constant-delay margin | certified T_max (Theorem 1 at d / Theorem 2) |\n"
+    "exact constant-delay margin | certified T_max (Theorem 1 at d / Theorem 2 / small-gain) |\n"
     "|---|---|---|---|---|---|---|\n")
 
 
 def seconds(value: Optional[float]) -> str:
-    return "none" if value is None else f"{value:.3f} s"
+    """Three significant digits: the fleets' margins run from 0.06 s to 0.4 s."""
+    return "not computed" if value is None else f"{value:#.3g} s"
 
 
 def fleet_row(tool: Tool, row: FleetRow) -> str:
@@ -119,7 +124,8 @@ def fleet_row(tool: Tool, row: FleetRow) -> str:
     d = fields.get("delay_rate_bound", "0.5")
     return (f"| `{row.file}` | {gains} | `{report['delay']}` | {d} | "
             f"{report['spectral_abscissa']:.3f} | {seconds(report['exact_margin_s'])} | "
-            f"{seconds(report['theorem1_tmax_s'])} / {seconds(report['theorem2_tmax_s'])} |\n")
+            f"{seconds(report['theorem1_tmax_s'])} / {seconds(report['theorem2_tmax_s'])} / "
+            f"{seconds(report['smallgain_tmax_s'])} |\n")
 
 
 def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
