@@ -145,6 +145,23 @@ def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
     return FLEET_HEADER + "".join(rows)
 
 
+RING_SIZES = [10, 20, 30, 40, 60]
+RING_GENERATE = ("generate --n {n} --topology ring --informed 1 --gains 2.5,10,5.9,10 "
+                 "--out {tmp}/ring{n}.xml")
+
+
+def long_rings(tool: Tool) -> str:
+    """docs/small_gain.md: directed rings of ring20's gains lose delay-free stability."""
+    rows = ""
+    for n in RING_SIZES:
+        with tempfile.TemporaryDirectory() as tmp:
+            tool.run(RING_GENERATE.format(n=n, tmp=tmp))
+            report = json.loads(tool.run(f"analyze --model {tmp}/ring{n}.xml --bounds exact --json"))
+        a = report["spectral_abscissa"]
+        rows += f"| {n} | {a:+.4f}{' (unstable)' if a > 0 and not rows.count('unstable') else ''} |\n"
+    return "| drones | delay-free spectral abscissa |\n|---|---|\n" + rows
+
+
 @dataclasses.dataclass
 class Figure:
     doc: str  # relative to the repository root
@@ -169,6 +186,7 @@ FIGURES: List[Figure] = [
                  filters=(lambda t: re.sub(r" \(telemetry .*\)$", " (...)", t, flags=re.M),))),
     Figure("docs/errata.md", "hand-picked-analyze",
            shell("analyze --gains 1,3,4,4", indent="    ")),
+    Figure("docs/small_gain.md", "long-rings", long_rings),
 ]
 
 

@@ -63,3 +63,31 @@ add_test(NAME docs_figures_catches_a_changed_figure
          COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py --self-test
                  --build ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_figures docs_figures_catches_a_changed_figure PROPERTIES TIMEOUT 600)
+
+# MuJoCo's own loader opens every shipped fleet with its <include file="drone.xml"/>
+# (mujoco-testxml of libmujoco-samples: load, save, reload, compare). It exits 0 even when the
+# load fails, so the test passes only on its comparison line and fails on any error. Twin: a
+# copy of the pentagon without drone.xml beside it must fail.
+find_program(FORMATION_MUJOCO_TESTXML mujoco-testxml)
+if(FORMATION_MUJOCO_TESTXML)
+  file(GLOB formation_shipped_fleets ${PROJECT_SOURCE_DIR}/models/*.xml)
+  list(FILTER formation_shipped_fleets EXCLUDE REGEX "/drone\\.xml$")
+  foreach(fleet ${formation_shipped_fleets})
+    get_filename_component(name ${fleet} NAME_WE)
+    add_test(NAME mujoco_testxml_${name} COMMAND ${FORMATION_MUJOCO_TESTXML} ${fleet}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/models)
+    set_tests_properties(mujoco_testxml_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "Comparison of original and saved model"
+                         FAIL_REGULAR_EXPRESSION "[Ee]rror")
+  endforeach()
+  set(twin_dir ${CMAKE_CURRENT_BINARY_DIR}/testxml_without_drone)
+  file(COPY ${PROJECT_SOURCE_DIR}/models/pentagon5.xml DESTINATION ${twin_dir})
+  add_test(NAME mujoco_testxml_needs_drone_xml
+           COMMAND ${FORMATION_MUJOCO_TESTXML} ${twin_dir}/pentagon5.xml
+           WORKING_DIRECTORY ${twin_dir})
+  set_tests_properties(mujoco_testxml_needs_drone_xml PROPERTIES
+                       PASS_REGULAR_EXPRESSION "Comparison of original and saved model"
+                       FAIL_REGULAR_EXPRESSION "[Ee]rror" WILL_FAIL TRUE)
+else()
+  message(STATUS "mujoco-testxml not found (libmujoco-samples): shipped fleets not opened by it")
+endif()
