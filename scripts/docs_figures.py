@@ -187,6 +187,14 @@ FIGURES: List[Figure] = [
     Figure("docs/errata.md", "hand-picked-analyze",
            shell("analyze --gains 1,3,4,4", indent="    ")),
     Figure("docs/small_gain.md", "long-rings", long_rings),
+    Figure("models/README.md", "ring20-hand-picked",
+           fenced(lambda tool: shell(
+               "analyze --model models/ring20.xml --gains 1,3,4,4 --bounds exact --json",
+               shown="build/formation analyze --model models/ring20.xml --gains 1,3,4,4 "
+                     "--bounds exact --json | grep -E 'spectral|status'",
+               filters=(lambda t: "".join(l + "\n" for l in t.split("\n")
+                                          if re.search("spectral|status", l)),))(tool) +
+               shell("run --model models/ring20.xml --gains 1,3,4,4" + RUN_OUTPUTS, tail=1)(tool))),
 ]
 
 
@@ -213,7 +221,7 @@ def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) 
         for name in found:
             if name not in listed:
                 sys.exit(f"docs_figures: {doc}: block '{name}' is not listed in FIGURES")
-        new_text = text
+        replacements = []  # (start, end, text), spliced by position: a block may be empty
         for figure in figures:
             if figure.name not in found:
                 sys.exit(f"docs_figures: {doc}: no block '{figure.name}' "
@@ -231,7 +239,10 @@ def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) 
                         committed.splitlines(True), made.splitlines(True),
                         f"{doc} ({figure.name}, committed)",
                         f"{doc} ({figure.name}, from the tool)"))
-                new_text = new_text.replace(committed, made, 1)
+                replacements.append((start, end, made))
+        new_text = text
+        for start, end, made in sorted(replacements, reverse=True):
+            new_text = new_text[:start] + made + new_text[end:]
         if not check and new_text != text:
             with tempfile.NamedTemporaryFile("w", dir=os.path.dirname(path), delete=False) as f:
                 f.write(new_text)
