@@ -7,6 +7,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -488,6 +489,13 @@ void CheckNumericSizes(const std::string& xml, const std::string& name) {
   }
 }
 
+// MuJoCo 2.2's XML loader keeps the last parsed model in a process-wide global: one load at a
+// time, since sweeps and Python threads load fleets concurrently.
+std::mutex& LoaderMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 }  // namespace
 
 ModelPtr CompileMjcfFile(const std::string& path) {
@@ -495,7 +503,11 @@ ModelPtr CompileMjcfFile(const std::string& path) {
   if (!probe) throw InputError("model file '" + path + "': cannot be read (missing or no access)");
   CheckNumericSizes(std::string(std::istreambuf_iterator<char>(probe), {}), path);
   char error[kErrorLength] = "";
-  ModelPtr model(mj_loadXML(path.c_str(), nullptr, error, kErrorLength));
+  ModelPtr model;
+  {
+    std::lock_guard lock(LoaderMutex());
+    model.reset(mj_loadXML(path.c_str(), nullptr, error, kErrorLength));
+  }
   if (!model) {
     throw InputError("model file '" + path + "': MuJoCo could not compile it: " + error);
   }
@@ -524,7 +536,11 @@ ModelPtr CompileMjcfString(const std::string& xml, const std::string& name) {
   // <include file="drone.xml"/> finds the standard drone without a file beside `name`.
   add(kStandardDroneFile, StandardDroneXml());
   char error[kErrorLength] = "";
-  ModelPtr model(mj_loadXML(name.c_str(), vfs.get(), error, kErrorLength));
+  ModelPtr model;
+  {
+    std::lock_guard lock(LoaderMutex());
+    model.reset(mj_loadXML(name.c_str(), vfs.get(), error, kErrorLength));
+  }
   if (!model) {
     throw InputError("model file '" + name + "': MuJoCo could not compile it: " + error);
   }

@@ -11,6 +11,7 @@
 #include "actuation.h"
 #include "drone_colours.h"
 #include "errors.h"
+#include "gains.h"
 #include "network.h"
 #include "protocol.h"
 
@@ -344,6 +345,19 @@ class Flight {
 };
 
 }  // namespace
+
+SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rate_hz,
+                                         const std::string& gains, const std::string& delay) {
+  SimulationOptions options;
+  options.duration_s = duration_s;
+  options.telemetry_rate_hz = telemetry_rate_hz;
+  if (!gains.empty()) options.gains = ParseGains(gains, "--gains");
+  if (!delay.empty()) {
+    ParseDelayLaw(delay, "--delay");
+    options.delay = delay;
+  }
+  return options;
+}
 
 RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink) {
   ValidateOptions(fleet, options);

@@ -64,6 +64,11 @@ struct RunResult {
   RunSummary summary;
 };
 
+// The options of `run`'s flags (--duration, --telemetry-rate, --gains k1,k2,k3,k4, --delay
+// SPEC; empty gains or delay: the model's). Throws InputError naming the flag.
+SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rate_hz,
+                                         const std::string& gains, const std::string& delay);
+
 // Validates options (InputError naming the flag), then flies, handing each telemetry row to
 // `sink` as it is made: the loop's own memory is O(drones + delay history), whatever the
 // duration, and the summary is computed on line. Deterministic. Safe to call from several

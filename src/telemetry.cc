@@ -13,8 +13,8 @@
 namespace formation {
 namespace {
 
-constexpr const char* kColumns[] = {"x", "y", "theta", "v", "omega", "F", "torque", "thrust_rate"};
-constexpr int kColumnsPerDrone = 8;
+constexpr const auto& kColumns = kDroneTelemetryColumns;
+constexpr int kColumnsPerDrone = static_cast<int>(kDroneTelemetryColumns.size());
 
 void AppendNumber(std::string& line, double value) {
   char buffer[32];

@@ -5,11 +5,16 @@
 #ifndef FORMATION_SRC_TELEMETRY_H_
 #define FORMATION_SRC_TELEMETRY_H_
 
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 namespace formation {
+
+// The per-drone CSV columns, N_<column>, in DroneSample's order (thrust is `F`).
+inline constexpr std::array<const char*, 8> kDroneTelemetryColumns = {
+    "x", "y", "theta", "v", "omega", "F", "torque", "thrust_rate"};
 
 struct DroneSample {
   double x = 0, y = 0, theta = 0, v = 0, omega = 0, thrust = 0, torque = 0, thrust_rate = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -314,6 +315,12 @@ void PrepareConstraints(CsdpProblem* p, Workspace* w) {
 }
 
 }  // namespace
+
+// CSDP's stdout, renamed in our private copy of its archive: a hidden pointer, so that the
+// non-PIC archive can link into a shared object (the Python module).
+extern "C" {
+__attribute__((visibility("hidden"))) std::FILE* formation_csdp_stdout = stdout;
+}
 
 // CSDP's user_exit(), renamed in our private copy of its archive (the archive's own no-op
 // definition is weakened there). Called by sdp() at the start of every iteration; a return of 2

@@ -65,15 +65,8 @@ void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
 }
 
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
-  SimulationOptions options;
-  options.duration_s = flags.duration_s;
-  options.telemetry_rate_hz = flags.telemetry_rate_hz;
-  if (!flags.gains.empty()) options.gains = ParseGains(flags.gains, "--gains");
-  if (!flags.delay.empty()) {
-    ParseDelayLaw(flags.delay, "--delay");
-    options.delay = flags.delay;
-  }
-  return options;
+  return ParseSimulationOptions(flags.duration_s, flags.telemetry_rate_hz, flags.gains,
+                                flags.delay);
 }
 
 int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& s,

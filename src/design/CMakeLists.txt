@@ -1,6 +1,7 @@
 # Gain design: the certified-delay-margin NLP solved with Ipopt, re-certified by the analysis code.
 add_library(formation_design STATIC
   decay_search.cc
+  design_request.cc
   design_nlp.cc
   design_report.cc
   gain_design.cc
