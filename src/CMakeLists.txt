@@ -31,6 +31,10 @@ target_link_libraries(formation_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohman
 add_subdirectory(analysis)
 add_subdirectory(design)
 
+# Parameter sweeps: cases, their rows and the append-only journal (sweep.h).
+add_library(formation_sweep sweep.cc)
+target_link_libraries(formation_sweep PUBLIC formation_core formation_analysis)
+
 # The command line: build/formation.
 add_executable(formation
   cli/analyze_command.cc
@@ -42,8 +46,9 @@ add_executable(formation
   cli/plot_command.cc
   cli/render_command.cc
   cli/run_command.cc
+  cli/sweep_command.cc
 )
-target_link_libraries(formation PRIVATE formation_core formation_analysis formation_design formation_plot
+target_link_libraries(formation PRIVATE formation_core formation_sweep formation_analysis formation_design formation_plot
                       formation_render CLI11::CLI11)
 set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The shipped fleets, found from any working directory (cli/flight_flags.h: ResolveModelPath).

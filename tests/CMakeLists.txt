@@ -50,6 +50,9 @@ formation_add_test(gain_design_test LIBS formation_design)
 add_dependencies(gain_design_test formation)
 # Issue 14: the loop's telemetry, bit for bit, against goldens recorded before its speed work.
 formation_add_test(golden_telemetry_test LIBS formation_core)
+# Issue 13: sweeps (cases, ids, journal, thread pool) and `formation sweep`.
+formation_add_test(sweep_test LIBS formation_sweep nlohmann_json::nlohmann_json)
+add_dependencies(sweep_test formation)
 
 # Docs that cannot drift: every figure README.md, models/README.md and docs/ quote from the tool
 # is what build/formation prints now (scripts/docs_figures.py lists them), and its twin shows that

@@ -17,6 +17,7 @@ Commands AddCommands(CLI::App& app) {
   AddPlotCommand(app, commands);
   AddAnalyzeCommand(app, commands);
   AddDesignCommand(app, commands);
+  AddSweepCommand(app, commands);
   return commands;
 }
 

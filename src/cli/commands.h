@@ -44,6 +44,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands);
 void AddPlotCommand(CLI::App& app, Commands& commands);
 void AddAnalyzeCommand(CLI::App& app, Commands& commands);
 void AddDesignCommand(CLI::App& app, Commands& commands);
+void AddSweepCommand(CLI::App& app, Commands& commands);
 
 }  // namespace formation::cli
 
