@@ -181,6 +181,15 @@ void SmallGain(const std::vector<std::string>& fleets) {
         "check %s wall %.2f s cpu %.2f s\n",
         "", margin.tau_s, margin.omega_rad_s, margin.crossing_frequencies, margin_wall, margin_cpu,
         checked ? "passed" : "FAILED", check_wall, check_cpu);
+    // Issue 11's wall-time targets: ring20 5 s / 2 s, 100 drones 60 s each, 500 drones 10 min.
+    const double sg_target = fleet.size() <= 20 ? 5.0 : fleet.size() <= 100 ? 60.0 : 600.0;
+    const double margin_target = fleet.size() <= 20 ? 2.0 : fleet.size() <= 100 ? 60.0 : 600.0;
+    std::printf(
+        "%-28s small-gain %.5f s %s exact margin %.5f s; targets: small-gain %s (< %.0f s), "
+        "exact margin %s (< %.0f s)\n",
+        "", result.t_max_s, result.t_max_s <= margin.tau_s ? "<=" : "ABOVE", margin.tau_s,
+        wall < sg_target ? "met" : "MISSED", sg_target,
+        margin_wall < margin_target ? "met" : "MISSED", margin_target);
     bool below_ok = false, above_ok = false;
     const std::complex<double> s0(0.0, margin.omega_rad_s);
     const auto below =
