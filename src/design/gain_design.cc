@@ -122,8 +122,8 @@ DesignBound ParseDesignBound(const std::string& text, const std::string& what) {
 SmallGainOptions SearchSmallGainOptions() {
   SmallGainOptions options;
   options.norm.tolerance = 1e-3;
-  options.scaling_points_per_decade = 10;
-  options.diagonal_iterations = 20;
+  options.scaling_points_per_decade = 6;
+  options.diagonal_iterations = 10;
   return options;
 }
 
