@@ -32,6 +32,11 @@ add_compile_options(-Wall -Wextra)
 add_subdirectory(src)
 add_subdirectory(render)
 add_subdirectory(bench)
+# The Python module loads into a plain python3, which cannot load a module built with ASan (the
+# sanitizer runtime must be the first library of the process), so the ASan build has none.
+if(NOT FORMATION_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

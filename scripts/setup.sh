@@ -16,6 +16,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libplplot-dev plplot-driver-cairo
   clang libclang-rt-14-dev
+  # The Python module (python/) and its tests: pybind11, numpy/pandas results, Dask sweeps.
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-distributed
+  python3-tqdm
 )
 
 if [[ $(id -u) -ne 0 ]]; then

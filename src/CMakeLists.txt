@@ -35,25 +35,29 @@ add_subdirectory(design)
 add_library(formation_sweep sweep.cc)
 target_link_libraries(formation_sweep PUBLIC formation_core formation_analysis)
 
-# The command line: build/formation.
-add_executable(formation
+# The command line's subcommands (flags -> library calls), a library so that the Python module
+# (python/) runs the same flag parsing and model lookup as build/formation.
+add_library(formation_cli
   cli/analyze_command.cc
   cli/commands.cc
   cli/design_command.cc
   cli/flight_flags.cc
   cli/generate_command.cc
-  cli/main.cc
   cli/plot_command.cc
   cli/render_command.cc
   cli/run_command.cc
   cli/sweep_command.cc
 )
-target_link_libraries(formation PRIVATE formation_core formation_sweep formation_analysis formation_design formation_plot
-                      formation_render CLI11::CLI11)
-set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(formation_cli PUBLIC formation_core formation_sweep formation_analysis
+                      formation_design formation_plot formation_render CLI11::CLI11)
 # The shipped fleets, found from any working directory (cli/flight_flags.h: ResolveModelPath).
-target_compile_definitions(formation PRIVATE
+target_compile_definitions(formation_cli PRIVATE
   FORMATION_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# The command line: build/formation.
+add_executable(formation cli/main.cc)
+target_link_libraries(formation PRIVATE formation_cli)
+set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 include(GNUInstallDirs)
 install(TARGETS formation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/formation/models

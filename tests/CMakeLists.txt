@@ -94,3 +94,18 @@ if(FORMATION_MUJOCO_TESTXML)
 else()
   message(STATUS "mujoco-testxml not found (libmujoco-samples): shipped fleets not opened by it")
 endif()
+
+# Issue 13, the Python module (python/): one CTest per pytest file, with Debian's interpreter and
+# the module as built (no ASan build has it: see the top CMakeLists.txt). No bytecode or pytest
+# cache is written into the source tree; the tests write only into pytest's tmp_path.
+if(TARGET formation_python)
+  foreach(file test_module test_sweep test_dask)
+    add_test(NAME python_${file}
+             COMMAND ${FORMATION_PYTHON3} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${file} PROPERTIES
+      TIMEOUT 240
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FORMATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORMATION_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,163 @@
+"""formation as a Python module: fleets, flights and the CLI's numbers and messages."""
+
+import concurrent.futures
+import csv
+import json
+import subprocess
+
+import numpy as np
+import pandas
+import pytest
+
+import formation
+
+
+def run_cli(formation_cli, *args, cwd):
+    return subprocess.run([formation_cli, *args], cwd=cwd, capture_output=True, text=True)
+
+
+def test_load_fleet_has_the_files_formation(pentagon):
+    fleet = formation.load_fleet(pentagon)
+    assert fleet.drones == ["d1", "d2", "d3", "d4", "d5"]
+    assert len(fleet) == 5
+    # The paper's graph (models/README.md): N1={2}, N2={3,5}, N3={4}, N4={1}, N5={3}.
+    assert fleet.neighbours == {"d1": ["d2"], "d2": ["d3", "d5"], "d3": ["d4"], "d4": ["d1"],
+                                "d5": ["d3"]}
+    assert fleet.informed == ["d2", "d5"]
+    assert fleet.offsets.shape == (5, 2)
+    assert fleet.delay == "sin2:0.15"
+    assert fleet.delay_rate_bound == 0.5
+    assert list(fleet.gains) == [0.3269, 1.191, 2.325, 0.9025]
+    assert fleet.masses == pytest.approx([1.5] * 5)
+
+
+def test_a_missing_fleet_is_an_input_error(tmp_path):
+    with pytest.raises(formation.InputError, match="no such fleet file"):
+        formation.load_fleet(str(tmp_path / "nowhere.xml"))
+
+
+def test_simulate_gives_the_clis_summary(pentagon, formation_cli, tmp_path):
+    flags = dict(duration=4, gains="1,3,4,4", delay="const:0.2", telemetry_rate=50)
+    completed = run_cli(
+        formation_cli, "run", "--model", pentagon, "--duration", "4", "--gains", "1,3,4,4",
+        "--delay", "const:0.2", "--telemetry-rate", "50", "--telemetry", str(tmp_path / "run.csv"),
+        "--summary", str(tmp_path / "summary.json"), cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    cli_summary = json.loads((tmp_path / "summary.json").read_text())
+
+    result = formation.load_fleet(pentagon).simulate(**flags)
+
+    assert result.summary == cli_summary  # every key, every number identical
+    assert not result.diverged
+    # The telemetry: the CSV's columns and rows, float64 throughout.
+    with open(tmp_path / "run.csv") as f:
+        rows = list(csv.reader(f))
+    assert result.columns == rows[0]
+    frame = result.telemetry
+    assert isinstance(frame, pandas.DataFrame)
+    assert list(frame.columns) == rows[0]
+    assert all(dtype == np.float64 for dtype in frame.dtypes)
+    assert result.array.dtype == np.float64
+    assert result.array.shape == (len(rows) - 1, 2 + 8 * 5)
+    np.testing.assert_allclose(result.array, np.array(rows[1:], dtype=float), rtol=1e-6, atol=1e-9)
+    assert result.states.shape == (len(rows) - 1, 5, 8)
+    assert result.t[0] == 0.0
+
+
+def test_simulate_with_a_list_of_gains_flies_the_same_as_their_text(pentagon):
+    fleet = formation.load_fleet(pentagon)
+    assert (fleet.simulate(duration=1, gains=[1, 3, 4, 4.5]).summary ==
+            fleet.simulate(duration=1, gains="1,3,4,4.5").summary)
+
+
+@pytest.mark.parametrize("gains", ["1,-3,4,4", "1,3,4"])
+def test_a_bad_gain_is_an_input_error_with_the_clis_message(gains, pentagon, formation_cli,
+                                                            tmp_path):
+    completed = run_cli(formation_cli, "run", "--model", pentagon, "--duration", "1", "--gains",
+                        gains, "--telemetry", str(tmp_path / "run.csv"), "--summary",
+                        str(tmp_path / "summary.json"), cwd=tmp_path)
+    assert completed.returncode == 2
+    cli_message = completed.stderr.strip().removeprefix("formation: ")
+    assert cli_message.startswith("--gains")
+
+    with pytest.raises(formation.InputError) as error:
+        formation.load_fleet(pentagon).simulate(duration=1, gains=gains)
+    assert str(error.value) == cli_message
+
+
+def test_a_good_gain_passes(pentagon):
+    # The twin of the bad gain: the same call with four positive gains flies.
+    result = formation.load_fleet(pentagon).simulate(duration=1, gains="1,3,4,4")
+    assert result.summary["gains"] == [1, 3, 4, 4]
+
+
+def test_divergence_is_a_result_not_an_exception(pentagon):
+    # The pentagon's exact constant-delay margin at the hand-picked gains is far below 1.5 s.
+    result = formation.load_fleet(pentagon).simulate(duration=40, gains="1,3,4,4",
+                                                     delay="const:1.5", telemetry_rate=10)
+    assert result.diverged
+    assert result.summary["divergence_reason"]
+
+
+def test_network_is_refused_until_issue_12(pentagon):
+    with pytest.raises(formation.InputError, match="issue 12"):
+        formation.load_fleet(pentagon).simulate(duration=1, network={"loss": 0.1})
+
+
+def test_python_threads_give_the_serial_results(pentagon):
+    fleet = formation.load_fleet(pentagon)
+    delays = ["const:0.1", "const:0.2", "sin2:0.15", "none"]
+    serial = [fleet.simulate(duration=2, delay=d).summary for d in delays]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        threaded = list(pool.map(lambda d: fleet.simulate(duration=2, delay=d).summary, delays))
+    assert threaded == serial
+
+
+def test_analyze_is_analyze_json(pentagon, formation_cli, tmp_path):
+    completed = run_cli(formation_cli, "analyze", "--model", pentagon, "--bounds",
+                        "smallgain,exact", "--json", cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    cli = json.loads(completed.stdout)
+    ours = formation.analyze(model=pentagon, bounds=["smallgain", "exact"])
+    for key in ("exact_margin_s", "smallgain_tmax_s", "spectral_abscissa", "status", "verdict"):
+        assert ours[key] == cli[key]
+
+
+def test_analyze_names_a_bad_bound_like_the_cli(pentagon, formation_cli, tmp_path):
+    completed = run_cli(formation_cli, "analyze", "--model", pentagon, "--bounds", "nope",
+                        cwd=tmp_path)
+    assert completed.returncode == 2
+    with pytest.raises(formation.InputError) as error:
+        formation.analyze(model=pentagon, bounds="nope")
+    assert str(error.value) == completed.stderr.strip().removeprefix("formation: ")
+
+
+def test_design_refuses_a_bad_flag_by_name(pentagon):
+    with pytest.raises(formation.InputError, match="--min-decay"):
+        formation.design(model=pentagon, min_decay=-1)
+
+
+def test_generate_writes_a_fleet_that_flies(tmp_path):
+    out = tmp_path / "fleet" / "tri.xml"
+    made = formation.generate(n=3, out=str(out), seed=4, target_speed=40)
+    assert made["drones"] == ["d1", "d2", "d3"]
+    assert formation.load_fleet(str(out)).simulate(duration=1).summary["drones"] == made["drones"]
+    with pytest.raises(formation.InputError, match="--n"):
+        formation.generate(n=1, out=str(tmp_path / "one.xml"))
+
+
+def test_plot_writes_the_figures(pentagon, formation_cli, tmp_path):
+    completed = run_cli(formation_cli, "run", "--model", pentagon, "--duration", "2",
+                        "--telemetry", str(tmp_path / "run.csv"), "--summary",
+                        str(tmp_path / "summary.json"), cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    figures = formation.plot(telemetry=str(tmp_path / "run.csv"), out_dir=str(tmp_path / "fig"))
+    assert [f.split("/")[-1] for f in figures["figures"]] == [
+        "trajectories.png", "speed.png", "heading.png", "formation_error.png", "delay.png"]
+
+
+def test_help_shows_the_signatures():
+    import inspect
+    assert list(inspect.signature(formation.Fleet.simulate).parameters) == [
+        "self", "duration", "gains", "delay", "network", "telemetry_rate"]
+    assert "InputError" in formation.load_fleet.__doc__

@@ -1,0 +1,89 @@
+"""formation.sweep on local cores: rows = the C++ sweep's, threads = serial, resumption."""
+
+import json
+
+import pytest
+
+import formation
+from formation import _formation
+
+
+def grid(pentagon, n_delays=5):
+    base = {"model": pentagon, "duration": 2}
+    return base, {"gain_scale": [0.5, 1.0], "delay": [f"const:{0.05 * i:g}" for i in range(n_delays)]}
+
+
+def flights():
+    return _formation._sweep_flights_flown()
+
+
+def test_a_sweep_has_one_row_per_case_with_the_case_parameters(pentagon):
+    base, cases = grid(pentagon, 2)
+    table = formation.sweep(base, cases, threads=2, progress=False)
+    assert len(table) == 4
+    assert table["id"].is_unique
+    # Grid keys vary in sorted order, the last fastest (src/sweep.h).
+    assert list(table["delay"]) == ["const:0", "const:0", "const:0.05", "const:0.05"]
+    assert list(table["gain_scale"]) == [0.5, 1.0] * 2
+    assert list(table.columns) == _formation._sweep_columns(False)
+    # A row is the flight of its case: the same numbers as simulate with those parameters.
+    fleet = formation.load_fleet(pentagon)
+    k = [0.5 * g for g in fleet.gains]
+    summary = fleet.simulate(duration=2, gains=k, delay="const:0.05").summary
+    assert table.loc[2, "formation_error_m"] == summary["final"]["formation_error_m"]
+    assert table.loc[2, "diverged"] == summary["diverged"]
+
+
+def test_a_bad_case_is_an_input_error_before_any_flight(pentagon):
+    before = flights()
+    with pytest.raises(formation.InputError, match="case 1: gain_scale"):
+        formation.sweep({"model": pentagon, "duration": 1}, [{"gain_scale": 1}, {"gain_scale": -1}],
+                        progress=False)
+    assert flights() == before
+    # Its twin: the same sweep with a positive scale flies.
+    assert len(formation.sweep({"model": pentagon, "duration": 1},
+                               [{"gain_scale": 1}, {"gain_scale": 2}], progress=False)) == 2
+
+
+def test_threads_give_the_serial_results(pentagon):
+    base, cases = grid(pentagon)
+    serial = formation.sweep(base, cases, threads=1, progress=False)
+    threaded = formation.sweep(base, cases, threads=2, progress=False)
+    assert threaded.equals(serial)
+
+
+def test_an_interrupted_sweep_resumes_without_flying_a_case_twice(pentagon, tmp_path):
+    base, cases = grid(pentagon)  # 10 cases
+    journal = tmp_path / "sweep.jsonl"
+
+    class Interrupt(Exception):
+        pass
+
+    def stop_after_three(row, done, total):
+        if done == 3:
+            raise Interrupt()
+
+    before = flights()
+    with pytest.raises(Interrupt):
+        formation.sweep(base, cases, out=str(journal), threads=2, progress=stop_after_three)
+    flown_first = flights() - before
+    lines = journal.read_text().splitlines()
+    assert 3 <= len(lines) == flown_first < 10  # every finished flight is in the journal
+
+    before = flights()
+    resumed = formation.sweep(base, cases, out=str(journal), threads=2, progress=False)
+    assert flights() - before == 10 - len(lines)  # only the cases not in the journal
+    ids = [json.loads(line)["id"] for line in journal.read_text().splitlines()]
+    assert len(ids) == 10 and len(set(ids)) == 10
+    assert resumed.equals(formation.sweep(base, cases, threads=2, progress=False))
+
+    # A third run flies nothing.
+    before = flights()
+    assert len(formation.sweep(base, cases, out=str(journal), progress=False)) == 10
+    assert flights() == before
+
+
+def test_a_progress_callback_returning_false_stops_the_sweep(pentagon, tmp_path):
+    base, cases = grid(pentagon)
+    table = formation.sweep(base, cases, threads=1, progress=lambda row, done, total: done < 4)
+    assert len(table) == 4
