@@ -162,6 +162,26 @@ def long_rings(tool: Tool) -> str:
     return "| drones | delay-free spectral abscissa |\n|---|---|\n" + rows
 
 
+STABILITY_MAP = "scripts/stability_map.py --out docs/stability_map"
+
+
+def stability_map(tool: Tool) -> str:
+    """docs/stability_map.md: the map's tally (minutes of flights; the script, through the Python
+    module of the same build)."""
+    build = os.path.dirname(tool.binary)
+    with tempfile.TemporaryDirectory() as tmp:
+        result = subprocess.run(
+            ["/usr/bin/python3", "scripts/stability_map.py", "--out", f"{tmp}/map"], cwd=ROOT,
+            env=dict(os.environ, PYTHONPATH=os.path.join(build, "python"),
+                     PYTHONDONTWRITEBYTECODE="1"),
+            text=True, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, check=False)
+    if result.returncode != 0:
+        sys.exit(f"docs_figures: {STABILITY_MAP} exited {result.returncode}:\n{result.stdout}")
+    tally = result.stdout.split("\n")[0]
+    return (f"```\n$ PYTHONPATH=build/python /usr/bin/python3 {STABILITY_MAP}\n{tally}\n"
+            "docs/stability_map.csv docs/stability_map.png\n```\n")
+
+
 @dataclasses.dataclass
 class Figure:
     doc: str  # relative to the repository root
@@ -195,6 +215,7 @@ FIGURES: List[Figure] = [
                filters=(lambda t: "".join(l + "\n" for l in t.split("\n")
                                           if re.search("spectral|status", l)),))(tool) +
                shell("run --model models/ring20.xml --gains 1,3,4,4" + RUN_OUTPUTS, tail=1)(tool))),
+    Figure("docs/stability_map.md", "stability-map", stability_map, slow=True),
 ]
 
 

@@ -18,7 +18,7 @@ packages=(
   clang libclang-rt-14-dev
   # The Python module (python/) and its tests: pybind11, numpy/pandas results, Dask sweeps.
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-distributed
-  python3-tqdm
+  python3-tqdm python3-matplotlib
 )
 
 if [[ $(id -u) -ne 0 ]]; then

@@ -99,7 +99,7 @@ endif()
 # the module as built (no ASan build has it: see the top CMakeLists.txt). No bytecode or pytest
 # cache is written into the source tree; the tests write only into pytest's tmp_path.
 if(TARGET formation_python)
-  foreach(file test_module test_sweep test_dask)
+  foreach(file test_module test_sweep test_dask test_stability_map)
     add_test(NAME python_${file}
              COMMAND ${FORMATION_PYTHON3} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
