@@ -28,14 +28,12 @@ def cases(n, duration):
 
 
 def timed(label, n, run):
-    # The CPU time of this process (not of Dask's workers) against the wall time: how many cores
-    # the run actually got; on a shared machine the speed-up is bounded by it.
-    start, cpu = time.perf_counter(), time.process_time()
+    # The load average beside each figure: on a shared machine it bounds what two cores can give.
+    start = time.perf_counter()
     table = run()
-    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
+    seconds = time.perf_counter() - start
     print(f"{label:<34} {n} flights in {seconds:7.2f} s: {n / seconds:7.2f} flights/s "
-          f"(this process: {cpu / seconds:.2f} cores busy; load average {os.getloadavg()[0]:.1f})",
-          flush=True)
+          f"(load average {os.getloadavg()[0]:.1f})", flush=True)
     return table, n / seconds
 
 

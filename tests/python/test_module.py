@@ -161,3 +161,16 @@ def test_help_shows_the_signatures():
     assert list(inspect.signature(formation.Fleet.simulate).parameters) == [
         "self", "duration", "gains", "delay", "network", "telemetry_rate"]
     assert "InputError" in formation.load_fleet.__doc__
+
+
+def test_render_writes_the_video_beside_its_summary(pentagon, tmp_path):
+    out = tmp_path / "video" / "f.mp4"
+    made = formation.render(model=pentagon, duration=1, width=160, height=96, fps=10, out=str(out))
+    assert made["status"] == 0 and not made["diverged"]
+    assert out.stat().st_size > 0
+    assert made["summary"]["drones"] == ["d1", "d2", "d3", "d4", "d5"]
+    assert made["telemetry"] == str(tmp_path / "video" / "run.csv")
+    # Its twin: an odd width is refused by name, before any flight or file.
+    with pytest.raises(formation.InputError, match="--width"):
+        formation.render(model=pentagon, duration=1, width=161, out=str(tmp_path / "odd" / "f.mp4"))
+    assert not (tmp_path / "odd").exists()
