@@ -22,7 +22,7 @@ drone_cc="$BUILD/standard_drone.cc"
 if [[ ! -f $drone_cc || models/drone.xml -nt $drone_cc || src/standard_drone.cc.in -nt $drone_cc ]]; then
   cmake -DFORMATION_STANDARD_DRONE_CC="$PWD/$drone_cc" -P src/standard_drone.cmake
 fi
-SOURCES=(src/parse.cc src/gains.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
+SOURCES=(src/parse.cc src/gains.cc src/link.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
          src/atomic_file.cc src/fleet_generator.cc "$drone_cc" tests/fuzz/parsers_fuzzer.cc)
 
 # Incremental build: recompile a source when it or any header under src/ is newer.

@@ -13,6 +13,7 @@ add_library(formation_core
   fleet_generator.cc
   gains.cc
   graph.cc
+  link.cc
   metrics.cc
   model.cc
   network.cc

@@ -9,6 +9,8 @@
 //   4  FleetFromModel over a two-drone fleet whose whole <custom> section is the input
 //   5  FleetFromModel with the input's lines as the values of the formation/* fields (escaped,
 //      so MuJoCo always parses the file and every byte reaches our field parsers)
+//   6  ParseLossSpec and ParseJitterSpec (link.h), then a few draws: rates in [0, 1], bursts
+//      within K, jitter within its bounds
 // InputError is the expected outcome for bad input; anything else (another exception, a crash,
 // a sanitizer report, a broken invariant) is a finding.
 #include <mujoco/mujoco.h>
@@ -25,6 +27,7 @@
 #include "fleet_generator.h"
 #include "fleet_xml.h"
 #include "gains.h"
+#include "link.h"
 #include "model.h"
 #include "network.h"
 #include "parse.h"
@@ -130,6 +133,30 @@ void CheckDelay(const std::string& text) {
   }
 }
 
+void CheckLink(const std::string& text) {
+  try {
+    const LossSpec loss = ParseLossSpec(text, "fuzz");
+    const double rate = loss.StationaryLossRate();
+    if (!(rate >= 0 && rate <= 1)) Finding("loss rate " + std::to_string(rate));
+    LossProcess process(loss, 1);
+    int burst = 0;
+    for (int k = 0; k < 64; ++k) {
+      burst = process.NextLost() ? burst + 1 : 0;
+      if (loss.max_burst >= 0 && burst > loss.max_burst) Finding("burst above K");
+    }
+  } catch (const InputError&) {
+  }
+  try {
+    const JitterSpec jitter = ParseJitterSpec(text, "fuzz");
+    JitterSampler sampler(jitter, 1);
+    for (int k = 0; k < 16; ++k) {
+      const double j = sampler.Next();
+      if (!(j >= 0 && j <= jitter.UpperBound())) Finding("jitter " + std::to_string(j));
+    }
+  } catch (const InputError&) {
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -141,9 +168,12 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > 4096) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  switch (data[0] % 6) {
+  switch (data[0] % 7) {
     case 0:
       CheckDelay(text);
+      break;
+    case 6:
+      CheckLink(text);
       break;
     case 1:
       try {

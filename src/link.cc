@@ -1,0 +1,228 @@
+#include "link.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "demand.h"
+#include "errors.h"
+#include "parse.h"
+
+namespace formation {
+namespace {
+
+std::vector<std::string> SplitColons(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t begin = 0;
+  while (true) {
+    const size_t end = text.find(':', begin);
+    parts.push_back(text.substr(begin, end - begin));
+    if (end == std::string::npos) return parts;
+    begin = end + 1;
+  }
+}
+
+bool IsProbability(double p) { return p >= 0.0 && p <= 1.0; }
+
+}  // namespace
+
+double LossSpec::StationaryLossRate() const {
+  switch (kind) {
+    case Kind::kNone:
+      return 0.0;
+    case Kind::kBernoulli:
+      return p;
+    case Kind::kGilbertElliott: {
+      const double total = p_good_bad + p_bad_good;
+      if (total == 0.0) return loss_good;  // the chain stays in its initial (good) state
+      return (p_bad_good * loss_good + p_good_bad * loss_bad) / total;
+    }
+  }
+  return 0.0;
+}
+
+LossSpec ParseLossSpec(const std::string& spec, const std::string& what) {
+  const std::string forms =
+      "none, bernoulli:P[:K] or gilbert:PGB:PBG:LG:LB[:K] (probabilities in [0, 1], K a whole "
+      "number: the longest burst of losses)";
+  auto fail = [&](const std::string& why) {
+    throw InputError(what + ": " + why + " in '" + spec + "'; expected " + forms);
+  };
+  const std::vector<std::string> parts = SplitColons(spec);
+  auto probability = [&](size_t i, const char* name) {
+    const double value = ParseNumber(parts[i], what + " '" + spec + "'");
+    if (!IsProbability(value)) fail(std::string(name) + " must be in [0, 1]");
+    return value;
+  };
+  auto burst = [&](size_t i) {
+    const std::string& k = parts[i];
+    if (k.empty() || k.size() > 9 ||
+        !std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      fail("K must be a whole number");
+    }
+    return std::stoi(k);
+  };
+  LossSpec loss;
+  loss.spec = spec;
+  if (parts[0] == "none" && parts.size() == 1) {
+    loss.kind = LossSpec::Kind::kNone;
+  } else if (parts[0] == "bernoulli" && (parts.size() == 2 || parts.size() == 3)) {
+    loss.kind = LossSpec::Kind::kBernoulli;
+    loss.p = probability(1, "P");
+    if (parts.size() == 3) loss.max_burst = burst(2);
+  } else if (parts[0] == "gilbert" && (parts.size() == 5 || parts.size() == 6)) {
+    loss.kind = LossSpec::Kind::kGilbertElliott;
+    loss.p_good_bad = probability(1, "PGB");
+    loss.p_bad_good = probability(2, "PBG");
+    loss.loss_good = probability(3, "LG");
+    loss.loss_bad = probability(4, "LB");
+    if (parts.size() == 6) loss.max_burst = burst(5);
+  } else {
+    fail("unknown loss law");
+  }
+  return loss;
+}
+
+LossProcess::LossProcess(const LossSpec& spec, std::uint64_t seed) : spec_(spec), random_(seed) {}
+
+bool LossProcess::NextLost() {
+  bool lost = false;
+  switch (spec_.kind) {
+    case LossSpec::Kind::kNone:
+      break;
+    case LossSpec::Kind::kBernoulli:
+      lost = random_.Uniform(0.0, 1.0) < spec_.p;
+      break;
+    case LossSpec::Kind::kGilbertElliott:
+      // The state moves first, then the packet sees the state it was sent in.
+      bad_ = random_.Uniform(0.0, 1.0) < (bad_ ? 1.0 - spec_.p_bad_good : spec_.p_good_bad);
+      lost = random_.Uniform(0.0, 1.0) < (bad_ ? spec_.loss_bad : spec_.loss_good);
+      break;
+  }
+  if (lost && spec_.max_burst >= 0 && burst_ >= spec_.max_burst) lost = false;
+  burst_ = lost ? burst_ + 1 : 0;
+  return lost;
+}
+
+JitterSpec ParseJitterSpec(const std::string& spec, const std::string& what) {
+  const std::string forms =
+      "none, uniform:LO:HI (0 <= LO <= HI) or shexp:SHIFT:MEAN:CAP (SHIFT >= 0, MEAN > 0, "
+      "CAP >= SHIFT), in seconds";
+  auto fail = [&](const std::string& why) {
+    throw InputError(what + ": " + why + " in '" + spec + "'; expected " + forms);
+  };
+  const std::vector<std::string> parts = SplitColons(spec);
+  auto number = [&](size_t i) { return ParseNumber(parts[i], what + " '" + spec + "'"); };
+  JitterSpec jitter;
+  jitter.spec = spec;
+  if (parts[0] == "none" && parts.size() == 1) {
+    jitter.kind = JitterSpec::Kind::kNone;
+  } else if (parts[0] == "uniform" && parts.size() == 3) {
+    jitter.kind = JitterSpec::Kind::kUniform;
+    jitter.lo = number(1);
+    jitter.hi = number(2);
+    if (!(jitter.lo >= 0.0)) fail("LO must be >= 0");
+    if (!(jitter.hi >= jitter.lo)) fail("HI must be >= LO");
+  } else if (parts[0] == "shexp" && parts.size() == 4) {
+    jitter.kind = JitterSpec::Kind::kShiftedExponential;
+    jitter.lo = number(1);
+    jitter.mean = number(2);
+    jitter.hi = number(3);
+    if (!(jitter.lo >= 0.0)) fail("SHIFT must be >= 0");
+    if (!(jitter.mean > 0.0)) fail("MEAN must be > 0");
+    if (!(jitter.hi >= jitter.lo)) fail("CAP must be >= SHIFT");
+  } else {
+    fail("unknown jitter law");
+  }
+  return jitter;
+}
+
+JitterSampler::JitterSampler(const JitterSpec& spec, std::uint64_t seed)
+    : spec_(spec), random_(seed) {}
+
+double JitterSampler::Next() {
+  switch (spec_.kind) {
+    case JitterSpec::Kind::kNone:
+      return 0.0;
+    case JitterSpec::Kind::kUniform:
+      return spec_.lo == spec_.hi ? spec_.lo : random_.Uniform(spec_.lo, spec_.hi);
+    case JitterSpec::Kind::kShiftedExponential: {
+      // Inverse CDF on (0, 1]: 1 - U never reaches 0.
+      const double u = 1.0 - random_.Uniform(0.0, 1.0);
+      return std::min(spec_.lo - spec_.mean * std::log(u), spec_.hi);
+    }
+  }
+  return 0.0;
+}
+
+bool LinkReceiver::Offer(double stamp) {
+  if (stamp <= held_stamp_) {
+    ++late_;
+    return false;
+  }
+  held_stamp_ = stamp;
+  return true;
+}
+
+Link::Link(const LossSpec& loss, const JitterSpec& jitter, std::uint64_t seed)
+    // Two streams from one seed, so a change of the jitter law leaves the losses as they were.
+    : loss_(loss, seed), jitter_(jitter, seed ^ 0x6a09e667f3bcc908ULL) {}
+
+namespace {
+// std::push_heap keeps the largest first: "later" is larger, so the earliest arrival is on top.
+template <typename P>
+bool ArrivesLater(const P& a, const P& b) {
+  return a.arrival != b.arrival ? a.arrival > b.arrival : a.stamp > b.stamp;
+}
+}  // namespace
+
+void Link::Send(double stamp, double latency, const PublishedState& state) {
+  FORMATION_DEMAND(stamp > last_stamp_ && latency >= 0, stamp, last_stamp_, latency);
+  last_stamp_ = stamp;
+  ++sent_;
+  if (loss_.NextLost()) {
+    ++lost_;
+    return;
+  }
+  in_flight_.push_back({stamp + latency + jitter_.Next(), stamp, state});
+  std::push_heap(in_flight_.begin(), in_flight_.end(), ArrivesLater<Packet>);
+}
+
+bool Link::Deliver(double now) {
+  bool changed = false;
+  while (!in_flight_.empty() && in_flight_.front().arrival <= now) {
+    std::pop_heap(in_flight_.begin(), in_flight_.end(), ArrivesLater<Packet>);
+    const Packet& packet = in_flight_.back();
+    if (receiver_.Offer(packet.stamp)) {
+      held_ = packet.state;
+      changed = true;
+    }
+    in_flight_.pop_back();
+  }
+  return changed;
+}
+
+double Link::Observe(double now) {
+  if (!receiver_.has_packet()) return std::numeric_limits<double>::infinity();
+  const double age = now - receiver_.held_stamp();
+  max_age_ = std::max(max_age_, age);
+  age_sum_ += age;
+  ++observations_;
+  return age;
+}
+
+double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {
+  FORMATION_DEMAND(rate_hz > 0 && max_burst >= 0 && latency_max_s >= 0, rate_hz, max_burst,
+                   latency_max_s);
+  return latency_max_s + (max_burst + 1) / rate_hz;
+}
+
+double AgeExceedanceBound(double p, double threshold_s, double latency_max_s, double rate_hz,
+                          double broadcasts) {
+  FORMATION_DEMAND(IsProbability(p) && rate_hz > 0 && broadcasts >= 0, p, rate_hz, broadcasts);
+  const double k = std::floor((threshold_s - latency_max_s) * rate_hz);
+  if (!(k >= 1.0)) return 1.0;
+  return std::min(1.0, broadcasts * std::pow(p, k));
+}
+
+}  // namespace formation

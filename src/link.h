@@ -1,0 +1,169 @@
+// The radio link j -> i of a sampled network: packet loss, per-packet latency jitter, the
+// receiver's newest-packet rule, and the age of information it leaves (issue 12).
+//
+// Packets. Drone j broadcasts its state with a stamp t_k = k / f (f the broadcast rate, Hz).
+// On link j -> i the packet is lost (LossProcess) or arrives at t_k + l_k, l_k = tau_ji(t_k) +
+// jitter_k: the link's delay law (network.h) plus a per-packet jitter (JitterSpec). Jitter can
+// reorder packets: the receiver keeps the packet with the NEWEST stamp it has seen, and a packet
+// older than the one it holds is dropped as late (LinkReceiver).
+//
+// Age of information. a_ij(t) = t - (stamp held by i from j). Between arrivals it grows at rate 1,
+// so it is a sawtooth, not a slowly varying delay. With latency at most l_max, at most K
+// consecutive losses and rate f, a link's age is at most
+//
+//    a_max = l_max + (K + 1) / f                                                    (AoI bound)
+//
+// (the newest packet delivered is at most K + 1 periods old when the next one is sent, and it
+// took at most l_max to arrive). With Bernoulli loss p and no cap K, m consecutive losses leave an
+// age of at most l_max + (m + 1) / f, so the age exceeds T only after at least
+// k(T) = floor((T - l_max) f) consecutive losses; over N broadcasts the union bound gives
+// P(some a_ij > T) <= N p^k (AgeExceedanceBound).
+//
+// Loss processes (per link, seeded with SplitMix64 so the same seed loses the same packets on
+// every machine):
+//   none                       no packet is lost
+//   bernoulli:P[:K]            each packet lost with probability P in [0, 1]
+//   gilbert:PGB:PBG:LG:LB[:K]  Gilbert-Elliott: a two-state chain, good -> bad with probability
+//                              PGB and bad -> good with PBG per packet, a packet lost with
+//                              probability LG in the good state and LB in the bad one. Stationary
+//                              loss rate (PBG LG + PGB LB) / (PGB + PBG); with LG = 0, LB = 1
+//                              (Gilbert's channel) the mean burst of losses is 1 / PBG packets.
+// K (optional, a whole number >= 0) caps the bursts: after K consecutive losses the next packet
+// is delivered, which is what makes the AoI bound hard.
+// Jitter laws (seconds, added to the link's delay law per packet):
+//   none                       0
+//   uniform:LO:HI              uniform in [LO, HI], 0 <= LO <= HI
+//   shexp:SHIFT:MEAN:CAP       SHIFT + an exponential of mean MEAN, cut at CAP >= SHIFT (the cap
+//                              keeps the latency bounded, as the certificate needs)
+#ifndef FORMATION_SRC_LINK_H_
+#define FORMATION_SRC_LINK_H_
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "network.h"
+#include "split_mix64.h"
+
+namespace formation {
+
+// What a loss spec says (immutable, parsed once).
+struct LossSpec {
+  enum class Kind { kNone, kBernoulli, kGilbertElliott };
+  Kind kind = Kind::kNone;
+  double p = 0.0;                           // bernoulli
+  double p_good_bad = 0.0, p_bad_good = 1;  // gilbert transitions
+  double loss_good = 0.0, loss_bad = 1.0;   // gilbert loss probabilities
+  int max_burst = -1;                       // K; -1: no cap
+  std::string spec = "none";
+
+  // Long-run fraction of packets lost (without the cap).
+  double StationaryLossRate() const;
+};
+
+// Throws InputError naming `what` and the accepted forms.
+LossSpec ParseLossSpec(const std::string& spec, const std::string& what);
+
+// The losses of one link, packet by packet.
+class LossProcess {
+ public:
+  LossProcess(const LossSpec& spec, std::uint64_t seed);
+  // Whether the next packet is lost.
+  bool NextLost();
+
+ private:
+  LossSpec spec_;
+  SplitMix64 random_;
+  bool bad_ = false;
+  int burst_ = 0;  // consecutive losses so far
+};
+
+struct JitterSpec {
+  enum class Kind { kNone, kUniform, kShiftedExponential };
+  Kind kind = Kind::kNone;
+  double lo = 0.0, hi = 0.0;  // uniform bounds; shexp: lo = SHIFT, hi = CAP
+  double mean = 0.0;          // shexp
+  std::string spec = "none";
+
+  double UpperBound() const { return hi; }
+};
+
+// Throws InputError naming `what` and the accepted forms.
+JitterSpec ParseJitterSpec(const std::string& spec, const std::string& what);
+
+class JitterSampler {
+ public:
+  JitterSampler(const JitterSpec& spec, std::uint64_t seed);
+  double Next();
+
+ private:
+  JitterSpec spec_;
+  SplitMix64 random_;
+};
+
+// The receiver end of one link: the newest packet by stamp, and the link's counters.
+class LinkReceiver {
+ public:
+  // Offers a packet stamped `stamp` that arrives now. Returns true when it replaces the held
+  // one (a newer stamp); an older or equal stamp is counted as late and dropped.
+  bool Offer(double stamp);
+  bool has_packet() const { return held_stamp_ > -std::numeric_limits<double>::infinity(); }
+  double held_stamp() const { return held_stamp_; }
+  std::int64_t late() const { return late_; }
+
+ private:
+  double held_stamp_ = -std::numeric_limits<double>::infinity();
+  std::int64_t late_ = 0;
+};
+
+// One directed link j -> i: the packets in flight, the receiver, and the link's statistics.
+// Deterministic: the loss and jitter draws depend only on the seed and the order of Send calls.
+class Link {
+ public:
+  Link(const LossSpec& loss, const JitterSpec& jitter, std::uint64_t seed);
+
+  // Drone j broadcasts `state` stamped `stamp`; `latency` is the link's delay law at the stamp
+  // (>= 0), to which the packet's jitter is added. Stamps must increase.
+  void Send(double stamp, double latency, const PublishedState& state);
+  // Hands the receiver every packet that has arrived by `now`, in order of arrival; returns
+  // whether the held packet changed.
+  bool Deliver(double now);
+  // The age of information at `now` (infinity before the first packet), and accumulates the
+  // statistics; call once per control step, after Deliver.
+  double Observe(double now);
+
+  const LinkReceiver& receiver() const { return receiver_; }
+  const PublishedState& held() const { return held_; }
+  std::int64_t sent() const { return sent_; }
+  std::int64_t lost() const { return lost_; }
+  double max_age() const { return max_age_; }
+  double mean_age() const { return observations_ ? age_sum_ / observations_ : 0.0; }
+
+ private:
+  struct Packet {
+    double arrival, stamp;
+    PublishedState state;
+  };
+  LossProcess loss_;
+  JitterSampler jitter_;
+  std::vector<Packet> in_flight_;  // a min-heap on (arrival, stamp)
+  LinkReceiver receiver_;
+  PublishedState held_;
+  std::int64_t sent_ = 0, lost_ = 0, observations_ = 0;
+  double last_stamp_ = -std::numeric_limits<double>::infinity();
+  double max_age_ = 0.0, age_sum_ = 0.0;
+};
+
+// The (AoI bound) above: l_max + (K + 1) / f. Preconditions: rate > 0, K >= 0, l_max >= 0.
+double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz);
+
+// Union bound on the probability that a Bernoulli(p) link's age exceeds T at some time during
+// `broadcasts` packets (see above), at most 1; 1 when k(T) = 0 (the age can pass T without a
+// loss). Preconditions: p in [0, 1], rate > 0, broadcasts >= 0.
+double AgeExceedanceBound(double p, double threshold_s, double latency_max_s, double rate_hz,
+                          double broadcasts);
+
+}  // namespace formation
+
+#endif  // FORMATION_SRC_LINK_H_
