@@ -12,6 +12,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FORMATION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The sanitizer stage runs only the tests, so scripts/sanitize.sh leaves the benchmarks out.
+option(FORMATION_BENCHMARKS "Build the benchmarks in bench/" ON)
 if(FORMATION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -31,7 +33,9 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src)
 add_subdirectory(render)
-add_subdirectory(bench)
+if(FORMATION_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 # The Python module loads into a plain python3, which cannot load a module built with ASan (the
 # sanitizer runtime must be the first library of the process), so the ASan build has none.
 if(NOT FORMATION_SANITIZE)

@@ -10,7 +10,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORMATION_SANITIZE=ON
+# -g1 (functions and line tables, no variables) is all a sanitizer report needs, and it halves the
+# instrumented build, the longest step of CI.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORMATION_SANITIZE=ON \
+  -DFORMATION_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
 cmake --build build-asan -j2
 
 cat > build-asan/lsan.supp <<'SUPP'
