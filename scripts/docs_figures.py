@@ -104,7 +104,8 @@ class FleetRow:
 # analyze skips the LMIs past 20 states (ring20, swarm100: "not computed"); swarm100's exact
 # margin and small-gain certificate take a CPU-minute, so its row is kept unless --all.
 FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml"),
-          FleetRow("swarm100.xml", slow=True), FleetRow("line4.xml")]
+          FleetRow("swarm100.xml", slow=True), FleetRow("line4.xml"),
+          FleetRow("pentagon5_lossy.xml")]
 FLEET_HEADER = (
     "| file | gains k1 k2 k3 k4 | delay law | d | delay-free abscissa | "
     "exact constant-delay margin | certified T_max (Theorem 1 at d / Theorem 2 / small-gain) |\n"

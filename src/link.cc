@@ -176,6 +176,11 @@ bool ArrivesLater(const P& a, const P& b) {
 }
 }  // namespace
 
+void Link::Prime(double stamp, const PublishedState& state) {
+  receiver_.Offer(stamp);
+  held_ = state;
+}
+
 void Link::Send(double stamp, double latency, const PublishedState& state) {
   FORMATION_DEMAND(stamp > last_stamp_ && latency >= 0, stamp, last_stamp_, latency);
   last_stamp_ = stamp;
@@ -209,6 +214,10 @@ double Link::Observe(double now) {
   age_sum_ += age;
   ++observations_;
   return age;
+}
+
+std::string ToString(NetworkSpec::SelfTerms self_terms) {
+  return self_terms == NetworkSpec::SelfTerms::kLocal ? "local" : "delayed";
 }
 
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {

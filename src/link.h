@@ -123,6 +123,9 @@ class Link {
  public:
   Link(const LossSpec& loss, const JitterSpec& jitter, std::uint64_t seed);
 
+  // What the receiver holds before the first packet arrives (not counted as sent).
+  void Prime(double stamp, const PublishedState& state);
+
   // Drone j broadcasts `state` stamped `stamp`; `latency` is the link's delay law at the stamp
   // (>= 0), to which the packet's jitter is added. Stamps must increase.
   void Send(double stamp, double latency, const PublishedState& state);
@@ -154,6 +157,25 @@ class Link {
   double last_stamp_ = -std::numeric_limits<double>::infinity();
   double max_age_ = 0.0, age_sum_ = 0.0;
 };
+
+// What a fleet says about its network (models/README.md, `formation/broadcast_rate` and the
+// fields after it). Rate 0 is continuous reading (network.h): every drone reads its neighbours'
+// states at t - tau(t), today's model and the default.
+struct NetworkSpec {
+  // Which state the self terms (-k3 xt''_i - k4 h_i xt'_i) read under packets: `delayed`, the
+  // drone's own state at the stamp of the newest packet it holds (the paper's protocol, where
+  // every term sees the same delay); `local`, its current state (a drone knows itself without a
+  // radio).
+  enum class SelfTerms { kDelayed, kLocal };
+  double broadcast_rate_hz = 0.0;
+  LossSpec loss;
+  JitterSpec jitter;
+  SelfTerms self_terms = SelfTerms::kDelayed;
+  std::uint64_t seed = 0;
+  bool sampled() const { return broadcast_rate_hz > 0.0; }
+};
+
+std::string ToString(NetworkSpec::SelfTerms self_terms);
 
 // The (AoI bound) above: l_max + (K + 1) / f. Preconditions: rate > 0, K >= 0, l_max >= 0.
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -421,6 +422,60 @@ void ReadOptionalFields(const CustomFields& fields, double speed, Fleet& fleet) 
   }
 }
 
+// The network fields (link.h). A loss or jitter law, a self-terms choice or a seed needs a
+// broadcast rate: they mean nothing under continuous reading. The broadcast period must be a
+// whole number of control steps (a packet is stamped with the step at which it is sent).
+void ReadNetworkFields(const CustomFields& fields, double timestep, Fleet& fleet) {
+  NetworkSpec& network = fleet.network;
+  const std::string prefix = fleet.source + ": custom field '";
+  network.broadcast_rate_hz = fields.Scalar("formation/broadcast_rate", 0.0);
+  if (!(network.broadcast_rate_hz >= 0)) {
+    fields.Fail("formation/broadcast_rate", "expected a rate >= 0 Hz (0: continuous reading)");
+  }
+  const auto loss = fields.Text("formation/loss");
+  const auto jitter = fields.Text("formation/jitter");
+  const auto self_terms = fields.Text("formation/self_terms");
+  const auto seed = fields.Numeric("formation/network_seed");
+  if (loss) network.loss = ParseLossSpec(*loss, prefix + "formation/loss'");
+  if (jitter) network.jitter = ParseJitterSpec(*jitter, prefix + "formation/jitter'");
+  if (self_terms) {
+    if (*self_terms == "local") {
+      network.self_terms = NetworkSpec::SelfTerms::kLocal;
+    } else if (*self_terms != "delayed") {
+      fields.Fail("formation/self_terms",
+                  "expected 'delayed' or 'local', got '" + *self_terms + "'");
+    }
+  }
+  if (seed) {
+    const double value = fields.Scalar("formation/network_seed", 0.0);
+    if (!(value >= 0 && value < 0x1p53 && value == std::floor(value))) {
+      fields.Fail("formation/network_seed", "expected a whole number >= 0");
+    }
+    network.seed = static_cast<std::uint64_t>(value);
+  }
+  if (!network.sampled()) {
+    for (const auto& [name, given] : {std::pair{"formation/loss", loss.has_value()},
+                                      {"formation/jitter", jitter.has_value()},
+                                      {"formation/self_terms", self_terms.has_value()},
+                                      {"formation/network_seed", seed.has_value()}}) {
+      if (given) fields.Fail(name, "needs formation/broadcast_rate > 0 (packets)");
+    }
+    return;
+  }
+  auto format = [](double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", value);
+    return std::string(buffer);
+  };
+  const double steps = 1.0 / (network.broadcast_rate_hz * timestep);
+  if (!(steps >= 1.0 - 1e-9) || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+    fields.Fail("formation/broadcast_rate",
+                "expected a rate whose period is a whole number of control steps (timestep " +
+                    format(timestep) + " s, so at most " + format(1.0 / timestep) +
+                    " Hz, e.g. 20, 50 or 100)");
+  }
+}
+
 // m_i and J_i: the joint-space inertia each drone's x slide and yaw hinge see at the keyframe.
 void MeasureInertias(const mjModel* m, int keyframe, const std::string& source,
                      std::vector<Drone>& drones) {
@@ -561,6 +616,7 @@ Fleet FleetFromModel(ModelPtr model, const std::string& source) {
   fleet.topology = ReadTopology(fields, index);
   const double speed = ReadFormation(fields, fleet);
   ReadOptionalFields(fields, speed, fleet);
+  ReadNetworkFields(fields, model->opt.timestep, fleet);
   MeasureInertias(m, fleet.keyframe, source, fleet.drones);
   fleet.model = std::move(model);
   return fleet;

@@ -22,6 +22,7 @@
 #include "defaults.h"
 #include "gains.h"
 #include "graph.h"
+#include "link.h"
 
 namespace formation {
 
@@ -80,6 +81,7 @@ struct Fleet {
   double min_speed = kDefaultMinSpeed;
   double divergence_error = kDefaultDivergenceError;  // [m] formation error that ends a run
   double divergence_velocity_error = 0;               // [m/s] velocity error that ends a run
+  NetworkSpec network;  // packets, loss, jitter; continuous reading by default (link.h)
   int size() const { return static_cast<int>(drones.size()); }
 };
 

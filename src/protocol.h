@@ -13,10 +13,9 @@
 #ifndef FORMATION_SRC_PROTOCOL_H_
 #define FORMATION_SRC_PROTOCOL_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <span>
-
-#include <Eigen/Core>
 
 #include "gains.h"
 #include "network.h"
@@ -30,11 +29,15 @@ struct ReceivedState {
 };
 
 // What drone i uses at time t: its own delayed state, its neighbours' delayed states, and xi*
-// only if it is informed (h_i = 1).
+// only if it is informed (h_i = 1). Under packets (link.h) each neighbour's state carries its own
+// stamp s_ij: self_at_stamps[j] is drone i's own state at s_ij, so that the link term compares
+// the two drones at the same instant and a common translation still cancels; empty, every link
+// term uses `self` (one delay for the whole view, as in the paper).
 struct LocalView {
   ReceivedState self;
   std::span<const ReceivedState> neighbours;
   std::optional<Eigen::Vector2d> target_velocity;
+  std::span<const PublishedState> self_at_stamps;
 };
 
 // u_i [m/s^3], world frame.

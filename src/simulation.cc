@@ -12,6 +12,7 @@
 #include "drone_colours.h"
 #include "errors.h"
 #include "gains.h"
+#include "link.h"
 #include "network.h"
 #include "protocol.h"
 
@@ -126,14 +127,24 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
 // initial state stands in for it). Refuses a reach whose history would not fit in memory.
 double HistoryReach(const Fleet& fleet, const DelayLaw& delay, double flight_s,
                     const std::string& what) {
-  const double reach = std::min(delay.peak(), flight_s);
+  const NetworkSpec& network = fleet.network;
+  double peak = delay.peak();
+  if (network.sampled()) {
+    const bool capped = network.loss.kind == LossSpec::Kind::kNone || network.loss.max_burst >= 0;
+    const int k = network.loss.kind == LossSpec::Kind::kNone ? 0 : network.loss.max_burst;
+    peak = capped ? WorstCaseAge(delay.peak() + network.jitter.UpperBound(), k,
+                                 network.broadcast_rate_hz)
+                  : flight_s;
+  }
+  const double reach = std::min(peak, flight_s);
   const double dt = fleet.model->opt.timestep;
   const double bytes = (std::ceil(reach / dt) + 3) * fleet.size() * sizeof(PublishedState);
   if (bytes > kMaxHistoryBytes) {
-    throw InputError(what + ": a delay of up to " + FormatNumber(delay.peak()) + " s over a " +
-                     FormatNumber(flight_s) + " s flight of " + std::to_string(fleet.size()) +
-                     " drones needs " + FormatNumber(bytes / (1 << 20)) +
-                     " MB of state history (at most " + FormatNumber(kMaxHistoryBytes / (1 << 20)) +
+    throw InputError(what + ": a delay (or packet age) of up to " + FormatNumber(peak) +
+                     " s over a " + FormatNumber(flight_s) + " s flight of " +
+                     std::to_string(fleet.size()) + " drones needs " +
+                     FormatNumber(bytes / (1 << 20)) + " MB of state history (at most " +
+                     FormatNumber(kMaxHistoryBytes / (1 << 20)) +
                      " MB): use a smaller delay peak or a shorter --duration");
   }
   return reach;
@@ -193,6 +204,7 @@ class Flight {
         delayed_(n_),
         commands_(n_) {
     sample_.drones.resize(n_);
+    if (fleet.network.sampled()) MakeLinks();
   }
 
   void Fly(TelemetrySink& sink) {
@@ -206,7 +218,7 @@ class Flight {
     mj_forward(m_, d);
     for (long k = 0;; ++k) {
       const double t = k * dt_;
-      const double tau = MeasureAndControl(t);
+      const double tau = MeasureAndControl(k, t);
       const bool finite = std::isfinite(tau) && CheckFiniteAndSideslip(t);
       const StepErrors errors =
           finite ? ComputeStepErrors(measured_, fleet_) : StepErrors{INFINITY, INFINITY};
@@ -233,8 +245,75 @@ class Flight {
   }
 
  private:
-  // Steps 1-3 of simulation.h: measure, publish, read the delayed states, command. Returns tau.
-  double MeasureAndControl(double t) {
+  // One Link per directed edge j -> i, drone i's in-links contiguous from link_begin_[i].
+  void MakeLinks() {
+    const NetworkSpec& network = fleet_.network;
+    broadcast_stride_ = std::lround(1.0 / (network.broadcast_rate_hz * dt_));
+    for (int i = 0; i < n_; ++i) {
+      link_begin_.push_back(static_cast<int>(links_.size()));
+      for (int j : fleet_.topology.neighbours[i]) {
+        SplitMix64 mix(network.seed ^ (0x9e3779b97f4a7c15ULL * (links_.size() + 1)));
+        links_.emplace_back(network.loss, network.jitter, mix.Next());
+        summary_.links.push_back({j, i});
+      }
+    }
+    link_begin_.push_back(static_cast<int>(links_.size()));
+  }
+
+  // Step 3 under packets: broadcast, deliver, and each drone's view from what it holds.
+  // Returns the largest age of information over the links.
+  double ControlFromPackets(long k, double t, double tau) {
+    if (k == 0) {
+      for (int i = 0; i < n_; ++i) {
+        for (int l = link_begin_[i]; l < link_begin_[i + 1]; ++l) {
+          links_[l].Prime(0.0, published_[summary_.links[l].from]);
+        }
+      }
+    } else if (k % broadcast_stride_ == 0) {
+      for (size_t l = 0; l < links_.size(); ++l) {
+        links_[l].Send(t, tau, published_[summary_.links[l].from]);
+      }
+    }
+    double oldest = 0.0;
+    mjData* d = data_.get();
+    for (int i = 0; i < n_; ++i) {
+      received_.clear();
+      self_at_stamps_.clear();
+      double newest =
+          t - tau;  // a drone that hears nobody reads itself as under continuous reading
+      if (link_begin_[i] < link_begin_[i + 1]) newest = -INFINITY;
+      for (int l = link_begin_[i]; l < link_begin_[i + 1]; ++l) {
+        Link& link = links_[l];
+        link.Deliver(t);
+        oldest = std::max(oldest, link.Observe(t));
+        const double stamp = link.receiver().held_stamp();
+        received_.push_back({link.held(), fleet_.offsets[summary_.links[l].from]});
+        self_at_stamps_.push_back(history_.At(i, stamp));
+        newest = std::max(newest, stamp);
+      }
+      const PublishedState self = fleet_.network.self_terms == NetworkSpec::SelfTerms::kLocal
+                                      ? published_[i]
+                                      : history_.At(i, newest);
+      LocalView view{{self, fleet_.offsets[i]}, received_, std::nullopt, self_at_stamps_};
+      Command(i, view, d);
+    }
+    return oldest;
+  }
+
+  // u_i from the view, mapped to the actuators with the drone's current state (step 3).
+  void Command(int i, LocalView& view, mjData* d) {
+    if (fleet_.topology.informed[i]) view.target_velocity = fleet_.target_velocity;
+    const Eigen::Vector2d u = ConsensusInput(summary_.gains, view);
+    const Drone& drone = fleet_.drones[i];
+    commands_[i] = MapToActuators(u, measured_[i].body, measured_[i].heading, drone.mass,
+                                  drone.yaw_inertia, fleet_.min_speed);
+    d->ctrl[drone.torque_actuator] = commands_[i].torque;
+    d->ctrl[drone.thrust_actuator] = commands_[i].thrust_rate;
+  }
+
+  // Steps 1-3 of simulation.h: measure, publish, read the delayed states, command. Returns tau
+  // (under packets, the largest age of information).
+  double MeasureAndControl(long k, double t) {
     mjData* d = data_.get();
     for (int i = 0; i < n_; ++i) {
       measured_[i] = Measure(fleet_.drones[i], d);
@@ -243,6 +322,7 @@ class Flight {
     }
     history_.Publish(published_);
     const double tau = delay_.Tau(t);
+    if (fleet_.network.sampled()) return ControlFromPackets(k, t, tau);
     history_.AtAll(t - tau, delayed_);
     for (int i = 0; i < n_; ++i) {
       received_.clear();
@@ -250,13 +330,7 @@ class Flight {
         received_.push_back({delayed_[j], fleet_.offsets[j]});
       }
       LocalView view{{delayed_[i], fleet_.offsets[i]}, received_, std::nullopt};
-      if (fleet_.topology.informed[i]) view.target_velocity = fleet_.target_velocity;
-      const Eigen::Vector2d u = ConsensusInput(summary_.gains, view);
-      const Drone& drone = fleet_.drones[i];
-      commands_[i] = MapToActuators(u, measured_[i].body, measured_[i].heading, drone.mass,
-                                    drone.yaw_inertia, fleet_.min_speed);
-      d->ctrl[drone.torque_actuator] = commands_[i].torque;
-      d->ctrl[drone.thrust_actuator] = commands_[i].thrust_rate;
+      Command(i, view, d);
     }
     return tau;
   }
@@ -323,6 +397,14 @@ class Flight {
     if (!summary_.diverged && summary_.final.formation_error_m < kSettleErrorM) {
       summary_.settle_time_s = last_unsettled_ + dt_;
     }
+    for (size_t l = 0; l < links_.size(); ++l) {
+      LinkSummary& s = summary_.links[l];
+      s.sent = links_[l].sent();
+      s.lost = links_[l].lost();
+      s.late = links_[l].receiver().late();
+      s.max_age_s = links_[l].max_age();
+      s.mean_age_s = links_[l].mean_age();
+    }
   }
 
   const Fleet& fleet_;
@@ -340,6 +422,10 @@ class Flight {
   std::vector<PublishedState> published_, delayed_;
   std::vector<ActuatorCommand> commands_;
   std::vector<ReceivedState> received_;
+  std::vector<Link> links_;      // sampled networks only
+  std::vector<int> link_begin_;  // n + 1 offsets into links_
+  long broadcast_stride_ = 0;    // control steps per broadcast
+  std::vector<PublishedState> self_at_stamps_;
   TelemetrySample sample_;
   double last_unsettled_ = 0;
 };
@@ -410,6 +496,35 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
       {"diverged", s.diverged},
   };
   if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
+  if (fleet.network.sampled()) {
+    const NetworkSpec& network = fleet.network;
+    nlohmann::json links = nlohmann::json::array();
+    std::int64_t sent = 0, lost = 0, late = 0;
+    double max_age = 0;
+    for (const LinkSummary& link : s.links) {
+      links.push_back({{"from", drones[link.from]},
+                       {"to", drones[link.to]},
+                       {"sent", link.sent},
+                       {"lost", link.lost},
+                       {"late", link.late},
+                       {"max_age_s", link.max_age_s},
+                       {"mean_age_s", link.mean_age_s}});
+      sent += link.sent;
+      lost += link.lost;
+      late += link.late;
+      max_age = std::max(max_age, link.max_age_s);
+    }
+    summary["network"] = {{"broadcast_rate_hz", network.broadcast_rate_hz},
+                          {"loss", network.loss.spec},
+                          {"jitter", network.jitter.spec},
+                          {"self_terms", ToString(network.self_terms)},
+                          {"seed", network.seed},
+                          {"packets_sent", sent},
+                          {"packets_lost", lost},
+                          {"packets_late", late},
+                          {"max_age_s", max_age},
+                          {"links", links}};
+  }
   return summary;
 }
 

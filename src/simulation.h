@@ -20,12 +20,27 @@
 //
 // The delay history keeps min(delay peak, duration) seconds: nothing older can be read (before
 // t = 0 the initial state stands in). A law that would need more than 256 MB is refused.
+//
+// Packets (the fleet's formation/broadcast_rate f > 0; link.h). Step 3 then reads packets
+// instead of the history: every 1/f seconds (from t = 1/f) each drone j broadcasts its state
+// stamped t_k on each link j -> i, with latency tau(t_k) (the fleet's delay law, one law for every
+// link) plus the link's jitter, lost by the link's loss process (seeded per link from
+// formation/network_seed and the link's index); before the first packet arrives, a receiver
+// holds the initial state stamped 0 (as continuous reading holds it before t = 0). Drone i's
+// link term with j uses j's state and its own state at the packet's stamp (from its history);
+// the self terms read its own state at the newest stamp it holds (`delayed`) or its current
+// state (`local`). The history then keeps min(worst-case age, duration) seconds: the worst-case
+// age is the AoI bound of link.h with K = 0 for a lossless network, the whole flight when the
+// loss has no cap K. The telemetry's tau column holds the largest age of information over every
+// link at t, and the summary gains a `network` object with each link's counters and ages.
 #ifndef FORMATION_SRC_SIMULATION_H_
 #define FORMATION_SRC_SIMULATION_H_
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gains.h"
 #include "metrics.h"
@@ -46,6 +61,13 @@ struct SimulationOptions {
   std::optional<std::string> delay;  // overrides the model's delay law
 };
 
+// One link's counters over a sampled flight (link.h).
+struct LinkSummary {
+  int from = 0, to = 0;  // drone indices, j -> i
+  std::int64_t sent = 0, lost = 0, late = 0;
+  double max_age_s = 0, mean_age_s = 0;
+};
+
 struct RunSummary {
   Gains gains;
   std::string delay;
@@ -57,6 +79,7 @@ struct RunSummary {
   std::optional<double> settle_time_s;
   bool diverged = false;
   std::string divergence_reason;
+  std::vector<LinkSummary> links;  // sampled networks only, in the order of formation/neighbours
 };
 
 struct RunResult {

@@ -37,7 +37,7 @@ void PrintTo(const ShippedFleet& f, std::ostream* os) { *os << f.file; }
 
 const ShippedFleet kFleets[] = {
     {"pentagon5.xml", 5, 60}, {"hexagon6.xml", 6, 60},   {"ring20.xml", 20, 60},
-    {"line4.xml", 4, 60},     {"swarm100.xml", 100, 60},
+    {"line4.xml", 4, 60},     {"swarm100.xml", 100, 60}, {"pentagon5_lossy.xml", 5, 60},
 };
 
 // Past this many drones the LMIs take minutes (ring20: 10 to 30 CPU-minutes): the small-gain

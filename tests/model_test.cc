@@ -301,6 +301,46 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"only the empty key that <size nkey> reserves",
                 FleetXmlParts{.keyframe = "", .size = R"(<size nkey="1"/>)"},
                 "no <keyframe>.*the first key is empty"},
+        // Issue 12: the network fields.
+        BadCase{"loss probability above 1",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <text name="formation/loss" data="bernoulli:1.5"/>
+                              <text name="formation/drones")"),
+                "'formation/loss'.*P must be in \\[0, 1\\]"},
+        BadCase{"negative broadcast rate",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="-20"/>
+                              <text name="formation/drones")"),
+                "'formation/broadcast_rate': expected a rate >= 0 Hz"},
+        BadCase{"broadcast period not a whole number of steps",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="300"/>
+                              <text name="formation/drones")"),
+                "'formation/broadcast_rate': expected a rate whose period is a whole number"},
+        BadCase{"loss without packets",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<text name="formation/loss" data="bernoulli:0.1"/>
+                              <text name="formation/drones")"),
+                "'formation/loss': needs formation/broadcast_rate > 0"},
+        BadCase{"negative jitter bound",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <text name="formation/jitter" data="uniform:-0.01:0.02"/>
+                              <text name="formation/drones")"),
+                "'formation/jitter'.*LO must be >= 0"},
+        BadCase{"unknown self terms",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <text name="formation/self_terms" data="mine"/>
+                              <text name="formation/drones")"),
+                "'formation/self_terms': expected 'delayed' or 'local'"},
+        BadCase{"fractional network seed",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <numeric name="formation/network_seed" data="1.5"/>
+                              <text name="formation/drones")"),
+                "'formation/network_seed': expected a whole number"},
         BadCase{"zero target speed",
                 WithCustom(R"(name="formation/target_speed" size="1" data="20")",
                            R"(name="formation/target_speed" size="1" data="0")"),

@@ -62,6 +62,36 @@ TEST(PhysicsTheoryTest, DivergesAboveTheExactMargin) {
   EXPECT_LT(s.end_time_s, 60.0);
 }
 
+// Issue 12: a sampled, lossy, jittery network whose worst-case age of information (link.h:
+// latency 10 ms + jitter 20 ms + (K + 1) / f with K = 2 at 20 Hz: 0.18 s) is below the pentagon's
+// rate-free small-gain certificate forms the pentagon ...
+TEST(PhysicsTheoryTest, LossyNetworkWithinTheCertifiedAgeForms) {
+  Fleet fleet = LoadFleet(kPentagon);
+  const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
+  ASSERT_EQ(bound.status, SmallGainStatus::kCertified);
+  fleet.network.broadcast_rate_hz = 20;
+  fleet.network.loss = ParseLossSpec("bernoulli:0.2:2", "test");
+  fleet.network.jitter = ParseJitterSpec("uniform:0:0.02", "test");
+  fleet.network.seed = 3;
+  const double worst_age = WorstCaseAge(0.01 + 0.02, 2, 20);
+  ASSERT_LT(worst_age, bound.t_max_s);
+  const RunSummary s = FlyWithDelay(fleet, "const:0.01");
+  EXPECT_FALSE(s.diverged) << s.divergence_reason;
+  EXPECT_LE(s.final.formation_error_m, 0.1);
+  EXPECT_LE(s.final_velocity_error_mps, 0.05);
+  for (const LinkSummary& link : s.links) EXPECT_LE(link.max_age_s, worst_age + 1e-9);
+}
+
+// ... and a 100 Hz network whose constant latency is 1.15 x the exact constant-delay margin
+// does not.
+TEST(PhysicsTheoryTest, NetworkAboveTheExactMarginDiverges) {
+  Fleet fleet = LoadFleet(kPentagon);
+  fleet.network.broadcast_rate_hz = 100;
+  const RunSummary s = FlyWithConstantDelay(fleet, 1.15 * ExactMargin(fleet));
+  EXPECT_TRUE(s.diverged);
+  EXPECT_LT(s.end_time_s, 60.0);
+}
+
 TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
   const Fleet fleet = LoadFleet(kSwarm100);
   const RunSummary s = FlyWithConstantDelay(fleet, 0.9 * ExactFleetMargin(fleet));

@@ -99,6 +99,66 @@ TEST(SimulationTest, SameInputsSameTelemetryBitForBit) {
   }
 }
 
+// Issue 12: the pentagon under packets (link.h), every link on the same latency law.
+Fleet PentagonWithPackets(double rate_hz, const std::string& loss, const std::string& jitter,
+                          std::uint64_t seed) {
+  Fleet fleet = LoadFleet(kPentagon);
+  fleet.network.broadcast_rate_hz = rate_hz;
+  fleet.network.loss = ParseLossSpec(loss, "test");
+  fleet.network.jitter = ParseJitterSpec(jitter, "test");
+  fleet.network.seed = seed;
+  return fleet;
+}
+
+TEST(SimulationTest, PacketsAt20HzReproduceTheContinuousConvergence) {
+  SimulationOptions options;
+  options.delay = "const:0.1";
+  const RunSummary continuous = Simulate(LoadFleet(kPentagon), options).summary;
+  const RunSummary packets = Simulate(PentagonWithPackets(20, "none", "none", 0), options).summary;
+  ASSERT_FALSE(packets.diverged) << packets.divergence_reason;
+  ASSERT_TRUE(continuous.settle_time_s && packets.settle_time_s);
+  EXPECT_NEAR(*packets.settle_time_s, *continuous.settle_time_s, 0.05 * *continuous.settle_time_s);
+  EXPECT_NEAR(packets.final.formation_error_m, continuous.final.formation_error_m, 0.01);
+  // Every link sent a packet every 50 ms from t = 50 ms and lost none; the age peaks at
+  // latency + 1/f.
+  ASSERT_EQ(packets.links.size(), 6u);
+  for (const LinkSummary& link : packets.links) {
+    EXPECT_EQ(link.sent, 1200);
+    EXPECT_EQ(link.lost, 0);
+    EXPECT_NEAR(link.max_age_s, 0.15, 1e-9);
+  }
+  EXPECT_TRUE(continuous.links.empty());
+}
+
+TEST(SimulationTest, PacketsAreNotContinuousReading) {
+  // The twin: the sampled run is a different flight, not the continuous one renamed.
+  SimulationOptions options;
+  options.duration_s = 5;
+  options.delay = "const:0.1";
+  const RunResult continuous = Simulate(LoadFleet(kPentagon), options);
+  const RunResult packets = Simulate(PentagonWithPackets(20, "none", "none", 0), options);
+  EXPECT_FALSE(SameTelemetry(continuous.telemetry, packets.telemetry, /*with_tau=*/false));
+}
+
+TEST(SimulationTest, LossyNetworkSameSeedSameTelemetryOtherSeedOther) {
+  SimulationOptions options;
+  options.duration_s = 5;
+  options.delay = "const:0.02";
+  const Fleet a = PentagonWithPackets(20, "bernoulli:0.3", "uniform:0:0.04", 5);
+  const Fleet other = PentagonWithPackets(20, "bernoulli:0.3", "uniform:0:0.04", 6);
+  const RunResult first = Simulate(a, options), second = Simulate(a, options);
+  EXPECT_TRUE(SameTelemetry(first.telemetry, second.telemetry));
+  EXPECT_FALSE(SameTelemetry(first.telemetry, Simulate(other, options).telemetry));
+  std::int64_t sent = 0, lost = 0;
+  for (const LinkSummary& link : first.summary.links) {
+    sent += link.sent;
+    lost += link.lost;
+    EXPECT_LE(link.mean_age_s, link.max_age_s);
+  }
+  EXPECT_EQ(sent, 6 * 100);
+  EXPECT_NEAR(lost, 0.3 * sent, 3 * std::sqrt(sent * 0.3 * 0.7));
+}
+
 // On MuJoCo, the acceleration the protocol sees, xi'' = (F/m) h + v w n, changes at the rate
 // u asks for. Residuals come from (a) the side slip: the grip force is a damper, so the true
 // velocity is v h + v_lat n and v' = F/m + w v_lat instead of F/m, an error ~ w |v_lat'| +
