@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "delay_systems.h"
 
 namespace formation {
@@ -75,6 +78,48 @@ TEST(DelayVerdictTest, RealAnalysisOfTheBenchmark) {
   EXPECT_EQ(VerdictFor(report, "const:6.2"), DelayVerdict::kNotCertified);
   EXPECT_EQ(ToString(DelayVerdict::kStableExactMargin), "stable_exact_margin");
   EXPECT_EQ(ToString(DelayVerdict::kCertifiedSmallGain), "certified_smallgain");
+}
+
+NetworkSpec Network(double rate_hz, const std::string& loss, const std::string& jitter) {
+  NetworkSpec network;
+  network.broadcast_rate_hz = rate_hz;
+  network.loss = ParseLossSpec(loss, "test");
+  network.jitter = ParseJitterSpec(jitter, "test");
+  return network;
+}
+
+TEST(DelayVerdictTest, NetworkIsJudgedByItsWorstCaseAgeAgainstTheRateFreeBounds) {
+  const AnalysisReport report = Report();  // rate-free: Theorem 2 0.2, small-gain 0.25
+  const DelayLaw latency = ParseDelayLaw("const:0.01", "test");
+  // 0.01 + 0.02 + 3 / 20 = 0.18 <= 0.25.
+  const NetworkSpec capped = Network(20, "bernoulli:0.2:2", "uniform:0:0.02");
+  EXPECT_NEAR(NetworkAgeBound(report, latency, capped).worst_age_s, 0.18, 1e-12);
+  EXPECT_DOUBLE_EQ(NetworkAgeBound(report, latency, capped).certified_t_s, 0.25);
+  EXPECT_EQ(Verdict(report, latency, capped), DelayVerdict::kCertifiedNetwork);
+  // The twin: K = 4 gives 0.03 + 5 / 20 = 0.28 > 0.25, although the latency alone (0.01 s) is
+  // certified by every theorem.
+  EXPECT_EQ(Verdict(report, latency, Network(20, "bernoulli:0.2:4", "uniform:0:0.02")),
+            DelayVerdict::kNotCertified);
+  EXPECT_EQ(Verdict(report, latency), DelayVerdict::kCertifiedTheorem1);
+  // Without a burst cap the age has no bound: never certified, the exceedance bound reported.
+  const NetworkSpec uncapped = Network(20, "bernoulli:0.2", "uniform:0:0.02");
+  const NetworkAge age = NetworkAgeBound(report, latency, uncapped);
+  EXPECT_TRUE(std::isinf(age.worst_age_s));
+  ASSERT_TRUE(age.exceedance_per_link_hour.has_value());
+  // k = floor((0.25 - 0.03) 20) = 4 losses in a row, 72000 broadcasts an hour.
+  EXPECT_NEAR(*age.exceedance_per_link_hour, std::min(1.0, 72000 * std::pow(0.2, 4)), 1e-12);
+  EXPECT_EQ(Verdict(report, latency, uncapped), DelayVerdict::kNotCertified);
+  // Continuous reading keeps the delay-law verdict.
+  EXPECT_EQ(Verdict(report, latency, NetworkSpec{}), DelayVerdict::kCertifiedTheorem1);
+}
+
+TEST(DelayVerdictTest, TheoremOneNeverCertifiesANetwork) {
+  // The age grows at rate 1 between packets, past any d < 1: Theorem 1 alone covers nothing.
+  AnalysisReport report = Report();
+  report.theorem2.reset();
+  report.smallgain.reset();
+  EXPECT_EQ(Verdict(report, ParseDelayLaw("none", "test"), Network(100, "none", "none")),
+            DelayVerdict::kNotCertified);
 }
 
 }  // namespace

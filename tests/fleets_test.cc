@@ -13,6 +13,7 @@
 
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
+#include "analysis/delay_verdict.h"
 #include "analysis/lmi.h"
 #include "analysis/small_gain.h"
 #include "graph.h"
@@ -95,6 +96,18 @@ TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
   const DelayLaw law = ParseDelayLaw(fleet.delay, "formation/delay");
   ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay;
+  if (fleet.network.sampled()) {
+    // Over packets the delay is the age of information (a slope-1 sawtooth): only a rate-free
+    // certificate covers it, at the network's worst-case age (delay_verdict.h).
+    const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
+    ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
+    AnalysisReport report;
+    report.smallgain = bound;
+    const NetworkAge age = NetworkAgeBound(report, law, fleet.network);
+    EXPECT_LE(age.worst_age_s, bound.t_max_s);
+    EXPECT_EQ(Verdict(report, law, fleet.network), DelayVerdict::kCertifiedNetwork);
+    return;
+  }
   if (fleet.size() > kLmiMaxDrones) {
     const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
     ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
@@ -266,9 +279,12 @@ TEST_P(FleetsCliTest, AnalyzeTakesTheFileUnchanged) {
       /*merge_stderr=*/false);
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const nlohmann::json report = nlohmann::json::parse(outcome.output);
-  EXPECT_EQ(report["verdict"], huge  ? "unstable_without_delay"
-                               : big ? "certified_smallgain"
-                                     : "certified_theorem1");
+  const bool packets = GetParam().file.find("lossy") != std::string::npos;
+  EXPECT_EQ(report["verdict"], huge      ? "unstable_without_delay"
+                               : big     ? "certified_smallgain"
+                               : packets ? "certified_network"
+                                         : "certified_theorem1");
+  EXPECT_EQ(report.contains("network"), packets);
   EXPECT_EQ(report.contains("note"), big);  // the LMIs are skipped by default, and it says so
   EXPECT_EQ(report["theorem1_tmax_s"].is_null(), big);
 }

@@ -46,11 +46,28 @@ nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subje
     json["delay"] = fleet.delay;
     json["verdict"] = ToString(fleet.verdict);
     if (!fleet.note.empty()) json["note"] = fleet.note;
+    if (fleet.network) {
+      const NetworkAge& age = *fleet.network;
+      json["network"] = {
+          {"worst_case_age_s",
+           std::isfinite(age.worst_age_s) ? nlohmann::json(age.worst_age_s) : nullptr},
+          {"certified_rate_free_s", age.certified_t_s},
+          {"exceedance_per_link_hour",
+           age.exceedance_per_link_hour ? nlohmann::json(*age.exceedance_per_link_hour) : nullptr}};
+    }
   } else {
     json["system"] = subject.system_file;
   }
   return json;
 }
+
+namespace {
+std::string Seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f s", s);
+  return text;
+}
+}  // namespace
 
 void PrintReport(const AnalysisReport& report, std::ostream& out) {
   char line[160];
@@ -103,9 +120,28 @@ void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, s
   if (subject.fleet.has_value() && !subject.fleet->note.empty()) {
     out << "  " << subject.fleet->note << "\n";
   }
+  if (subject.fleet.has_value() && subject.fleet->network) {
+    const NetworkAge& age = *subject.fleet->network;
+    out << "  network: worst-case age of information ";
+    if (std::isfinite(age.worst_age_s)) {
+      out << Seconds(age.worst_age_s);
+    } else {
+      out << "unbounded (the loss has no burst cap)";
+    }
+    out << ", certified rate-free T " << Seconds(age.certified_t_s);
+    if (age.exceedance_per_link_hour) {
+      out << ", P(age > T within an hour) <= " << *age.exceedance_per_link_hour << " per link";
+    }
+    out << "\n";
+  }
   if (subject.fleet.has_value()) {
-    out << "verdict for the model's delay " << subject.fleet->delay << ": "
-        << ToString(subject.fleet->verdict) << "\n";
+    if (subject.fleet->network) {
+      out << "verdict for the model's network (latency " << subject.fleet->delay
+          << "): " << ToString(subject.fleet->verdict) << "\n";
+    } else {
+      out << "verdict for the model's delay " << subject.fleet->delay << ": "
+          << ToString(subject.fleet->verdict) << "\n";
+    }
   }
 }
 

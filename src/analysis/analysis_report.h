@@ -19,7 +19,8 @@ struct AnalyzedFleet {
   Gains gains;
   std::string delay;  // the delay law's spec
   DelayVerdict verdict = DelayVerdict::kNotCertified;
-  std::string note;  // e.g. which bounds were skipped by default, and why
+  std::string note;                   // e.g. which bounds were skipped by default, and why
+  std::optional<NetworkAge> network;  // a fleet flying over packets
 };
 
 // What was analysed: a fleet, or the {"A", "B"} system of a JSON file.

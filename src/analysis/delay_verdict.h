@@ -9,12 +9,22 @@
 //   stable_exact_margin     a constant delay T below the exact constant-delay margin, the margin
 //                           computed and its check passed;
 //   not_certified           otherwise (including every bound that was not run).
+//
+// A fleet flying over packets (link.h) is judged by its age of information instead: a sawtooth
+// of slope 1 between packets, so Theorem 1 (tau' <= d < 1) never applies and only the rate-free
+// certificates do (Theorem 2, small-gain). Its worst-case age is l_max + (K + 1) / f, with l_max
+// the delay law's peak plus the jitter's bound and K the loss's burst cap (0 without loss):
+//   certified_network       the worst-case age <= the larger certified rate-free T;
+//   not_certified           otherwise, and whenever the loss has no cap (the age is then
+//                           unbounded; NetworkAge gives the probability of passing T).
 #ifndef FORMATION_SRC_ANALYSIS_DELAY_VERDICT_H_
 #define FORMATION_SRC_ANALYSIS_DELAY_VERDICT_H_
 
+#include <optional>
 #include <string>
 
 #include "analysis/analyze.h"
+#include "link.h"
 #include "network.h"
 
 namespace formation {
@@ -25,11 +35,27 @@ enum class DelayVerdict {
   kCertifiedTheorem2,
   kCertifiedSmallGain,
   kStableExactMargin,
+  kCertifiedNetwork,
   kNotCertified,
 };
 std::string ToString(DelayVerdict verdict);
 
 DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& law);
+
+// What a sampled network's ages come to against the rate-free certificate.
+struct NetworkAge {
+  double worst_age_s = 0;    // infinity when the loss has no burst cap
+  double certified_t_s = 0;  // the larger certified rate-free T (Theorem 2, small-gain)
+  // For uncapped Bernoulli loss: the union bound on P(some link's age > certified_t_s) within
+  // one hour of flight, per link (AgeExceedanceBound); null otherwise.
+  std::optional<double> exceedance_per_link_hour;
+};
+NetworkAge NetworkAgeBound(const AnalysisReport& report, const DelayLaw& latency,
+                           const NetworkSpec& network);
+
+// The verdict of a fleet with `network` (Verdict above when it reads continuously).
+DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& latency,
+                     const NetworkSpec& network);
 
 }  // namespace formation
 
