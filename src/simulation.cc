@@ -121,13 +121,28 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
                      std::to_string(1.0 / dt) + " Hz (e.g. 100), got " +
                      std::to_string(options.telemetry_rate_hz));
   }
+  const NetworkSpec network = EffectiveNetwork(fleet, options);
+  if (network.sampled()) {
+    const double steps = 1.0 / (network.broadcast_rate_hz * dt);
+    if (!(steps >= 1.0 - 1e-9) || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      throw InputError((options.broadcast_rate_hz ? "--broadcast-rate"
+                                                  : fleet.source + ": formation/broadcast_rate") +
+                       std::string(": expected a rate whose period is a whole number of the "
+                                   "model's timesteps (") +
+                       FormatNumber(dt) + " s, e.g. 20, 50 or 100 Hz), got " +
+                       FormatNumber(network.broadcast_rate_hz));
+    }
+  } else if (options.loss || options.jitter) {
+    throw InputError(std::string(options.loss ? "--loss" : "--jitter") +
+                     ": needs packets: a --broadcast-rate > 0 or a model with "
+                     "formation/broadcast_rate");
+  }
 }
 
 // How far back the flight can ever read: tau <= the law's peak, and nothing before t = 0 (the
 // initial state stands in for it). Refuses a reach whose history would not fit in memory.
-double HistoryReach(const Fleet& fleet, const DelayLaw& delay, double flight_s,
-                    const std::string& what) {
-  const NetworkSpec& network = fleet.network;
+double HistoryReach(const Fleet& fleet, const NetworkSpec& network, const DelayLaw& delay,
+                    double flight_s, const std::string& what) {
   double peak = delay.peak();
   if (network.sampled()) {
     const bool capped = network.loss.kind == LossSpec::Kind::kNone || network.loss.max_burst >= 0;
@@ -193,9 +208,10 @@ class Flight {
         steps_(std::lround(options.duration_s / dt_)),
         stride_(std::lround(1.0 / (options.telemetry_rate_hz * dt_))),
         summary_(summary),
+        network_(EffectiveNetwork(fleet, options)),
         delay_(ParseDelayLaw(summary.delay, options.delay ? "--delay" : fleet.source)),
         history_(n_, dt_,
-                 HistoryReach(fleet, delay_, steps_ * dt_,
+                 HistoryReach(fleet, network_, delay_, steps_ * dt_,
                               options.delay ? "--delay" : fleet.source + ": formation/delay")),
         data_(mj_makeData(m_)),
         grip_{&fleet, fleet.sideslip_damping, std::vector<MeasuredHeading>(n_)},
@@ -204,7 +220,7 @@ class Flight {
         delayed_(n_),
         commands_(n_) {
     sample_.drones.resize(n_);
-    if (fleet.network.sampled()) MakeLinks();
+    if (network_.sampled()) MakeLinks();
   }
 
   void Fly(TelemetrySink& sink) {
@@ -247,7 +263,7 @@ class Flight {
  private:
   // One Link per directed edge j -> i, drone i's in-links contiguous from link_begin_[i].
   void MakeLinks() {
-    const NetworkSpec& network = fleet_.network;
+    const NetworkSpec& network = network_;
     broadcast_stride_ = std::lround(1.0 / (network.broadcast_rate_hz * dt_));
     for (int i = 0; i < n_; ++i) {
       link_begin_.push_back(static_cast<int>(links_.size()));
@@ -291,7 +307,7 @@ class Flight {
         self_at_stamps_.push_back(history_.At(i, stamp));
         newest = std::max(newest, stamp);
       }
-      const PublishedState self = fleet_.network.self_terms == NetworkSpec::SelfTerms::kLocal
+      const PublishedState self = network_.self_terms == NetworkSpec::SelfTerms::kLocal
                                       ? published_[i]
                                       : history_.At(i, newest);
       LocalView view{{self, fleet_.offsets[i]}, received_, std::nullopt, self_at_stamps_};
@@ -322,7 +338,7 @@ class Flight {
     }
     history_.Publish(published_);
     const double tau = delay_.Tau(t);
-    if (fleet_.network.sampled()) return ControlFromPackets(k, t, tau);
+    if (network_.sampled()) return ControlFromPackets(k, t, tau);
     history_.AtAll(t - tau, delayed_);
     for (int i = 0; i < n_; ++i) {
       received_.clear();
@@ -414,6 +430,7 @@ class Flight {
   const long steps_;
   const long stride_;
   RunSummary& summary_;
+  const NetworkSpec network_;
   DelayLaw delay_;
   StateHistory history_;
   DataPtr data_;
@@ -443,6 +460,26 @@ SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rat
     options.delay = delay;
   }
   return options;
+}
+
+NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options) {
+  NetworkSpec network = fleet.network;
+  if (options.broadcast_rate_hz) network.broadcast_rate_hz = *options.broadcast_rate_hz;
+  if (options.loss) network.loss = *options.loss;
+  if (options.jitter) network.jitter = *options.jitter;
+  return network;
+}
+
+void ParseNetworkOptions(double broadcast_rate_hz, const std::string& loss,
+                         const std::string& jitter, SimulationOptions& options) {
+  if (broadcast_rate_hz >= 0) {
+    if (!std::isfinite(broadcast_rate_hz)) {
+      throw InputError("--broadcast-rate: expected a finite rate >= 0 Hz (0: continuous reading)");
+    }
+    options.broadcast_rate_hz = broadcast_rate_hz;
+  }
+  if (!loss.empty()) options.loss = ParseLossSpec(loss, "--loss");
+  if (!jitter.empty()) options.jitter = ParseJitterSpec(jitter, "--jitter");
 }
 
 RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink) {
@@ -496,8 +533,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
       {"diverged", s.diverged},
   };
   if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
-  if (fleet.network.sampled()) {
-    const NetworkSpec& network = fleet.network;
+  if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
     nlohmann::json links = nlohmann::json::array();
     std::int64_t sent = 0, lost = 0, late = 0;
     double max_age = 0;

@@ -59,7 +59,19 @@ struct SimulationOptions {
   double telemetry_rate_hz = 100.0;
   std::optional<Gains> gains;        // overrides the model's
   std::optional<std::string> delay;  // overrides the model's delay law
+  // Override the model's network fields (--broadcast-rate, --loss, --jitter; link.h).
+  std::optional<double> broadcast_rate_hz;
+  std::optional<LossSpec> loss;
+  std::optional<JitterSpec> jitter;
 };
+
+// The fleet's network with the options' overrides.
+NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options);
+
+// Parses --broadcast-rate, --loss and --jitter into `options` (empty text: the model's; a
+// negative rate: the model's). InputError naming the flag.
+void ParseNetworkOptions(double broadcast_rate_hz, const std::string& loss,
+                         const std::string& jitter, SimulationOptions& options);
 
 // One link's counters over a sampled flight (link.h).
 struct LinkSummary {

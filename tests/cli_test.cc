@@ -96,7 +96,11 @@ TEST_F(CliTest, RenderOfADivergedRunFilmsWhatFlewAndExitsThree) {
 }
 
 TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
-  const std::array<std::pair<std::string, std::string>, 8> cases{{
+  const std::array<std::pair<std::string, std::string>, 12> cases{{
+      {"run --broadcast-rate 20 --loss bernoulli:1.5", "--loss: P must be in [0, 1]"},
+      {"run --broadcast-rate 300", "--broadcast-rate: expected a rate whose period"},
+      {"run --loss bernoulli:0.1", "--loss: needs packets"},
+      {"run --broadcast-rate 20 --jitter uniform:-1:0", "--jitter: LO must be >= 0"},
       {"run --gains 1,2,3", "--gains"},
       {"run --gains 1,nan,3,4", "--gains"},
       {"run --delay sin2:x", "--delay"},
@@ -113,6 +117,29 @@ TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
     EXPECT_FALSE(fs::exists(Path("x.csv"))) << args;
     EXPECT_FALSE(fs::exists(Path("x.json"))) << args;
   }
+}
+
+// Issue 12: the network flags override the fleet's fields, and the summary reports the packets.
+TEST_F(CliTest, NetworkFlagsOverrideTheModel) {
+  const Outcome lossy = Formation(
+      "run --duration 2 --broadcast-rate 50 --loss bernoulli:0.5:1 --jitter uniform:0:0.005" +
+      Outputs("lossy"));
+  ASSERT_EQ(lossy.status, 0) << lossy.output;
+  std::ifstream in(Path("lossy.json"));
+  const nlohmann::json network = nlohmann::json::parse(in)["network"];
+  EXPECT_EQ(network["broadcast_rate_hz"], 50.0);
+  EXPECT_EQ(network["loss"], "bernoulli:0.5:1");
+  EXPECT_EQ(network["packets_sent"], 6 * 100);
+  EXPECT_GT(network["packets_lost"].get<int>(), 0);
+  // 0.15 s (sin2:0.15 peak) + 5 ms + (1 + 1) / 50: the worst-case age bound.
+  EXPECT_LE(network["max_age_s"].get<double>(), 0.15 + 0.005 + 2.0 / 50 + 1e-9);
+  // The twin: --broadcast-rate 0 turns the shipped lossy fleet back to continuous reading.
+  const Outcome continuous =
+      Formation("run --duration 1 --model models/pentagon5_lossy.xml --broadcast-rate 0" +
+                Outputs("continuous"));
+  ASSERT_EQ(continuous.status, 0) << continuous.output;
+  std::ifstream in2(Path("continuous.json"));
+  EXPECT_FALSE(nlohmann::json::parse(in2).contains("network"));
 }
 
 // Bad video flags are refused before anything is flown or made: not even the missing folder of

@@ -62,11 +62,22 @@ void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
   app.add_option("--delay", flags.delay,
                  "none | const:T | sin2:PEAK[:RATE] | random:PEAK:RATE:SEED "
                  "(default: the model's formation/delay)");
+  app.add_option("--broadcast-rate", flags.broadcast_rate_hz,
+                 "Packets: each drone broadcasts at this rate [Hz], 0 reads continuously "
+                 "(default: the model's formation/broadcast_rate)");
+  app.add_option("--loss", flags.loss,
+                 "none | bernoulli:P[:K] | gilbert:PGB:PBG:LG:LB[:K], per link (default: the "
+                 "model's formation/loss)");
+  app.add_option("--jitter", flags.jitter,
+                 "none | uniform:LO:HI | shexp:SHIFT:MEAN:CAP seconds, per packet (default: the "
+                 "model's formation/jitter)");
 }
 
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
-  return ParseSimulationOptions(flags.duration_s, flags.telemetry_rate_hz, flags.gains,
-                                flags.delay);
+  SimulationOptions options =
+      ParseSimulationOptions(flags.duration_s, flags.telemetry_rate_hz, flags.gains, flags.delay);
+  ParseNetworkOptions(flags.broadcast_rate_hz, flags.loss, flags.jitter, options);
+  return options;
 }
 
 int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& s,

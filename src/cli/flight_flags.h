@@ -28,12 +28,14 @@ struct FlightFlags {
   std::string model = kDefaultModel;
   double duration_s = SimulationOptions{}.duration_s;
   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
-  std::string gains;  // empty: the model's
-  std::string delay;  // empty: the model's
+  std::string gains;              // empty: the model's
+  std::string delay;              // empty: the model's
+  double broadcast_rate_hz = -1;  // < 0: the model's
+  std::string loss, jitter;       // empty: the model's
 };
 
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
-// Parses --gains and --delay (InputError naming the flag).
+// Parses --gains, --delay and the network flags (InputError naming the flag).
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);
 // After a flight streamed into `telemetry`: writes the summary and commits the telemetry CSV
 // (both or, on a failure, neither), prints the one-line result, returns the exit status.
