@@ -82,10 +82,12 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
 }
 
 PyRunResult SimulateFleet(const FleetPtr& fleet, double duration, const std::string& gains,
-                          const std::string& delay, double telemetry_rate) {
+                          const std::string& delay, double telemetry_rate, double broadcast_rate,
+                          const std::string& loss, const std::string& jitter) {
   PyRunResult out;
   py::gil_scoped_release release;
-  const SimulationOptions options = ParseSimulationOptions(duration, telemetry_rate, gains, delay);
+  SimulationOptions options = ParseSimulationOptions(duration, telemetry_rate, gains, delay);
+  ParseNetworkOptions(broadcast_rate, loss, jitter, options);
   RunResult result = Simulate(*fleet, options);
   out.summary = SummaryJson(*fleet, options, result);
   out.telemetry = std::move(result.telemetry);
@@ -323,11 +325,13 @@ PYBIND11_MODULE(_formation, m) {
   m.def(
       "_simulate",
       [](const std::shared_ptr<Fleet>& fleet, double duration, const std::string& gains,
-         const std::string& delay, double telemetry_rate) {
-        return SimulateFleet(fleet, duration, gains, delay, telemetry_rate);
+         const std::string& delay, double telemetry_rate, double broadcast_rate,
+         const std::string& loss, const std::string& jitter) {
+        return SimulateFleet(fleet, duration, gains, delay, telemetry_rate, broadcast_rate, loss,
+                             jitter);
       },
       py::arg("fleet"), py::arg("duration"), py::arg("gains"), py::arg("delay"),
-      py::arg("telemetry_rate"));
+      py::arg("telemetry_rate"), py::arg("broadcast_rate"), py::arg("loss"), py::arg("jitter"));
 
   m.def("_analyze", &PyAnalyze, py::arg("model"), py::arg("gains"), py::arg("d"), py::arg("system"),
         py::arg("bounds"));

@@ -85,8 +85,8 @@ def load_fleet(path="models/pentagon5.xml"):
     The Fleet has the file's formation: drones (names), masses [kg], yaw_inertias [kg m^2],
     neighbours ({drone: [drones it hears]}), informed, offsets (n x 2, [m]), target_velocity
     [m/s], gains (k1..k4), delay (the law), delay_rate_bound (d), sideslip_damping [N s/m],
-    min_speed [m/s], divergence_error [m], divergence_velocity_error [m/s]. Issue 12's network
-    (loss, jitter) does not exist in the C++ library yet, so a Fleet has no network.
+    min_speed [m/s], divergence_error [m], divergence_velocity_error [m/s]. The network fields
+    (formation/broadcast_rate, loss, jitter) are overridden per flight by simulate(network=...).
     """
     return _formation._load_fleet(str(path))
 
@@ -151,21 +151,29 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
     gains:           "k1,k2,k3,k4" or four numbers; None: the model's (--gains)
     delay:           a delay law, "none" | "const:T" | "sin2:PEAK[:RATE]" |
                      "random:PEAK:RATE:SEED"; None: the model's (--delay)
-    network:         only None: issue 12's network model (loss, jitter) is not in the C++
-                     library yet
+    network:         None: the model's network fields; else a dict overriding them, with
+                     the keys of the CLI's flags: broadcast_rate [Hz] (--broadcast-rate; 0 reads
+                     continuously), loss ("bernoulli:P[:K]", "gilbert:PGB:PBG:LG:LB[:K]",
+                     --loss) and jitter ("uniform:LO:HI", "shexp:SHIFT:MEAN:CAP", --jitter)
     telemetry_rate:  telemetry rows per second (--telemetry-rate)
 
     The same flags give the same numbers as `formation run`. Raises InputError with the CLI's
     message (e.g. "--gains: ..."). The GIL is released while MuJoCo runs.
     """
-    if network is not None:
-        raise InputError("network: not supported yet (issue 12); pass None")
+    network = dict(network or {})
+    unknown = sorted(set(network) - {"broadcast_rate", "loss", "jitter"})
+    if unknown:
+        raise InputError(f"network: unknown key '{unknown[0]}'; expected broadcast_rate, loss, "
+                         "jitter")
     raw = _formation._simulate(
         self,
         float(duration),
         _gains_text(gains),
         "" if delay is None else str(delay),
         float(telemetry_rate),
+        float(network.get("broadcast_rate", -1.0)),
+        str(network.get("loss", "")),
+        str(network.get("jitter", "")),
     )
     return SimulationResult(raw)
 

@@ -99,9 +99,24 @@ def test_divergence_is_a_result_not_an_exception(pentagon):
     assert result.summary["divergence_reason"]
 
 
-def test_network_is_refused_until_issue_12(pentagon):
-    with pytest.raises(formation.InputError, match="issue 12"):
-        formation.load_fleet(pentagon).simulate(duration=1, network={"loss": 0.1})
+def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
+    network = {"broadcast_rate": 20, "loss": "bernoulli:0.2:2", "jitter": "uniform:0:0.02"}
+    result = formation.load_fleet(pentagon).simulate(duration=3, network=network)
+    completed = run_cli(
+        formation_cli, "run", "--model", pentagon, "--duration", "3", "--broadcast-rate", "20",
+        "--loss", "bernoulli:0.2:2", "--jitter", "uniform:0:0.02", "--telemetry",
+        str(tmp_path / "run.csv"), "--summary", str(tmp_path / "summary.json"), cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    assert result.summary == json.loads((tmp_path / "summary.json").read_text())
+    assert result.summary["network"]["packets_lost"] > 0
+
+
+def test_bad_network_raises_with_the_cli_message(pentagon):
+    fleet = formation.load_fleet(pentagon)
+    with pytest.raises(formation.InputError, match=r"--loss: P must be in \[0, 1\]"):
+        fleet.simulate(duration=1, network={"broadcast_rate": 20, "loss": "bernoulli:2"})
+    with pytest.raises(formation.InputError, match="unknown key 'rate'"):
+        fleet.simulate(duration=1, network={"rate": 20})
 
 
 def test_python_threads_give_the_serial_results(pentagon):
