@@ -123,34 +123,10 @@
     <material name="d98" rgba="0.90 0.15 0.38 1" specular="0.3"/>
     <material name="d99" rgba="0.15 0.60 0.90 1" specular="0.3"/>
     <material name="d100" rgba="0.82 0.90 0.15 1" specular="0.3"/>
-    <material name="frame" rgba="0.18 0.18 0.2 1"/>
-    <material name="nose" rgba="0.95 0.95 0.95 1"/>
   </asset>
 
-  <default>
-    <!-- The one drone definition: every drone body uses these classes. Mass 1.5 kg in all. -->
-    <default class="drone">
-      <joint armature="0" damping="0" limited="false"/>
-      <geom contype="0" conaffinity="0" group="1"/>
-      <site group="3"/>
-      <default class="slide_x"><joint type="slide" axis="1 0 0"/></default>
-      <default class="slide_y"><joint type="slide" axis="0 1 0"/></default>
-      <default class="yaw"><joint type="hinge" axis="0 0 1"/></default>
-      <default class="hull"><geom type="box" size="0.45 0.45 0.15" mass="1.1"/></default>
-      <default class="nose"><geom type="box" pos="0.6 0 0.05" size="0.3 0.12 0.08" mass="0" material="nose"/></default>
-      <default class="arm"><geom type="capsule" size="0.08" mass="0.05" material="frame"/></default>
-      <default class="rotor"><geom type="cylinder" size="0.65 0.03" mass="0.05"/></default>
-      <!-- Thrust acts along the body x axis: the heading. -->
-      <default class="thrust"><site type="sphere" size="0.1"/></default>
-    </default>
-    <!-- Yaw torque tau_i [N m] on the hinge. -->
-    <default class="torque"><motor gear="1" ctrlrange="-2000 2000"/></default>
-    <!-- Thrust rate alpha_i [N/s]: an integrator whose activation is the thrust F_i [N]. -->
-    <default class="thrust_rate">
-      <general dyntype="integrator" gaintype="fixed" gainprm="1" biastype="none"
-               gear="1 0 0 0 0 0" ctrlrange="-5000 5000" actlimited="true" actrange="-1000 1000"/>
-    </default>
-  </default>
+  <!-- The standard drone's classes and materials (models/README.md). -->
+  <include file="drone.xml"/>
 
   <custom>
     <text name="formation/drones" data="d1 d2 d3 d4 d5 d6 d7 d8 d9 d10 d11 d12 d13 d14 d15 d16 d17 d18 d19 d20 d21 d22 d23 d24 d25 d26 d27 d28 d29 d30 d31 d32 d33 d34 d35 d36 d37 d38 d39 d40 d41 d42 d43 d44 d45 d46 d47 d48 d49 d50 d51 d52 d53 d54 d55 d56 d57 d58 d59 d60 d61 d62 d63 d64 d65 d66 d67 d68 d69 d70 d71 d72 d73 d74 d75 d76 d77 d78 d79 d80 d81 d82 d83 d84 d85 d86 d87 d88 d89 d90 d91 d92 d93 d94 d95 d96 d97 d98 d99 d100"/>

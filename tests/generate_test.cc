@@ -380,24 +380,28 @@ TEST_F(GenerateCliTest, MujocoTestxmlCheckRejectsABrokenFile) {
   EXPECT_FALSE(MujocoTestxmlAccepts(dir_.string(), "broken.xml", &output)) << output;
 }
 
-// The shipped ring20.xml is exactly what the command recorded in it writes.
-TEST_F(GenerateCliTest, Ring20IsReproducedByItsRecordedCommand) {
-  const std::string shipped = Read(FORMATION_SOURCE_DIR "/models/ring20.xml");
-  const std::regex recorded(
-      "<text name=\"generator/command\" data=\"build/formation ([^\"]*) "
-      "--out models/ring20.xml\"/>");
-  std::smatch match;
-  ASSERT_TRUE(std::regex_search(shipped, match, recorded));
-  const Outcome outcome = Formation(match[1].str() + " --out " + Path("ring20.xml"));
-  ASSERT_EQ(outcome.status, 0) << outcome.output;
-  std::string regenerated = Read(Path("ring20.xml"));
-  const std::string out_flag = "--out " + Path("ring20.xml");
-  regenerated.replace(regenerated.find(out_flag), out_flag.size(), "--out models/ring20.xml");
-  EXPECT_EQ(regenerated, shipped);
-  // The README gives the same command.
-  EXPECT_NE(Read(FORMATION_SOURCE_DIR "/models/README.md")
-                .find("build/formation " + match[1].str() + " --out models/ring20.xml"),
-            std::string::npos);
+// The shipped generated fleets are exactly what the command recorded in each writes.
+TEST_F(GenerateCliTest, GeneratedFleetsAreReproducedByTheirRecordedCommands) {
+  for (const std::string name : {"ring20", "swarm100"}) {
+    const std::string shipped = Read(FORMATION_SOURCE_DIR "/models/" + name + ".xml");
+    const std::regex recorded("<text name=\"generator/command\" data=\"build/formation ([^\"]*) "
+                              "--out models/" +
+                              name + ".xml\"/>");
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(shipped, match, recorded)) << name;
+    const Outcome outcome = Formation(match[1].str() + " --out " + Path(name + ".xml"));
+    ASSERT_EQ(outcome.status, 0) << outcome.output;
+    std::string regenerated = Read(Path(name + ".xml"));
+    const std::string out_flag = "--out " + Path(name + ".xml");
+    regenerated.replace(regenerated.find(out_flag), out_flag.size(),
+                        "--out models/" + name + ".xml");
+    EXPECT_EQ(regenerated, shipped) << name;
+    // models/README.md gives the same command.
+    EXPECT_NE(Read(FORMATION_SOURCE_DIR "/models/README.md")
+                  .find("build/formation " + match[1].str() + " --out models/" + name + ".xml"),
+              std::string::npos)
+        << name;
+  }
 }
 
 TEST_F(GenerateCliTest, BadFlagsExitTwoNamingTheFlagAndLeaveNothing) {
