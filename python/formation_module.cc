@@ -31,6 +31,7 @@
 #include "model.h"
 #include "output_paths.h"
 #include "plot.h"
+#include "reports/run_report.h"
 #include "simulation.h"
 #include "sweep.h"
 #include "telemetry.h"

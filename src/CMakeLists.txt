@@ -20,6 +20,8 @@ add_library(formation_core
   output_paths.cc
   parse.cc
   protocol.cc
+  reports/command_reports.cc
+  reports/run_report.cc
   simulation.cc
   telemetry.cc
   ${FORMATION_STANDARD_DRONE_CC}

@@ -62,21 +62,24 @@ void CommitTemporaryFile(const std::string& temporary, const std::string& path,
   }
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content,
-                         const std::string& what) {
+std::string WriteTemporaryFile(const std::string& path, const std::string& content,
+                               const std::string& what) {
   EnsureParentDirectory(path, what);
   const std::string temporary = TemporaryPathFor(path);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw InputError(what + " '" + path + "': cannot write it");
-    }
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.flush();
+  if (!out) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw InputError(what + " '" + path + "': cannot write it");
   }
-  CommitTemporaryFile(temporary, path, what);
+  return temporary;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content,
+                         const std::string& what) {
+  CommitTemporaryFile(WriteTemporaryFile(path, content, what), path, what);
 }
 
 }  // namespace formation

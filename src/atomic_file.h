@@ -22,6 +22,12 @@ void RemoveCreatedFolders(const std::string& path, const std::string& first_miss
 // A temporary name in the same folder as `path`, unique to this process.
 std::string TemporaryPathFor(const std::string& path);
 
+// EnsureParentDirectory, then writes `content` whole to TemporaryPathFor(path) and returns that
+// name, for CommitTemporaryFile. Throws InputError naming `what` and the path on failure; no
+// partial file remains.
+std::string WriteTemporaryFile(const std::string& path, const std::string& content,
+                               const std::string& what);
+
 // EnsureParentDirectory, then writes `content` to a temporary file and renames it to `path`.
 // Throws InputError naming `what` and the path on failure; no partial file remains.
 void WriteFileAtomically(const std::string& path, const std::string& content,

@@ -430,19 +430,57 @@ std::string StandardDronePathBeside(const std::string& fleet_path) {
 
 }  // namespace
 
-void WriteStandardDroneBeside(const std::string& fleet_path, const std::string& what) {
+namespace {
+
+// Whether drone.xml beside `fleet_path` must be written (false: an identical one is there).
+// Throws InputError naming `what` when a different one is there.
+bool StandardDroneMissingBeside(const std::string& fleet_path, const std::string& what) {
   const std::string path = StandardDronePathBeside(fleet_path);
   std::ifstream existing(path, std::ios::binary);
-  if (!existing) {
-    WriteFileAtomically(path, StandardDroneXml(), what);
-    return;
-  }
+  if (!existing) return true;
   std::ostringstream text;
   text << existing.rdbuf();
   if (text.str() != StandardDroneXml()) {
     Fail(what, path +
                    " exists and is not the standard drone (models/drone.xml), which the fleet "
                    "includes; write the fleet into another folder or remove that file");
+  }
+  return false;
+}
+
+}  // namespace
+
+void WriteStandardDroneBeside(const std::string& fleet_path, const std::string& what) {
+  if (StandardDroneMissingBeside(fleet_path, what)) {
+    WriteFileAtomically(StandardDronePathBeside(fleet_path), StandardDroneXml(), what);
+  }
+}
+
+void WriteFleetWithStandardDrone(const std::string& fleet_path, const std::string& xml,
+                                 const std::string& what) {
+  const bool drone_missing = StandardDroneMissingBeside(fleet_path, what);
+  const std::string drone_path = StandardDronePathBeside(fleet_path);
+  const std::string created = FirstMissingFolder(fleet_path);
+  std::string fleet_temporary, drone_temporary;
+  bool drone_written = false;
+  try {
+    // Both files whole first; then the drone, which the fleet needs, and the fleet last.
+    fleet_temporary = WriteTemporaryFile(fleet_path, xml, what);
+    if (drone_missing) drone_temporary = WriteTemporaryFile(drone_path, StandardDroneXml(), what);
+    if (drone_missing) {
+      CommitTemporaryFile(drone_temporary, drone_path, what);
+      drone_temporary.clear();
+      drone_written = true;
+    }
+    CommitTemporaryFile(fleet_temporary, fleet_path, what);
+  } catch (...) {
+    std::error_code ignored;
+    for (const std::string& temporary : {fleet_temporary, drone_temporary}) {
+      if (!temporary.empty()) std::filesystem::remove(temporary, ignored);
+    }
+    if (drone_written) std::filesystem::remove(drone_path, ignored);
+    RemoveCreatedFolders(fleet_path, created);
+    throw;
   }
 }
 

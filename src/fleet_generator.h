@@ -82,6 +82,13 @@ struct FleetSpec {
 // the fleet file written there finds its include. An identical drone.xml there is kept; a
 // different one is an InputError naming `what` (e.g. "--out"), and nothing is written.
 void WriteStandardDroneBeside(const std::string& fleet_path, const std::string& what);
+
+// Writes the fleet file `xml` to `fleet_path` with the standard drone beside it (as
+// WriteStandardDroneBeside), both or neither: each is written whole to a temporary file before
+// either is renamed into place, and a failure removes what this call wrote (drone.xml, created
+// folders). Throws InputError naming `what`.
+void WriteFleetWithStandardDrone(const std::string& fleet_path, const std::string& xml,
+                                 const std::string& what);
 // `text` escaped for an XML attribute value (& < > ").
 std::string XmlAttribute(const std::string& text);
 // One drone's <body>, using those classes and the material `name`'s colour.

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "actuation.h"
-#include "drone_colours.h"
 #include "errors.h"
 #include "gains.h"
 #include "link.h"
@@ -497,71 +496,6 @@ RunResult Simulate(const Fleet& fleet, const SimulationOptions& options) {
   result.summary = Simulate(fleet, options, recorder);
   result.telemetry = std::move(recorder.telemetry);
   return result;
-}
-
-nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
-                           const RunResult& result) {
-  return SummaryJson(fleet, options, result.summary);
-}
-
-nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
-                           const RunSummary& s) {
-  std::vector<std::string> drones;
-  for (const Drone& drone : fleet.drones) drones.push_back(drone.name);
-  nlohmann::json offsets = nlohmann::json::array();
-  for (const Eigen::Vector2d& offset : fleet.offsets) offsets.push_back({offset.x(), offset.y()});
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
-  nlohmann::json colours = nlohmann::json::array();
-  for (const Rgba& c : DroneColours(fleet)) colours.push_back({c[0], c[1], c[2]});
-  nlohmann::json summary = {
-      {"model", fleet.source},
-      {"drones", drones},
-      {"duration_s", options.duration_s},
-      {"end_time_s", s.end_time_s},
-      {"gains", s.gains.AsArray()},
-      {"delay", s.delay},
-      {"offsets", offsets},
-      {"colours", colours},
-      {"target_velocity", {fleet.target_velocity.x(), fleet.target_velocity.y()}},
-      {"final",
-       {{"formation_error_m", finite_or_null(s.final.formation_error_m)},
-        {"velocity_error_mps", finite_or_null(s.final_velocity_error_mps)},
-        {"heading_error_deg", finite_or_null(s.final.heading_error_deg)},
-        {"max_sideslip_mps", s.max_sideslip_mps},
-        {"max_sideslip_ratio", s.max_sideslip_ratio}}},
-      {"settle_time_s", s.settle_time_s ? nlohmann::json(*s.settle_time_s) : nullptr},
-      {"diverged", s.diverged},
-  };
-  if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
-  if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
-    nlohmann::json links = nlohmann::json::array();
-    std::int64_t sent = 0, lost = 0, late = 0;
-    double max_age = 0;
-    for (const LinkSummary& link : s.links) {
-      links.push_back({{"from", drones[link.from]},
-                       {"to", drones[link.to]},
-                       {"sent", link.sent},
-                       {"lost", link.lost},
-                       {"late", link.late},
-                       {"max_age_s", link.max_age_s},
-                       {"mean_age_s", link.mean_age_s}});
-      sent += link.sent;
-      lost += link.lost;
-      late += link.late;
-      max_age = std::max(max_age, link.max_age_s);
-    }
-    summary["network"] = {{"broadcast_rate_hz", network.broadcast_rate_hz},
-                          {"loss", network.loss.spec},
-                          {"jitter", network.jitter.spec},
-                          {"self_terms", ToString(network.self_terms)},
-                          {"seed", network.seed},
-                          {"packets_sent", sent},
-                          {"packets_lost", lost},
-                          {"packets_late", late},
-                          {"max_age_s", max_age},
-                          {"links", links}};
-  }
-  return summary;
 }
 
 }  // namespace formation

@@ -37,7 +37,6 @@
 #define FORMATION_SRC_SIMULATION_H_
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -112,11 +111,7 @@ RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, Teleme
 // The same, keeping the telemetry in memory.
 RunResult Simulate(const Fleet& fleet, const SimulationOptions& options);
 
-// The summary JSON of a run (keys documented in README.md).
-nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
-                           const RunSummary& summary);
-nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
-                           const RunResult& result);
+// Its summary JSON and one-line result: reports/run_report.h.
 
 }  // namespace formation
 

@@ -23,6 +23,7 @@
 #include "metrics.h"
 #include "network.h"
 #include "parse.h"
+#include "reports/run_report.h"
 #include "simulation.h"
 
 namespace formation {

@@ -649,6 +649,15 @@ TEST(DesignCommandTest, SmallGainBound) {
   fs::remove_all(dir);
 }
 
+// A bad --bound exits 2 listing every accepted value, auto (the default) among them.
+TEST(DesignCommandTest, BadBoundListsEveryAcceptedValue) {
+  const Outcome o = Formation("design --bound foo");
+  EXPECT_EQ(o.status, 2) << o.output;
+  for (const char* word : {"--bound", "'foo'", "auto", "theorem1", "smallgain"}) {
+    EXPECT_NE(o.output.find(word), std::string::npos) << word << " in " << o.output;
+  }
+}
+
 // Twin: an unreachable decay rate exits non-zero with the status, and writes no model.
 TEST(DesignCommandTest, InfeasibleDesignWritesNothing) {
   const formation::testing::TempDir tmp("design_cli_bad");

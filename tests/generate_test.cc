@@ -488,6 +488,28 @@ TEST_F(GenerateCliTest, UnwritableOutExitsTwoAndLeavesNothing) {
   fs::permissions(dir_ / "locked", fs::perms::owner_all);
 }
 
+// A fleet file that cannot be written leaves nothing behind: not the drone.xml that it would
+// include, nor the folder made for it. The name is legal (245 bytes) but its temporary file's
+// is not (more than 255), so the write fails after every check passed.
+TEST_F(GenerateCliTest, AFailingFleetWriteLeavesNoDroneXmlBehind) {
+  const std::string name = std::string(241, 'f') + ".xml";
+  const Outcome outcome = Formation("generate --n 3 --out " + Path("new/" + name));
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find("--out"), std::string::npos) << outcome.output;
+  EXPECT_FALSE(fs::exists(Path("new/drone.xml")));
+  EXPECT_FALSE(fs::exists(Path("new")));
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// Twin: the same folder with a shorter name gets both files.
+TEST_F(GenerateCliTest, AWritableFleetNameGetsTheFleetAndItsDroneXml) {
+  const std::string name = std::string(200, 'f') + ".xml";
+  const Outcome outcome = Formation("generate --n 3 --out " + Path("new/" + name));
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  EXPECT_EQ(LoadFleet(Path("new/" + name)).size(), 3);
+  EXPECT_EQ(Read(Path("new/drone.xml")), Read(FORMATION_SOURCE_DIR "/models/drone.xml"));
+}
+
 // `run` on broken fleet files: exit 2, one message naming the file and what was expected.
 TEST_F(GenerateCliTest, BrokenFleetFilesExitTwoNamingFileAndElement) {
   fs::copy_file(FORMATION_SOURCE_DIR "/models/drone.xml", Path("drone.xml"));  // it includes

@@ -18,6 +18,7 @@
 
 #include "fleet_generator.h"
 #include "model.h"
+#include "reports/run_report.h"
 #include "simulation.h"
 
 namespace formation {

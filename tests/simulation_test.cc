@@ -13,6 +13,7 @@
 #include "errors.h"
 #include "fleet_xml.h"
 #include "mujoco_guard.h"
+#include "reports/run_report.h"
 
 namespace formation {
 namespace {

@@ -80,35 +80,4 @@ SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
   return options;
 }
 
-int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& s,
-                    TelemetryCsvWriter& telemetry, const std::string& summary_path) {
-  EnsureParentDirectory(summary_path, "--summary");
-  telemetry.Commit();
-  try {
-    WriteFileAtomically(summary_path, SummaryJson(fleet, options, s).dump(2) + "\n", "--summary");
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(telemetry.path(), ignored);
-    throw;
-  }
-  const std::string& telemetry_path = telemetry.path();
-  if (s.diverged) {
-    std::fprintf(stderr, "formation: diverged at t = %.3f s: %s (telemetry %s, summary %s)\n",
-                 s.end_time_s, s.divergence_reason.c_str(), telemetry_path.c_str(),
-                 summary_path.c_str());
-    return kExitDiverged;
-  }
-  char settled[40] = "not settled";
-  if (s.settle_time_s) {
-    std::snprintf(settled, sizeof settled, "settled at %.2f s", *s.settle_time_s);
-  }
-  std::printf(
-      "%s: t = %.1f s, formation error %.3g m, velocity error %.3g m/s, heading error %.3g deg, "
-      "%s, max side slip %.3g m/s (%.2g %% of speed) after %.0f s\n",
-      fleet.name.c_str(), s.end_time_s, s.final.formation_error_m, s.final_velocity_error_mps,
-      s.final.heading_error_deg, settled, s.max_sideslip_mps, 100 * s.max_sideslip_ratio,
-      kSideslipGraceS);
-  return kExitOk;
-}
-
 }  // namespace formation::cli

@@ -37,11 +37,6 @@ struct FlightFlags {
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
 // Parses --gains, --delay and the network flags (InputError naming the flag).
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);
-// After a flight streamed into `telemetry`: writes the summary and commits the telemetry CSV
-// (both or, on a failure, neither), prints the one-line result, returns the exit status.
-int WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& summary,
-                    TelemetryCsvWriter& telemetry, const std::string& summary_path);
-
 }  // namespace formation::cli
 
 #endif  // FORMATION_SRC_CLI_FLIGHT_FLAGS_H_

@@ -1,11 +1,10 @@
 // formation generate: write a fleet file (models/README.md) from a shape, a topology and a seed.
 #include <charconv>
-#include <cstdio>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-#include "atomic_file.h"
 #include "cli/commands.h"
 #include "errors.h"
 #include "fleet_generator.h"
@@ -13,7 +12,7 @@
 #include "model.h"
 #include "output_paths.h"
 #include "parse.h"
-#include "standard_drone.h"
+#include "reports/command_reports.h"
 
 namespace formation::cli {
 namespace {
@@ -180,12 +179,8 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
       throw std::logic_error(std::string("the generated fleet does not validate: ") + error.what());
     }
     // The fleet includes the standard drone: drone.xml goes beside it (kept if identical).
-    EnsureParentDirectory(f->out, "--out");
-    WriteStandardDroneBeside(f->out, "--out");
-    WriteFileAtomically(f->out, xml, "--out");
-    std::printf("%s: %d drones (%s, %s), model '%s', with %s beside it\n", f->out.c_str(),
-                fleet.size(), ToString(options.shape).c_str(), ToString(options.topology).c_str(),
-                fleet.name.c_str(), kStandardDroneFile);
+    WriteFleetWithStandardDrone(f->out, xml, "--out");
+    PrintGenerateReport(f->out, fleet, options, std::cout);
     return kExitOk;
   });
 }

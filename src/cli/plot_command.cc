@@ -1,11 +1,12 @@
 // formation plot: the paper's figures from a recorded run.
-#include <cstdio>
+#include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "output_paths.h"
 #include "plot.h"
+#include "reports/command_reports.h"
 
 namespace formation::cli {
 
@@ -22,9 +23,7 @@ void AddPlotCommand(CLI::App& app, Commands& commands) {
   commands.Add(sub, [telemetry, summary, out_dir] {
     CheckOutputFolder(*out_dir, "--out-dir");
     const FigureInputs inputs = LoadFigureInputs(*telemetry, *summary);
-    for (const std::string& path : WriteFigures(inputs, *out_dir)) {
-      std::printf("%s\n", path.c_str());
-    }
+    PrintPlotReport(WriteFigures(inputs, *out_dir), std::cout);
     return kExitOk;
   });
 }

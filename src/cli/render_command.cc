@@ -8,6 +8,7 @@
 #include "cli/flight_flags.h"
 #include "errors.h"
 #include "output_paths.h"
+#include "reports/run_report.h"
 #include "render_video.h"
 
 namespace formation::cli {
@@ -64,10 +65,10 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
     if (result.diverged) render.duration = 0;
     ValidateRenderInput(fleet, recorder.telemetry, render);
-    const int status = WriteRunOutputs(fleet, options, result, csv, summary);
+    WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
     RenderVideo(fleet, recorder.telemetry, render);
-    return status;
+    return result.diverged ? kExitDiverged : kExitOk;
   });
 }
 

@@ -7,6 +7,7 @@
 #include "cli/flight_flags.h"
 #include "model.h"
 #include "output_paths.h"
+#include "reports/run_report.h"
 #include "simulation.h"
 #include "telemetry.h"
 
@@ -29,7 +30,8 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
     // The telemetry streams into a temporary CSV as the fleet flies (constant memory).
     TelemetryCsvWriter csv(*telemetry, "--telemetry");
     const RunSummary result = Simulate(fleet, options, csv);
-    return WriteRunOutputs(fleet, options, result, csv, *summary);
+    WriteRunOutputs(fleet, options, result, csv, *summary);
+    return result.diverged ? kExitDiverged : kExitOk;
   });
 }
 

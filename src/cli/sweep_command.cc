@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "cli/commands.h"
 #include "errors.h"
 #include "output_paths.h"
+#include "reports/command_reports.h"
 #include "sweep.h"
 
 namespace formation::cli {
@@ -78,11 +80,9 @@ void AddSweepCommand(CLI::App& app, Commands& commands) {
     const SweepRunResult result = RunSweep(cases, options);
     if (terminal) std::fprintf(stderr, "\n");
     WriteSweepCsv(result.rows, SweepColumns(bounds), f->out, "--out");
-    int diverged = 0;
-    for (const nlohmann::json& row : result.rows) diverged += row["diverged"].get<bool>();
-    std::printf("%zu cases (%d from the journal %s, %d flown), %d diverged: %s\n", cases.size(),
-                result.from_journal, journal.path().c_str(), result.flown, diverged,
-                f->out.c_str());
+    SweepCounts counts{cases.size(), result.from_journal, result.flown, 0};
+    for (const nlohmann::json& row : result.rows) counts.diverged += row["diverged"].get<bool>();
+    PrintSweepReport(counts, journal.path(), f->out, std::cout);
     return kExitOk;
   });
 }

@@ -44,10 +44,14 @@ GainDesignOptions ToDesignOptions(const DesignRequest& f, const Fleet& fleet) {
     throw InputError("--time-limit: expected seconds > 0, got '" + f.time_limit + "'");
   }
   o.max_run_seconds = std::min(o.max_run_seconds, o.max_total_seconds);
-  o.bound = f.bound == "auto"
-                ? (fleet.topology.size() <= kAutoTheorem1MaxDrones ? DesignBound::kTheorem1
-                                                                   : DesignBound::kSmallGain)
-                : ParseDesignBound(f.bound, "--bound");
+  if (f.bound == "auto") {
+    o.bound = fleet.topology.size() <= kAutoTheorem1MaxDrones ? DesignBound::kTheorem1
+                                                              : DesignBound::kSmallGain;
+  } else if (f.bound == "theorem1" || f.bound == "smallgain") {
+    o.bound = ParseDesignBound(f.bound, "--bound");
+  } else {
+    throw InputError("--bound: expected auto, theorem1 or smallgain, got '" + f.bound + "'");
+  }
   o.exact_hessian = !f.limited_memory;
   o.verbose = f.verbose;
   return o;

@@ -1,0 +1,140 @@
+#include "reports/run_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "atomic_file.h"
+#include "drone_colours.h"
+#include "link.h"
+#include "output_paths.h"
+
+namespace formation {
+
+nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
+                           const RunResult& result) {
+  return SummaryJson(fleet, options, result.summary);
+}
+
+nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
+                           const RunSummary& s) {
+  std::vector<std::string> drones;
+  for (const Drone& drone : fleet.drones) drones.push_back(drone.name);
+  nlohmann::json offsets = nlohmann::json::array();
+  for (const Eigen::Vector2d& offset : fleet.offsets) offsets.push_back({offset.x(), offset.y()});
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
+  nlohmann::json colours = nlohmann::json::array();
+  for (const Rgba& c : DroneColours(fleet)) colours.push_back({c[0], c[1], c[2]});
+  nlohmann::json summary = {
+      {"model", fleet.source},
+      {"drones", drones},
+      {"duration_s", options.duration_s},
+      {"end_time_s", s.end_time_s},
+      {"gains", s.gains.AsArray()},
+      {"delay", s.delay},
+      {"offsets", offsets},
+      {"colours", colours},
+      {"target_velocity", {fleet.target_velocity.x(), fleet.target_velocity.y()}},
+      {"final",
+       {{"formation_error_m", finite_or_null(s.final.formation_error_m)},
+        {"velocity_error_mps", finite_or_null(s.final_velocity_error_mps)},
+        {"heading_error_deg", finite_or_null(s.final.heading_error_deg)},
+        {"max_sideslip_mps", s.max_sideslip_mps},
+        {"max_sideslip_ratio", s.max_sideslip_ratio}}},
+      {"settle_time_s", s.settle_time_s ? nlohmann::json(*s.settle_time_s) : nullptr},
+      {"diverged", s.diverged},
+  };
+  if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
+  if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
+    nlohmann::json links = nlohmann::json::array();
+    std::int64_t sent = 0, lost = 0, late = 0;
+    double max_age = 0;
+    for (const LinkSummary& link : s.links) {
+      links.push_back({{"from", drones[link.from]},
+                       {"to", drones[link.to]},
+                       {"sent", link.sent},
+                       {"lost", link.lost},
+                       {"late", link.late},
+                       {"max_age_s", link.max_age_s},
+                       {"mean_age_s", link.mean_age_s}});
+      sent += link.sent;
+      lost += link.lost;
+      late += link.late;
+      max_age = std::max(max_age, link.max_age_s);
+    }
+    summary["network"] = {{"broadcast_rate_hz", network.broadcast_rate_hz},
+                          {"loss", network.loss.spec},
+                          {"jitter", network.jitter.spec},
+                          {"self_terms", ToString(network.self_terms)},
+                          {"seed", network.seed},
+                          {"packets_sent", sent},
+                          {"packets_lost", lost},
+                          {"packets_late", late},
+                          {"max_age_s", max_age},
+                          {"links", links}};
+  }
+  return summary;
+}
+
+std::string RunResultLine(const Fleet& fleet, const RunSummary& s) {
+  char settled[40] = "not settled";
+  if (s.settle_time_s) {
+    std::snprintf(settled, sizeof settled, "settled at %.2f s", *s.settle_time_s);
+  }
+  char line[512];
+  std::snprintf(
+      line, sizeof line,
+      "%s: t = %.1f s, formation error %.3g m, velocity error %.3g m/s, heading error %.3g deg, "
+      "%s, max side slip %.3g m/s (%.2g %% of speed) after %.0f s",
+      fleet.name.c_str(), s.end_time_s, s.final.formation_error_m, s.final_velocity_error_mps,
+      s.final.heading_error_deg, settled, s.max_sideslip_mps, 100 * s.max_sideslip_ratio,
+      kSideslipGraceS);
+  return line;
+}
+
+std::string DivergedLine(const RunSummary& s, const std::string& telemetry_path,
+                         const std::string& summary_path) {
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f", s.end_time_s);
+  return "formation: diverged at t = " + std::string(time) + " s: " + s.divergence_reason +
+         " (telemetry " + telemetry_path + ", summary " + summary_path + ")";
+}
+
+void WriteRunOutputs(const Fleet& fleet, const SimulationOptions& options, const RunSummary& s,
+                     TelemetryCsvWriter& telemetry, const std::string& summary_path) {
+  // Nothing is renamed into place until both files are whole and both names still take a file
+  // (checked again: the flight may have taken minutes), so a summary that cannot be written
+  // never replaces, or removes, an older CSV.
+  const std::string created = FirstMissingFolder(summary_path);
+  std::string temporary;
+  try {
+    temporary = WriteTemporaryFile(summary_path, SummaryJson(fleet, options, s).dump(2) + "\n",
+                                   "--summary");
+    CheckOutputPaths({{telemetry.path(), "--telemetry"}, {summary_path, "--summary"}});
+    CommitTemporaryFile(temporary, summary_path, "--summary");
+  } catch (...) {
+    std::error_code ignored;
+    if (!temporary.empty()) std::filesystem::remove(temporary, ignored);
+    RemoveCreatedFolders(summary_path, created);
+    throw;
+  }
+  try {
+    telemetry.Commit();
+  } catch (...) {
+    // Take the new summary back rather than leave one output without the other.
+    std::error_code ignored;
+    std::filesystem::remove(summary_path, ignored);
+    throw;
+  }
+  if (s.diverged) {
+    std::fprintf(stderr, "%s\n", DivergedLine(s, telemetry.path(), summary_path).c_str());
+  } else {
+    std::printf("%s\n", RunResultLine(fleet, s).c_str());
+  }
+}
+
+}  // namespace formation
