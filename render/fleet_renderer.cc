@@ -115,6 +115,13 @@ FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
   for (int i = 0; i < fleet.size(); ++i) {
     if (extents_[i] <= 0) extents_[i] = 1.0;
   }
+  // Ghost discs are kept smaller than the slots' spacing so that a big formation stays a ring of
+  // dots instead of one white band (O(n^2) once: 10^6 pairs for 1000 drones).
+  for (size_t i = 0; i < fleet.offsets.size(); ++i) {
+    for (size_t j = i + 1; j < fleet.offsets.size(); ++j) {
+      slot_spacing_ = std::min(slot_spacing_, (fleet.offsets[i] - fleet.offsets[j]).norm());
+    }
+  }
 
   mjv_defaultScene(&scene_);
   mjv_makeScene(m, &scene_, m->ngeom + kExtraGeomsPerDrone * fleet.size() + 16);
@@ -200,27 +207,44 @@ double FleetRenderer::DroneScale(int drone, double distance) const {
 }
 
 void FleetRenderer::ScaleDrones(double distance) {
-  // Model geoms of drone bodies: scaled about the body's origin.
+  // On screen, a drone's radius is about extent * scale / (distance tan(fovy / 2)) half-heights.
+  const double tan_half = std::tan(0.5 * model_->vis.global.fovy * std::numbers::pi / 180.0);
+  double largest_px = 0;
+  for (int i = 0; i < fleet_.size(); ++i) {
+    largest_px = std::max(largest_px, DroneScale(i, distance) * extents_[i] /
+                                          (distance * tan_half) * 0.5 * height_);
+  }
+  detailed_ = !(largest_px < quality_.min_detail_px);
+  int kept = 0;
+  // Model geoms of drone bodies: scaled about the body's origin, or dropped when too small.
   for (int k = 0; k < scene_.ngeom; ++k) {
     mjvGeom& g = scene_.geoms[k];
-    if (g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= model_->ngeom) continue;
-    const int drone = drone_of_body_[model_->geom_bodyid[g.objid]];
+    const bool model_geom = g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < model_->ngeom;
+    const int drone = model_geom ? drone_of_body_[model_->geom_bodyid[g.objid]] : -1;
+    if (drone >= 0 && !detailed_) continue;
+    if (kept != k) scene_.geoms[kept] = g;
+    mjvGeom& scaled = scene_.geoms[kept++];
     if (drone < 0) continue;
     const double s = DroneScale(drone, distance);
     const mjtNum* origin = data_->xpos + 3 * fleet_.drones[drone].body;
     for (int a = 0; a < 3; ++a) {
-      g.pos[a] = static_cast<float>(origin[a] + s * (g.pos[a] - origin[a]));
-      g.size[a] = static_cast<float>(s * g.size[a]);
+      scaled.pos[a] = static_cast<float>(origin[a] + s * (scaled.pos[a] - origin[a]));
+      scaled.size[a] = static_cast<float>(s * scaled.size[a]);
     }
   }
+  scene_.ngeom = kept;
 }
 
 void FleetRenderer::AddMarkers(const FrameState& state) {
   const double distance = state.camera.distance;
   // Marker sizes grow with the zoom so that they keep a minimum size on screen.
-  const double trail_half_width = std::max(0.35, 0.0045 * distance);
-  const double ghost_radius = std::max(2.8, 0.03 * distance);
+  // ... but ribbons stay narrower than the slots' spacing, so neighbours' trails stay apart.
+  const double trail_half_width = std::min(std::max(0.35, 0.0045 * distance), 0.15 * slot_spacing_);
+  const double ghost_radius = std::min(std::max(2.8, 0.03 * distance), 0.4 * slot_spacing_);
   const int n = fleet_.size();
+  const int line_every =
+      quality_.max_error_lines > 0 ? (n + quality_.max_error_lines - 1) / quality_.max_error_lines
+                                   : 0;
   for (int i = 0; i < n && i < static_cast<int>(state.sample.drones.size()); ++i) {
     const double scale = DroneScale(i, distance);
     const double marker_radius = 1.1 * scale * extents_[i];
@@ -254,7 +278,7 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
       mjvGeom* dot = NewGeom();
       if (dot == nullptr) return;
       MakeDisc(dot, slot, z - 0.2, 0.18 * ghost_radius, 0.05, Lighten(c, 0.6f, 1.0f));
-      if ((slot - p).norm() > marker_radius) {
+      if (line_every > 0 && i % line_every == 0 && (slot - p).norm() > marker_radius) {
         mjvGeom* g = NewGeom();
         if (g == nullptr) return;
         MakeRibbon(g, p, slot, z - 0.2, 0.4 * trail_half_width, 0.04, {1, 1, 1, 0.6f});
@@ -264,7 +288,8 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
     // its colour visible on the ground's checker.
     mjvGeom* g = NewGeom();
     if (g == nullptr) return;
-    MakeDisc(g, p, z - 0.05, marker_radius, 0.05, {0.6f * c[0], 0.6f * c[1], 0.6f * c[2], 1});
+    const float shade = detailed_ ? 0.6f : 1.0f;  // alone, the marker is the drone: its colour
+    MakeDisc(g, p, z - 0.05, marker_radius, 0.05, {shade * c[0], shade * c[1], shade * c[2], 1});
   }
 }
 

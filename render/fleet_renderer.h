@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,14 @@ struct RenderQuality {
   // in a 150 m wide picture is a dot); 1 draws them at their true size.
   double max_drone_scale = 3;
   bool hud = true;
+  // Label density at scale: the white line from each drone to its slot is drawn for at most
+  // this many drones (every k-th one past it; 0: none). Beyond a few dozen, lines hide the
+  // formation instead of showing its error. There are no per-drone text labels.
+  int max_error_lines = 24;
+  // A drone smaller than this on screen [px, radius] is drawn as its marker disc alone (in its
+  // full colour), without its hull, arms and rotors: at swarm scale they are sub-pixel detail
+  // that costs llvmpipe ten geoms a drone.
+  double min_detail_px = 2.5;
 };
 
 // Throws InputError naming the fleet file and <visual><global offwidth offheight> when the
@@ -85,6 +94,8 @@ class FleetRenderer {
   std::vector<int> drone_of_body_;  // body id -> drone index, -1 for other bodies
   std::vector<double> extents_;     // per drone: horizontal radius about its origin [m]
   std::vector<double> depths_;      // per drone: how far it reaches below its origin [m]
+  double slot_spacing_ = INFINITY;  // the smallest distance between two target slots [m]
+  bool detailed_ = true;            // this frame draws the drones' own geoms
   mjvScene scene_;
   mjrContext context_;
   mjvOption option_;

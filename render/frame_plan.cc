@@ -154,48 +154,50 @@ int FrameCount(double duration, double fps) {
   return static_cast<int>(std::floor(duration * fps + 1e-6));
 }
 
-std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,
-                                   const std::vector<Eigen::Vector2d>& offsets, double t0,
-                                   double fps, int count, const CameraSettings& settings) {
-  std::vector<CameraPose> poses;
-  if (count <= 0 || telemetry.samples.empty()) return poses;
-  const double t_first = telemetry.samples.front().t;
-  const double t_last = telemetry.samples.back().t;
+CameraTarget CameraTargetAt(const Telemetry& telemetry, const std::vector<Eigen::Vector2d>& offsets,
+                            double t, double t_first, double t_last,
+                            const CameraSettings& settings) {
   const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
-  // Targets at the frame times: centroid, its velocity, and the distance that frames everyone.
-  std::vector<Eigen::Vector2d> centre(count), velocity(count);
-  std::vector<double> distance(count);
-  for (int k = 0; k < count; ++k) {
-    const double t = t0 + k / fps;
-    const TelemetrySample sample = InterpolateTelemetry(telemetry, t);
-    centre[k] = MeanPosition(sample);
-    const double h = 0.5;  // a wide central difference: exact at constant velocity, and quiet
-    const double ta = std::max(t_first, t - h), tb = std::min(t_last, t + h);
-    velocity[k] = tb > ta ? Eigen::Vector2d((MeanPosition(InterpolateTelemetry(telemetry, tb)) -
-                                             MeanPosition(InterpolateTelemetry(telemetry, ta))) /
-                                            (tb - ta))
-                          : Eigen::Vector2d::Zero();
-    std::vector<Eigen::Vector2d> points;  // drones and slots, relative to the look-at point
-    const bool have_slots = offsets.size() == sample.drones.size() && !offsets.empty();
-    const Eigen::Vector2d slot_centroid = have_slots ? SlotCentroid(sample, offsets) : centre[k];
-    for (size_t i = 0; i < sample.drones.size(); ++i) {
-      points.push_back(Eigen::Vector2d(sample.drones[i].x, sample.drones[i].y) - centre[k]);
-      if (have_slots) points.push_back(slot_centroid + offsets[i] - centre[k]);
-    }
-    distance[k] = FramingDistance(points, settings, tan_half);
+  CameraTarget target;
+  const TelemetrySample sample = InterpolateTelemetry(telemetry, t);
+  target.centre = MeanPosition(sample);
+  const double h = kCameraVelocityHalfWindowS;  // wide: exact at constant velocity, and quiet
+  const double ta = std::max(t_first, t - h), tb = std::min(t_last, t + h);
+  target.velocity = tb > ta ? Eigen::Vector2d((MeanPosition(InterpolateTelemetry(telemetry, tb)) -
+                                               MeanPosition(InterpolateTelemetry(telemetry, ta))) /
+                                              (tb - ta))
+                            : Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> points;  // drones and slots, relative to the look-at point
+  const bool have_slots = offsets.size() == sample.drones.size() && !offsets.empty();
+  const Eigen::Vector2d slot_centroid = have_slots ? SlotCentroid(sample, offsets) : target.centre;
+  for (size_t i = 0; i < sample.drones.size(); ++i) {
+    points.push_back(Eigen::Vector2d(sample.drones[i].x, sample.drones[i].y) - target.centre);
+    if (have_slots) points.push_back(slot_centroid + offsets[i] - target.centre);
   }
+  target.distance = FramingDistance(points, settings, tan_half);
+  return target;
+}
+
+std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& targets, double fps,
+                                            const CameraSettings& settings) {
+  std::vector<CameraPose> poses;
+  const int count = static_cast<int>(targets.size());
+  if (count == 0) return poses;
+  const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
   // Zoom out ahead of time: the target distance is the maximum over the look-ahead window.
   const int lookahead = static_cast<int>(std::ceil(settings.zoom_lookahead_s * fps));
   std::vector<double> zoom(count);
   for (int k = 0; k < count; ++k) {
     const int end = std::min(count, k + lookahead + 1);
-    zoom[k] = *std::max_element(distance.begin() + k, distance.begin() + end);
+    double z = targets[k].distance;
+    for (int j = k + 1; j < end; ++j) z = std::max(z, targets[j].distance);
+    zoom[k] = z;
   }
 
   // Critically damped followers, integrated semi-implicitly with small substeps; the targets
   // are interpolated linearly between frames.
   poses.resize(count);
-  Eigen::Vector2d p = centre[0], v = velocity[0];
+  Eigen::Vector2d p = targets[0].centre, v = targets[0].velocity;
   double d = zoom[0], dv = 0;
   const Eigen::Vector2d ahead = AxesOf(settings).ahead;
   const double ahead_per_metre = LookAheadPerMetre(settings, tan_half);
@@ -209,10 +211,12 @@ std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,
   const double dt = dt_frame / substeps;
   const double wc = settings.follow_omega, wz = settings.zoom_omega;
   for (int k = 1; k < count; ++k) {
+    const CameraTarget& from = targets[k - 1];
+    const CameraTarget& to = targets[k];
     for (int s = 1; s <= substeps; ++s) {
       const double a = static_cast<double>(s) / substeps;
-      const Eigen::Vector2d c = centre[k - 1] + (centre[k] - centre[k - 1]) * a;
-      const Eigen::Vector2d cv = velocity[k - 1] + (velocity[k] - velocity[k - 1]) * a;
+      const Eigen::Vector2d c = from.centre + (to.centre - from.centre) * a;
+      const Eigen::Vector2d cv = from.velocity + (to.velocity - from.velocity) * a;
       const double z = zoom[k - 1] + (zoom[k] - zoom[k - 1]) * a;
       v += (wc * wc * (c - p) + 2 * wc * (cv - v)) * dt;
       p += v * dt;
@@ -222,6 +226,44 @@ std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,
     poses[k] = pose();
   }
   return poses;
+}
+
+std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,
+                                   const std::vector<Eigen::Vector2d>& offsets, double t0,
+                                   double fps, int count, const CameraSettings& settings) {
+  if (count <= 0 || telemetry.samples.empty()) return {};
+  const double t_first = telemetry.samples.front().t;
+  const double t_last = telemetry.samples.back().t;
+  std::vector<CameraTarget> targets(count);
+  for (int k = 0; k < count; ++k) {
+    targets[k] = CameraTargetAt(telemetry, offsets, t0 + k / fps, t_first, t_last, settings);
+  }
+  return FollowCameraTargets(targets, fps, settings);
+}
+
+TelemetryWindow::TelemetryWindow(Next next, std::function<void(const TelemetrySample&)> check)
+    : next_(std::move(next)), check_(std::move(check)) {}
+
+void TelemetryWindow::ReadPast(double t) {
+  while (!ended_ && (window_.samples.empty() || !(window_.samples.back().t > t))) {
+    TelemetrySample sample;
+    if (!next_(&sample)) {
+      ended_ = true;
+      break;
+    }
+    if (check_) check_(sample);
+    if (read_ == 0) first_t_ = sample.t;
+    last_t_ = sample.t;
+    ++read_;
+    window_.samples.push_back(std::move(sample));
+  }
+}
+
+void TelemetryWindow::DropBefore(double t) {
+  auto& s = window_.samples;
+  size_t drop = 0;
+  while (s.size() - drop > 2 && s[drop + 1].t <= t) ++drop;
+  s.erase(s.begin(), s.begin() + drop);
 }
 
 std::vector<Eigen::Vector2d> TrailPoints(const Telemetry& telemetry, int drone, double t,
@@ -271,6 +313,18 @@ std::vector<int> SimplifyPolyline(const std::vector<Eigen::Vector2d>& points, do
   return kept;
 }
 
+double TrailLength(const TrailSettings& trails, int drones) {
+  if (trails.full_length_drones <= 0 || drones <= trails.full_length_drones) return trails.length_s;
+  return std::max(0.25, static_cast<double>(trails.full_length_drones) / drones) * trails.length_s;
+}
+
+double TrailStep(const TrailSettings& trails, int drones) {
+  if (trails.max_points <= 0 || !(trails.step_s > 0) || drones <= 0) return trails.step_s;
+  const double needed = TrailLength(trails, drones) * drones / trails.max_points;  // s a point
+  const double multiple = std::ceil(needed / trails.step_s - 1e-9);
+  return trails.step_s * std::max(1.0, multiple);
+}
+
 FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::Vector2d>& offsets,
                           const Eigen::Vector2d& target_velocity, double t,
                           const CameraPose& camera, const TrailSettings& trails) {
@@ -280,8 +334,9 @@ FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::V
   state.camera = camera;
   const int n = static_cast<int>(state.sample.drones.size());
   state.trails.resize(n);
+  const double length = TrailLength(trails, n), step = TrailStep(trails, n);
   for (int i = 0; i < n; ++i) {
-    state.trails[i] = TrailPoints(telemetry, i, t, trails.length_s, trails.step_s);
+    state.trails[i] = TrailPoints(telemetry, i, t, length, step);
   }
   if (static_cast<int>(offsets.size()) == n && n > 0) {
     const Eigen::Vector2d centroid = SlotCentroid(state.sample, offsets);

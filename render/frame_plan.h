@@ -5,6 +5,8 @@
 #define FORMATION_RENDER_FRAME_PLAN_H_
 
 #include <Eigen/Core>
+#include <cmath>
+#include <functional>
 #include <vector>
 
 #include "metrics.h"
@@ -40,6 +42,25 @@ struct CameraPose {
   double elevation_deg = -55;
 };
 
+// What the camera aims for at one frame: the centroid, its velocity and the distance that frames
+// every drone and slot. `t_first` and `t_last` are the whole telemetry's first and last times
+// (the velocity's central difference stays inside them); `telemetry` may be a window of it
+// (TelemetryWindow) that holds the samples around t - 0.5 s and t + 0.5 s.
+struct CameraTarget {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double distance = 0;
+};
+CameraTarget CameraTargetAt(const Telemetry& telemetry, const std::vector<Eigen::Vector2d>& offsets,
+                            double t, double t_first, double t_last,
+                            const CameraSettings& settings);
+// How far around t CameraTargetAt reads the telemetry [s].
+inline constexpr double kCameraVelocityHalfWindowS = 0.5;
+
+// The camera poses that follow the targets of frames 0, 1/fps, ... (below).
+std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& targets, double fps,
+                                            const CameraSettings& settings);
+
 // The camera for frames t0 + k / fps, k < count: it follows the drones' centroid and frames all
 // drones and slots (below the reserved top band, the centroid in the middle of what is left).
 // A critically damped follower with velocity feed-forward (no lag at constant velocity) smooths
@@ -74,6 +95,50 @@ struct FrameState {
 struct TrailSettings {
   double length_s = 10;  // how much history a trail shows
   double step_s = 0.2;   // segment length in time (on a fixed grid: no shimmer)
+  // At most about this many trail points in a frame, all drones together (0: no limit): a big
+  // fleet gets a coarser step instead of a cost that grows with it (llvmpipe pays per geom).
+  int max_points = 6000;
+  // Past this many drones the trails shorten as 1/n (to a quarter of length_s at most): side by
+  // side, hundreds of full-length ribbons merge into one band that hides the formation.
+  int full_length_drones = 50;
+};
+
+// The trail length for a fleet of `drones`: length_s, or length_s * full_length_drones /
+// drones past that count, not below length_s / 4.
+double TrailLength(const TrailSettings& trails, int drones);
+// The trail step for a fleet of `drones`: step_s, or the smallest multiple of it that keeps
+// drones * TrailLength / step within max_points (so the points stay on a fixed time grid).
+double TrailStep(const TrailSettings& trails, int drones);
+
+// A sliding window over telemetry read in time order, for a replay in constant memory: what
+// InterpolateTelemetry, TrailPoints, CameraTargetAt and MakeFrameState return on the window is
+// bit for bit what they return on the whole telemetry, as long as the window has read past the
+// latest time asked (ReadPast) and dropped nothing a reader still needs (DropBefore).
+class TelemetryWindow {
+ public:
+  // Each sample is handed to `check` (which may throw) as it is read.
+  using Next = std::function<bool(TelemetrySample*)>;
+  explicit TelemetryWindow(Next next, std::function<void(const TelemetrySample&)> check = {});
+  // Reads until the window holds a sample later than t, or the telemetry ends.
+  void ReadPast(double t);
+  // Reads to the end.
+  void ReadAll() { ReadPast(INFINITY); }
+  // Drops samples that no time at or after t needs: keeps the last sample at or before t (and
+  // at least two).
+  void DropBefore(double t);
+  const Telemetry& telemetry() const { return window_; }
+  bool ended() const { return ended_; }
+  long samples_read() const { return read_; }
+  double first_time() const { return first_t_; }  // of the whole telemetry; NaN before a sample
+  double last_time() const { return last_t_; }    // the latest read
+
+ private:
+  Next next_;
+  std::function<void(const TelemetrySample&)> check_;
+  Telemetry window_;
+  bool ended_ = false;
+  long read_ = 0;
+  double first_t_ = NAN, last_t_ = NAN;
 };
 
 FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::Vector2d>& offsets,

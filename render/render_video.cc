@@ -11,7 +11,9 @@
 #include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
+#include <climits>
 #include <exception>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -20,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "demand.h"
 #include "errors.h"
 #include "osmesa_context.h"
 #include "video_encoder.h"
@@ -64,15 +67,22 @@ double ThreadCpuSeconds() {
 // The shared state of the render threads and the encoding thread.
 class FramePipeline {
  public:
-  FramePipeline(int count, int capacity, size_t frame_bytes)
-      : count_(count), capacity_(capacity), frame_bytes_(frame_bytes) {}
+  // `make_state` is called for frames 0, 1, 2, ... in this order (the replay reads the
+  // telemetry forwards), one at a time.
+  FramePipeline(int count, int capacity, size_t frame_bytes,
+                std::function<FrameState(int)> make_state)
+      : count_(count),
+        capacity_(capacity),
+        frame_bytes_(frame_bytes),
+        make_state_(std::move(make_state)) {}
 
-  // A render thread claims the next frame; waits while `capacity` frames are ahead of the
-  // encoder. Returns -1 when there is nothing left or the run is aborted.
-  int Claim(std::vector<uint8_t>* buffer) {
+  // A render thread claims the next frame and its state; waits while `capacity` frames are
+  // ahead of the encoder. Returns -1 when there is nothing left or the run is aborted.
+  int Claim(std::vector<uint8_t>* buffer, FrameState* state) {
     std::unique_lock lock(mutex_);
     if (aborted_ || next_claim_ >= count_) return -1;
     const int k = next_claim_++;
+    *state = make_state_(k);
     space_.wait(lock, [&] { return aborted_ || k < next_encode_ + capacity_; });
     if (aborted_) return -1;
     if (!pool_.empty()) {
@@ -140,6 +150,7 @@ class FramePipeline {
   const int count_;
   const int capacity_;
   const size_t frame_bytes_;
+  const std::function<FrameState(int)> make_state_;
   std::mutex mutex_;
   std::condition_variable space_;
   std::condition_variable ready_cv_;
@@ -151,6 +162,129 @@ class FramePipeline {
   std::map<int, std::vector<uint8_t>> ready_;
   std::vector<std::vector<uint8_t>> pool_;
 };
+
+void CheckDroneNames(const Fleet& fleet, const std::vector<std::string>& telemetry_names) {
+  std::vector<std::string> names;
+  for (const Drone& d : fleet.drones) names.push_back(d.name);
+  if (!telemetry_names.empty() && telemetry_names != names) {
+    throw InputError("telemetry: its drones (" + Names(telemetry_names) +
+                     ") are not the fleet's (" + Names(names) + ") of " + fleet.source);
+  }
+}
+
+// One sample of a telemetry to render; *previous is the time of the one before it.
+void CheckSample(const Fleet& fleet, const TelemetrySample& s, double* previous) {
+  if (static_cast<int>(s.drones.size()) != fleet.size()) {
+    throw InputError("telemetry: the sample at t = " + std::to_string(s.t) + " has " +
+                     std::to_string(s.drones.size()) + " drones, the fleet " +
+                     std::to_string(fleet.size()));
+  }
+  for (size_t i = 0; i < s.drones.size(); ++i) {
+    const DroneSample& d = s.drones[i];
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.theta)) {
+      throw InputError("telemetry: drone " + fleet.drones[i].name +
+                       " has a non-finite pose at t = " + std::to_string(s.t));
+    }
+  }
+  if (!std::isfinite(s.t) || s.t < *previous) {
+    throw InputError("telemetry: sample times must be finite and non-decreasing (t = " +
+                     std::to_string(s.t) + ")");
+  }
+  *previous = s.t;
+}
+
+void CheckSampleCount(long samples) {
+  if (samples < 2) {
+    throw InputError("telemetry: at least two samples are needed to render a video, got " +
+                     std::to_string(samples));
+  }
+}
+
+// The video's length for a telemetry of this span: --duration, or all of it.
+double VideoDuration(double span, const RenderOptions& options) {
+  if (options.duration < 0) throw InputError("--duration: must not be negative");
+  if (options.duration > 0 && options.duration > span + 0.5 / options.fps) {
+    throw InputError("--duration: " + std::to_string(options.duration) +
+                     " s is longer than the telemetry (" + std::to_string(span) + " s)");
+  }
+  return options.duration > 0 ? options.duration : span;
+}
+
+int CheckedFrameCount(double duration, double fps) {
+  const int count = FrameCount(duration, fps);
+  if (count < 1) {
+    throw InputError("telemetry: " + std::to_string(duration) +
+                     " s is too short for one frame at " + std::to_string(fps) + " fps");
+  }
+  return count;
+}
+
+// One pass over the telemetry, from its start.
+struct TelemetryPass {
+  std::vector<std::string> drone_names;
+  TelemetryWindow::Next next;
+};
+using OpenTelemetry = std::function<TelemetryPass()>;
+
+OpenTelemetry InMemory(const Telemetry& telemetry) {
+  const Telemetry* whole = &telemetry;
+  return [whole] {
+    auto at = std::make_shared<size_t>(0);
+    return TelemetryPass{whole->drone_names, [whole, at](TelemetrySample* sample) {
+                           if (*at >= whole->samples.size()) return false;
+                           *sample = whole->samples[(*at)++];
+                           return true;
+                         }};
+  };
+}
+
+OpenTelemetry FromCsv(const std::string& path) {
+  return [path] {
+    auto reader = std::make_shared<TelemetryCsvReader>(path);
+    return TelemetryPass{reader->drone_names(),
+                         [reader](TelemetrySample* sample) { return reader->Next(sample); }};
+  };
+}
+
+// The first pass: every sample checked, the frame count and the camera of every frame.
+struct ReplayPlan {
+  double t0 = 0;
+  int count = 0;
+  std::vector<CameraPose> camera;
+};
+
+ReplayPlan PlanReplay(const Fleet& fleet, const OpenTelemetry& open, const RenderOptions& options) {
+  ValidateRenderOptions(fleet, options);
+  const TelemetryPass pass = open();
+  CheckDroneNames(fleet, pass.drone_names);
+  double previous = -INFINITY;
+  TelemetryWindow window(pass.next,
+                         [&](const TelemetrySample& s) { CheckSample(fleet, s, &previous); });
+  window.ReadPast(-INFINITY);  // the first sample
+  ReplayPlan plan;
+  plan.t0 = window.first_time();
+  const CameraSettings settings = CameraSettingsFor(fleet, options);
+  const double h = kCameraVelocityHalfWindowS;
+  const int limit = options.duration > 0 ? FrameCount(options.duration, options.fps) : INT_MAX;
+  std::vector<CameraTarget> targets;
+  for (int k = 0; k < limit && window.samples_read() > 0; ++k) {
+    const double t = plan.t0 + k / options.fps;
+    window.ReadPast(t + h);
+    if (window.ended()) {
+      const double span = window.last_time() - plan.t0;
+      if (k >= FrameCount(VideoDuration(span, options), options.fps)) break;
+    }
+    targets.push_back(
+        CameraTargetAt(window.telemetry(), fleet.offsets, t, plan.t0, window.last_time(), settings));
+    window.DropBefore(t - h);
+  }
+  window.ReadAll();  // the rest is checked too, before anything is written
+  CheckSampleCount(window.samples_read());
+  plan.count = CheckedFrameCount(VideoDuration(window.last_time() - plan.t0, options), options.fps);
+  FORMATION_DEMAND(static_cast<int>(targets.size()) == plan.count);
+  plan.camera = FollowCameraTargets(targets, options.fps, settings);
+  return plan;
+}
 
 }  // namespace
 
@@ -174,67 +308,49 @@ void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options) {
   }
   if (!fleet.model || fleet.size() == 0) throw InputError(fleet.source + ": no drones to render");
   CheckOffscreenBuffer(fleet, options.width, options.height);
+  if (options.duration > 0 && FrameCount(options.duration, options.fps) < 1) {
+    throw InputError("--duration: " + std::to_string(options.duration) +
+                     " s is too short for one frame at " + std::to_string(options.fps) + " fps");
+  }
   if (options.render_threads < 0 || options.max_frames_in_flight < 0) {
     throw InputError("render threads and frames in flight must not be negative");
   }
 }
 
+namespace {
+RenderStats RenderReplay(const Fleet& fleet, const OpenTelemetry& open,
+                         const RenderOptions& options);
+}  // namespace
+
 int ValidateRenderInput(const Fleet& fleet, const Telemetry& telemetry,
                         const RenderOptions& options) {
   ValidateRenderOptions(fleet, options);
-  if (telemetry.samples.size() < 2) {
-    throw InputError("telemetry: at least two samples are needed to render a video, got " +
-                     std::to_string(telemetry.samples.size()));
-  }
-  std::vector<std::string> names;
-  for (const Drone& d : fleet.drones) names.push_back(d.name);
-  if (!telemetry.drone_names.empty() && telemetry.drone_names != names) {
-    throw InputError("telemetry: its drones (" + Names(telemetry.drone_names) +
-                     ") are not the fleet's (" + Names(names) + ") of " + fleet.source);
-  }
+  CheckSampleCount(static_cast<long>(telemetry.samples.size()));
+  CheckDroneNames(fleet, telemetry.drone_names);
   double previous = -INFINITY;
-  for (const TelemetrySample& s : telemetry.samples) {
-    if (static_cast<int>(s.drones.size()) != fleet.size()) {
-      throw InputError("telemetry: the sample at t = " + std::to_string(s.t) + " has " +
-                       std::to_string(s.drones.size()) + " drones, the fleet " +
-                       std::to_string(fleet.size()));
-    }
-    for (size_t i = 0; i < s.drones.size(); ++i) {
-      const DroneSample& d = s.drones[i];
-      if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.theta)) {
-        throw InputError("telemetry: drone " + names[i] +
-                         " has a non-finite pose at t = " + std::to_string(s.t));
-      }
-    }
-    if (!std::isfinite(s.t) || s.t < previous) {
-      throw InputError("telemetry: sample times must be finite and non-decreasing (t = " +
-                       std::to_string(s.t) + ")");
-    }
-    previous = s.t;
-  }
+  for (const TelemetrySample& s : telemetry.samples) CheckSample(fleet, s, &previous);
   const double span = telemetry.samples.back().t - telemetry.samples.front().t;
-  double duration = span;
-  if (options.duration > 0) {
-    if (options.duration > span + 0.5 / options.fps) {
-      throw InputError("--duration: " + std::to_string(options.duration) +
-                       " s is longer than the telemetry (" + std::to_string(span) + " s)");
-    }
-    duration = options.duration;
-  } else if (options.duration < 0) {
-    throw InputError("--duration: must not be negative");
-  }
-  const int count = FrameCount(duration, options.fps);
-  if (count < 1) {
-    throw InputError("telemetry: " + std::to_string(duration) +
-                     " s is too short for one frame at " + std::to_string(options.fps) + " fps");
-  }
-  return count;
+  return CheckedFrameCount(VideoDuration(span, options), options.fps);
 }
 
 RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
                         const RenderOptions& options) {
+  ValidateRenderInput(fleet, telemetry, options);
+  return RenderReplay(fleet, InMemory(telemetry), options);
+}
+
+RenderStats RenderVideoFromCsv(const Fleet& fleet, const std::string& telemetry_csv,
+                               const RenderOptions& options) {
+  return RenderReplay(fleet, FromCsv(telemetry_csv), options);
+}
+
+namespace {
+
+RenderStats RenderReplay(const Fleet& fleet, const OpenTelemetry& open,
+                         const RenderOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const int count = ValidateRenderInput(fleet, telemetry, options);
+  const ReplayPlan plan = PlanReplay(fleet, open, options);
+  const int count = plan.count;
   const int threads =
       std::min(count, options.render_threads > 0 ? options.render_threads : DefaultRenderThreads());
   const int capacity =
@@ -253,11 +369,20 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   encoder_options.input = PixelOrder::kBgr;  // FleetRenderer::ReadPixelsBgr
   VideoEncoder encoder(encoder_options);     // creates the directory and the temporary file
 
-  const double t0 = telemetry.samples.front().t;
-  const std::vector<CameraPose> camera = PlanCamera(telemetry, fleet.offsets, t0, options.fps,
-                                                    count, CameraSettingsFor(fleet, options));
-
-  FramePipeline pipeline(count, capacity, static_cast<size_t>(options.width) * options.height * 3);
+  // The second pass draws: a window of the telemetry from the oldest trail point to the frame.
+  const TelemetryPass pass = open();
+  TelemetryWindow window(pass.next);
+  const double t0 = plan.t0;
+  auto make_state = [&](int k) {
+    const double t = t0 + k / options.fps;
+    window.ReadPast(t);
+    FrameState state = MakeFrameState(window.telemetry(), fleet.offsets, fleet.target_velocity, t,
+                                      plan.camera[k], options.trails);
+    window.DropBefore(t - options.trails.length_s);
+    return state;
+  };
+  FramePipeline pipeline(count, capacity, static_cast<size_t>(options.width) * options.height * 3,
+                         make_state);
   auto render_loop = [&] {
     std::unique_ptr<OsMesaContext> context;
     std::unique_ptr<FleetRenderer> renderer;
@@ -269,11 +394,10 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
             std::make_unique<FleetRenderer>(fleet, options.width, options.height, options.quality);
       }
       std::vector<uint8_t> buffer;
+      FrameState state;
       if (pipeline.AllReady(threads)) {
-        for (int k; (k = pipeline.Claim(&buffer)) >= 0;) {
-          const double t = t0 + k / options.fps;
-          renderer->Render(MakeFrameState(telemetry, fleet.offsets, fleet.target_velocity, t,
-                                          camera[k], options.trails));
+        for (int k; (k = pipeline.Claim(&buffer, &state)) >= 0;) {
+          renderer->Render(state);
           renderer->ReadPixelsBgr(buffer.data());
           pipeline.Deliver(k, std::move(buffer));
           buffer = {};
@@ -331,5 +455,7 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
   progress.Finish(options.out_path);
   return stats;
 }
+
+}  // namespace
 
 }  // namespace formation

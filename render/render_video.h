@@ -64,6 +64,13 @@ struct RenderStats {
 RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
                         const RenderOptions& options);
 
+// The same from a telemetry CSV (telemetry.h), in memory that does not grow with its length:
+// the file is read twice as a stream, once to check every row and plan the camera (before the
+// video file is created), once to draw, keeping only the samples the trails and the camera of
+// the frame being made need. The frames are those RenderVideo makes of ReadTelemetryCsv(path).
+RenderStats RenderVideoFromCsv(const Fleet& fleet, const std::string& telemetry_csv,
+                               const RenderOptions& options);
+
 // The checks of RenderVideo that need no telemetry (size, fps, the fleet, its offscreen
 // buffer): a command can make them before it flies or creates any folder.
 void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options);

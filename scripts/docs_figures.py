@@ -41,10 +41,12 @@ class Tool:
     def __init__(self, build: str):
         self.binary = os.path.join(build, "formation")
 
-    def run(self, args: str, ok=(0,)) -> str:
-        """Its output (stdout and stderr); {tmp} in args is a scratch folder for outputs."""
+    def run(self, args: str, ok=(0,), wrap=()) -> str:
+        """Its output (stdout and stderr); {tmp} in args is a scratch folder for outputs; `wrap`
+        runs it under another command (/usr/bin/time)."""
         with tempfile.TemporaryDirectory() as tmp:
-            result = subprocess.run([self.binary] + shlex.split(args.replace("{tmp}", tmp)),
+            result = subprocess.run(list(wrap) + [self.binary] +
+                                    shlex.split(args.replace("{tmp}", tmp)),
                                     cwd=ROOT, text=True, stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, check=False)
         if result.returncode not in ok:
@@ -183,6 +185,48 @@ def stability_map(tool: Tool) -> str:
             "docs/stability_map.csv docs/stability_map.png\n```\n")
 
 
+# docs/rendering.md: generated polygons 9.4 m apart (swarm100's spacing) with swarm100's gains,
+# flown and filmed from the CLI as a user would; wall times and peak memory vary with the load.
+SCALE_GENERATE = ("generate --n {n} --radius {radius} --topology knn:4 --informed {informed} "
+                  "--gains 1.5,6,5,6 --delay random:0.05:0.5:1 --seed {n} --out {tmp}/p{n}.xml")
+SCALE_RENDER = "--fps 10 --width 480 --height 270"
+
+
+def timed(tool: Tool, args: str):
+    """(wall seconds, peak MB, output) of build/formation args under /usr/bin/time."""
+    with tempfile.NamedTemporaryFile("r") as report:
+        out = tool.run(f"{args}", wrap=["/usr/bin/time", "-f", "%e %M", "-o", report.name])
+        wall, kb = report.read().split()[-2:]
+    return float(wall), int(kb) / 1024, out
+
+
+def render_scale(tool: Tool) -> str:
+    """Fly and film 5 (the pentagon), 200 and 500 drones; then one fleet's render memory at two
+    durations (the replay streams the CSV, so it does not grow)."""
+    rows = (f"| drones | `run --duration 10` | `render --duration 3 {SCALE_RENDER}` | "
+            "render's peak memory |\n|---|---|---|---|\n")
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in (5, 200, 500):
+            if n == 5:
+                model = "models/pentagon5.xml"
+            else:
+                model = f"{tmp}/p{n}.xml"
+                tool.run(SCALE_GENERATE.format(n=n, radius=1.5 * n, tmp=tmp,
+                                               informed=",".join(str(i) for i in range(1, n, 20))))
+            run_s, _, _ = timed(tool, f"run --model {model} --duration 10"
+                                      f" --telemetry {tmp}/r.csv --summary {tmp}/r.json")
+            render_s, mb, _ = timed(tool, f"render --model {model} --duration 3 {SCALE_RENDER}"
+                                          f" --out {tmp}/v{n}.mp4")
+            rows += f"| {n} | {run_s:.1f} s | {render_s:.1f} s | {mb:.0f} MB |\n"
+        rows += "\n| `render --model` 200 drones `--fps 2 --width 160 --height 90` | peak memory |\n"
+        rows += "|---|---|\n"
+        for duration in (10, 40):
+            _, mb, _ = timed(tool, f"render --model {tmp}/p200.xml --duration {duration} "
+                                   f"--fps 2 --width 160 --height 90 --out {tmp}/m{duration}.mp4")
+            rows += f"| `--duration {duration}` | {mb:.0f} MB |\n"
+    return rows
+
+
 @dataclasses.dataclass
 class Figure:
     doc: str  # relative to the repository root
@@ -219,6 +263,7 @@ FIGURES: List[Figure] = [
                                           if re.search("spectral|status", l)),))(tool) +
                shell("run --model models/ring20.xml --gains 1,3,4,4" + RUN_OUTPUTS, tail=1)(tool))),
     Figure("docs/stability_map.md", "stability-map", stability_map, slow=True),
+    Figure("docs/rendering.md", "render-scale", render_scale, slow=True),
 ]
 
 

@@ -118,11 +118,11 @@ void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   writer.Commit();
 }
 
-Telemetry ReadTelemetryCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("telemetry file '" + path + "': cannot be read");
+TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
+    : path_(path), in_(std::make_unique<std::ifstream>(path)) {
+  if (!*in_) throw InputError("telemetry file '" + path + "': cannot be read");
   std::string line;
-  if (!std::getline(in, line)) throw InputError("telemetry file '" + path + "': it is empty");
+  if (!std::getline(*in_, line)) throw InputError("telemetry file '" + path + "': it is empty");
   std::vector<std::string> header;
   {
     std::stringstream fields(line);
@@ -136,7 +136,6 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
                      "': line 1: expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,"
                      "N_torque,N_thrust_rate,... for each drone N");
   }
-  Telemetry telemetry;
   for (int d = 0; d < drone_columns / kColumnsPerDrone; ++d) {
     const std::string& first = header[2 + d * kColumnsPerDrone];
     const std::string name = first.substr(0, first.size() - 2);
@@ -146,25 +145,41 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
                          kColumns[c] + "', got '" + header[2 + d * kColumnsPerDrone + c] + "'");
       }
     }
-    telemetry.drone_names.push_back(name);
+    drone_names_.push_back(name);
   }
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
+  columns_ = header.size();
+}
+
+TelemetryCsvReader::~TelemetryCsvReader() = default;
+
+bool TelemetryCsvReader::Next(TelemetrySample* sample) {
+  std::string line;
+  while (std::getline(*in_, line)) {
+    ++line_number_;
     if (line.empty()) continue;
-    const std::string where = "telemetry file '" + path + "': line " + std::to_string(line_number);
+    const std::string where = "telemetry file '" + path_ + "': line " + std::to_string(line_number_);
     const std::vector<double> values = ParseNumberList(line, ',', where);
-    if (values.size() != header.size()) {
-      throw InputError(where + ": expected " + std::to_string(header.size()) + " values, got " +
+    if (values.size() != columns_) {
+      throw InputError(where + ": expected " + std::to_string(columns_) + " values, got " +
                        std::to_string(values.size()));
     }
-    TelemetrySample sample{values[0], values[1], {}};
-    for (size_t d = 0; d < telemetry.drone_names.size(); ++d) {
+    sample->t = values[0];
+    sample->tau = values[1];
+    sample->drones.resize(drone_names_.size());
+    for (size_t d = 0; d < drone_names_.size(); ++d) {
       const double* v = &values[2 + d * kColumnsPerDrone];
-      sample.drones.push_back(DroneSample{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
+      sample->drones[d] = DroneSample{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
     }
-    telemetry.samples.push_back(std::move(sample));
+    return true;
   }
+  return false;
+}
+
+Telemetry ReadTelemetryCsv(const std::string& path) {
+  TelemetryCsvReader reader(path);
+  Telemetry telemetry;
+  telemetry.drone_names = reader.drone_names();
+  for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;
 }
 

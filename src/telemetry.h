@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cstdio>
+#include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,7 +88,26 @@ class TelemetryCsvWriter final : public TelemetrySink {
 
 // Writes atomically (temp file + rename). Throws InputError if the path cannot be written.
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path);
-// Throws InputError naming the file and line on a malformed CSV.
+// Reads a telemetry CSV one row at a time, in constant memory (the render's replay). Throws
+// InputError naming the file and line on a malformed CSV: the header in the constructor, a row
+// in Next.
+class TelemetryCsvReader {
+ public:
+  explicit TelemetryCsvReader(const std::string& path);
+  ~TelemetryCsvReader();
+  const std::vector<std::string>& drone_names() const { return drone_names_; }
+  // The next row into *sample; false at the end of the file.
+  bool Next(TelemetrySample* sample);
+
+ private:
+  std::string path_;
+  std::unique_ptr<std::ifstream> in_;
+  size_t columns_ = 0;
+  std::vector<std::string> drone_names_;
+  int line_number_ = 1;
+};
+
+// The whole CSV in memory. Throws InputError naming the file and line on a malformed CSV.
 Telemetry ReadTelemetryCsv(const std::string& path);
 
 }  // namespace formation

@@ -6,8 +6,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "fleet_generator.h"
 #include "model.h"
 #include "progress.h"
 #include "synthetic_telemetry.h"
@@ -209,6 +211,173 @@ TEST_F(FramePlanFleetTest, FrameStateHasSlotsTrailsAndMetrics) {
   EXPECT_GT(s.metrics.formation_error_m, 0);
   const Eigen::Vector2d centroid = SlotCentroid(s.sample, fleet_->offsets);
   EXPECT_NEAR((s.slots[2] - centroid - fleet_->offsets[2]).norm(), 0, 1e-9);
+}
+
+// A pass over a telemetry in memory, for TelemetryWindow.
+TelemetryWindow::Next Over(const Telemetry& t) {
+  auto at = std::make_shared<size_t>(0);
+  return [&t, at](TelemetrySample* sample) {
+    if (*at >= t.samples.size()) return false;
+    *sample = t.samples[(*at)++];
+    return true;
+  };
+}
+
+bool SameTrails(const FrameState& a, const FrameState& b) {
+  if (a.trails.size() != b.trails.size()) return false;
+  for (size_t i = 0; i < a.trails.size(); ++i) {
+    if (a.trails[i] != b.trails[i]) return false;
+  }
+  return true;
+}
+
+bool SameSample(const TelemetrySample& a, const TelemetrySample& b) {
+  if (a.t != b.t || a.tau != b.tau || a.drones.size() != b.drones.size()) return false;
+  for (size_t i = 0; i < a.drones.size(); ++i) {
+    if (a.drones[i].x != b.drones[i].x || a.drones[i].y != b.drones[i].y ||
+        a.drones[i].theta != b.drones[i].theta) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The replay's window gives every frame bit for bit what the whole telemetry gives, while it
+// holds no more than the trail's length of samples.
+TEST_F(FramePlanFleetTest, AWindowOfTheTelemetryMakesTheSameFrames) {
+  const Telemetry t = SyntheticConvergingTelemetry(*fleet_, 25.0);
+  const TrailSettings trails;
+  TelemetryWindow window(Over(t));
+  size_t largest = 0;
+  for (int k = 0; k < FrameCount(25.0, 30); ++k) {
+    const double time = k / 30.0;
+    window.ReadPast(time + kCameraVelocityHalfWindowS);
+    const CameraTarget a = CameraTargetAt(window.telemetry(), fleet_->offsets, time, 0,
+                                          window.last_time(), CameraSettings{});
+    const CameraTarget b = CameraTargetAt(t, fleet_->offsets, time, 0, 25.0, CameraSettings{});
+    ASSERT_TRUE(a.centre == b.centre && a.velocity == b.velocity && a.distance == b.distance)
+        << "frame " << k;
+    const FrameState in_window = MakeFrameState(window.telemetry(), fleet_->offsets,
+                                                fleet_->target_velocity, time, {}, trails);
+    const FrameState whole =
+        MakeFrameState(t, fleet_->offsets, fleet_->target_velocity, time, {}, trails);
+    ASSERT_TRUE(SameSample(in_window.sample, whole.sample)) << "frame " << k;
+    ASSERT_TRUE(SameTrails(in_window, whole)) << "frame " << k;
+    largest = std::max(largest, window.telemetry().samples.size());
+    window.DropBefore(time - trails.length_s - kCameraVelocityHalfWindowS);
+  }
+  // 100 Hz from the previous frame's oldest trail point to this frame's camera look-ahead:
+  // 10 s of trail + 2 x 0.5 s + a frame, not the 25 s read.
+  EXPECT_LE(largest, static_cast<size_t>(100 * (trails.length_s + 1 + 0.1) + 3));
+  EXPECT_EQ(window.samples_read(), static_cast<long>(t.samples.size()));
+}
+
+// Twin: a window that drops what the trails still need gives shorter trails, and the
+// comparison sees it.
+TEST_F(FramePlanFleetTest, AWindowThatDropsTooMuchLosesTrail) {
+  const Telemetry t = SyntheticConvergingTelemetry(*fleet_, 15.0);
+  TelemetryWindow window(Over(t));
+  window.ReadPast(12.0);
+  window.DropBefore(11.0);  // the trail at 12 s reaches back to 2 s
+  const FrameState in_window =
+      MakeFrameState(window.telemetry(), fleet_->offsets, fleet_->target_velocity, 12.0, {}, {});
+  const FrameState whole = MakeFrameState(t, fleet_->offsets, fleet_->target_velocity, 12.0, {}, {});
+  EXPECT_TRUE(SameSample(in_window.sample, whole.sample));
+  EXPECT_FALSE(SameTrails(in_window, whole));
+}
+
+// ---- At swarm scale --------------------------------------------------------------------------
+
+// A generated polygon of n drones, 9.4 m apart (swarm100's spacing), compiled in memory.
+Fleet Polygon(int n) {
+  GeneratorOptions o;
+  o.n = n;
+  o.radius = 1.5 * n;
+  o.topology = ParseGeneratedTopology("knn:4", "--topology");
+  return FleetFromModel(CompileMjcfString(FleetXml(GenerateFleetSpec(o)), "polygon.xml"),
+                        "polygon.xml");
+}
+
+// The largest |x| and |y| of the drones in normalized picture coordinates (1 = the edge).
+Eigen::Vector2d PictureExtent(const TelemetrySample& s, const CameraPose& pose,
+                              const CameraSettings& settings, double altitude) {
+  const double az = pose.azimuth_deg * std::numbers::pi / 180;
+  const double el = pose.elevation_deg * std::numbers::pi / 180;
+  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                std::sin(el));
+  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
+                           std::cos(el));
+  const Eigen::Vector3d right = forward.cross(up);
+  const Eigen::Vector3d eye =
+      Eigen::Vector3d(pose.lookat.x(), pose.lookat.y(), altitude) - pose.distance * forward;
+  const double tan_half = std::tan(settings.fovy_deg * std::numbers::pi / 360);
+  Eigen::Vector2d extent = Eigen::Vector2d::Zero();
+  for (const DroneSample& d : s.drones) {
+    const Eigen::Vector3d v = Eigen::Vector3d(d.x, d.y, altitude) - eye;
+    const double z = v.dot(forward);
+    extent = extent.cwiseMax(Eigen::Vector2d(std::abs(v.dot(right) / (z * tan_half * settings.aspect)),
+                                             std::abs(v.dot(up) / (z * tan_half))));
+  }
+  return extent;
+}
+
+// The render's camera at 200 and 500 drones: every drone and slot inside the picture in every
+// frame (the HUD band kept free), and the formed fleet filling at least a third of the
+// picture's width or height, so that its shape can be seen.
+TEST(FramePlanScaleTest, CameraFramesAndFillsWithA200And500DroneFleet) {
+  for (int n : {200, 500}) {
+    const Fleet fleet = Polygon(n);
+    const Telemetry t = SyntheticConvergingTelemetry(fleet, 6.0, 20);
+    const int count = FrameCount(6.0, 10);
+    CameraSettings settings;
+    settings.top_reserved = 0.1;
+    const auto poses = PlanCamera(t, fleet.offsets, 0, 10, count, settings);
+    for (int k = 0; k < count; ++k) {
+      const TelemetrySample s = InterpolateTelemetry(t, k / 10.0);
+      ASSERT_TRUE(AllInView(s, fleet.offsets, poses[k], settings, 10, 0.75))
+          << n << " drones, frame " << k;
+    }
+    // Formed (the scatter has closed onto the slots), the fleet spans the picture.
+    EXPECT_GT(PictureExtent(InterpolateTelemetry(t, 6.0), poses.back(), settings, 10).maxCoeff(),
+              0.33)
+        << n;
+    // The twin: a camera zoomed out four times as far shows the fleet as a speck, and the
+    // fill check sees it.
+    CameraSettings far = settings;
+    far.margin = 4 * settings.margin;
+    const auto distant = PlanCamera(t, fleet.offsets, 0, 10, count, far);
+    EXPECT_LT(PictureExtent(InterpolateTelemetry(t, 6.0), distant.back(), far, 10).maxCoeff(),
+              0.33)
+        << n;
+  }
+}
+
+// Trails cost a bounded number of points per frame, whatever the fleet's size: they shorten past
+// 50 drones, and the step grows in multiples of the base step (a fixed time grid, no shimmer).
+TEST(FramePlanScaleTest, TrailPointsAreBoundedAtScale) {
+  const TrailSettings trails;
+  EXPECT_DOUBLE_EQ(TrailLength(trails, 5), 10);
+  EXPECT_DOUBLE_EQ(TrailLength(trails, 100), 5);
+  EXPECT_DOUBLE_EQ(TrailLength(trails, 500), 2.5);
+  EXPECT_DOUBLE_EQ(TrailStep(trails, 5), 0.2);
+  EXPECT_DOUBLE_EQ(TrailStep(trails, 200), 0.2);  // 2.5 s: 200 x 13 points
+  EXPECT_DOUBLE_EQ(TrailStep(trails, 1000), 0.6);  // 2.5 s: 1000 x 5 points
+  const Fleet fleet = Polygon(1000);
+  const Telemetry t = SyntheticConvergingTelemetry(fleet, 12.0, 10);
+  auto points = [&](const TrailSettings& settings) {
+    size_t total = 0;
+    const FrameState s =
+        MakeFrameState(t, fleet.offsets, fleet.target_velocity, 11.9, CameraPose{}, settings);
+    for (const auto& trail : s.trails) total += trail.size();
+    return total;
+  };
+  EXPECT_LE(points(trails), static_cast<size_t>(trails.max_points + 2 * 1000));
+  // The twin: with neither the budget nor the shorter trails the same frame holds eight times
+  // as many.
+  TrailSettings unlimited = trails;
+  unlimited.max_points = 0;
+  unlimited.full_length_drones = 0;
+  EXPECT_GT(points(unlimited), static_cast<size_t>(8 * trails.max_points));
 }
 
 TEST(ProgressTest, BarShowsFramesRateAndTimeLeft) {

@@ -19,6 +19,7 @@
 #include "render_test_util.h"
 #include "render_video.h"
 #include "synthetic_telemetry.h"
+#include "telemetry.h"
 
 namespace formation {
 namespace {
@@ -144,6 +145,47 @@ TEST_F(RenderTest, DemoVideoDecodesToTheExpectedFrames) {
     const int in_first = TintPixels(first, colours), in_last = TintPixels(last, colours);
     EXPECT_GT(in_last, in_first + 400) << "tint pixels: first " << in_first << ", last " << in_last;
   }
+}
+
+// The replay from a CSV streams it (constant memory) and makes the frames of the same
+// telemetry read whole: the first, a middle and the last frame decode to the same pixels.
+TEST_F(RenderTest, ReplayFromTheCsvMakesTheFramesOfTheWholeTelemetry) {
+  const std::string csv = dir_ / "run.csv";
+  WriteTelemetryCsv(*telemetry_, csv);
+  RenderOptions options = SmallOptions(dir_ / "streamed.mp4");
+  options.width = 160;
+  options.height = 120;
+  options.fps = 10;
+  RenderVideoFromCsv(*fleet_, csv, options);
+  options.out_path = dir_ / "whole.mp4";
+  RenderVideo(*fleet_, ReadTelemetryCsv(csv), options);
+  for (int frame : {0, 15, 29}) {
+    const RgbImage streamed =
+        DecodeFrame(dir_ / "streamed.mp4", frame, dir_ / ("s" + std::to_string(frame) + ".ppm"));
+    const RgbImage whole =
+        DecodeFrame(dir_ / "whole.mp4", frame, dir_ / ("w" + std::to_string(frame) + ".ppm"));
+    ASSERT_FALSE(whole.pixels.empty()) << frame;
+    EXPECT_TRUE(streamed.pixels == whole.pixels) << "frame " << frame;
+  }
+}
+
+// Twin: a CSV whose rows go back in time is refused, naming it, before the video is created.
+TEST_F(RenderTest, ReplayFromABrokenCsvIsRefusedBeforeTheVideo) {
+  Telemetry broken = *telemetry_;
+  std::swap(broken.samples[100], broken.samples[200]);
+  const std::string csv = dir_ / "run.csv";
+  WriteTelemetryCsv(broken, csv);
+  RenderOptions options = SmallOptions(dir_ / "v.mp4");
+  try {
+    RenderVideoFromCsv(*fleet_, csv, options);
+    ADD_FAILURE() << "rendered a CSV whose times go back";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-decreasing"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "v.mp4"));
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir_.path())) entries += !e.is_directory();
+  EXPECT_EQ(entries, 1);  // the CSV alone
 }
 
 TEST_F(RenderTest, ProbeCheckFailsOnAFileThatIsNoVideo) {

@@ -57,17 +57,15 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     // Every flag and destination is checked before the work starts; the check creates nothing.
     ValidateRenderOptions(fleet, render);
     CheckOutputPaths({{flags->out, "--out"}, {telemetry, "--telemetry"}, {summary, "--summary"}});
-    // The CSV streams to a temporary file; the replay keeps the telemetry in memory.
+    // The flight streams into the CSV, which the replay then reads back as a stream: neither
+    // keeps the telemetry in memory, so a render's memory does not grow with its duration.
     TelemetryCsvWriter csv(telemetry, "--telemetry");
-    TelemetryRecorder recorder;
-    TelemetryFanOut sinks({&csv, &recorder});
-    const RunSummary result = Simulate(fleet, options, sinks);
+    const RunSummary result = Simulate(fleet, options, csv);
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
     if (result.diverged) render.duration = 0;
-    ValidateRenderInput(fleet, recorder.telemetry, render);
     WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
-    RenderVideo(fleet, recorder.telemetry, render);
+    RenderVideoFromCsv(fleet, telemetry, render);
     return result.diverged ? kExitDiverged : kExitOk;
   });
 }
