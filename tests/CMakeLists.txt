@@ -81,9 +81,11 @@ if(FORMATION_MUJOCO_TESTXML)
     get_filename_component(name ${fleet} NAME_WE)
     add_test(NAME mujoco_testxml_${name} COMMAND ${FORMATION_MUJOCO_TESTXML} ${fleet}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/models)
+    # It saves to _tempfile_.xml in its working directory, shared by these tests: one at a time.
     set_tests_properties(mujoco_testxml_${name} PROPERTIES
                          PASS_REGULAR_EXPRESSION "Comparison of original and saved model"
-                         FAIL_REGULAR_EXPRESSION "[Ee]rror")
+                         FAIL_REGULAR_EXPRESSION "[Ee]rror"
+                         RESOURCE_LOCK mujoco_testxml_models_folder)
   endforeach()
   set(twin_dir ${CMAKE_CURRENT_BINARY_DIR}/testxml_without_drone)
   file(COPY ${PROJECT_SOURCE_DIR}/models/pentagon5.xml DESTINATION ${twin_dir})
