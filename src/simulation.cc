@@ -344,7 +344,7 @@ class Flight {
       for (int j : fleet_.topology.neighbours[i]) {
         received_.push_back({delayed_[j], fleet_.offsets[j]});
       }
-      LocalView view{{delayed_[i], fleet_.offsets[i]}, received_, std::nullopt};
+      LocalView view{{delayed_[i], fleet_.offsets[i]}, received_, std::nullopt, {}};
       Command(i, view, d);
     }
     return tau;
