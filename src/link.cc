@@ -11,17 +11,6 @@
 namespace formation {
 namespace {
 
-std::vector<std::string> SplitColons(const std::string& text) {
-  std::vector<std::string> parts;
-  size_t begin = 0;
-  while (true) {
-    const size_t end = text.find(':', begin);
-    parts.push_back(text.substr(begin, end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
-
 bool IsProbability(double p) { return p >= 0.0 && p <= 1.0; }
 
 }  // namespace
@@ -48,7 +37,7 @@ LossSpec ParseLossSpec(const std::string& spec, const std::string& what) {
   auto fail = [&](const std::string& why) {
     throw InputError(what + ": " + why + " in '" + spec + "'; expected " + forms);
   };
-  const std::vector<std::string> parts = SplitColons(spec);
+  const std::vector<std::string> parts = SplitOn(spec, ':');
   auto probability = [&](size_t i, const char* name) {
     const double value = ParseNumber(parts[i], what + " '" + spec + "'");
     if (!IsProbability(value)) fail(std::string(name) + " must be in [0, 1]");
@@ -111,7 +100,7 @@ JitterSpec ParseJitterSpec(const std::string& spec, const std::string& what) {
   auto fail = [&](const std::string& why) {
     throw InputError(what + ": " + why + " in '" + spec + "'; expected " + forms);
   };
-  const std::vector<std::string> parts = SplitColons(spec);
+  const std::vector<std::string> parts = SplitOn(spec, ':');
   auto number = [&](size_t i) { return ParseNumber(parts[i], what + " '" + spec + "'"); };
   JitterSpec jitter;
   jitter.spec = spec;

@@ -12,17 +12,6 @@ namespace {
 
 constexpr double kDefaultSin2Rate = 2.0;
 
-std::vector<std::string> Split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  size_t begin = 0;
-  while (true) {
-    const size_t end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
-
 }  // namespace
 
 DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what) {
@@ -32,7 +21,7 @@ DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what) {
   auto fail = [&](const std::string& why) -> DelayLaw {
     throw InputError(what + ": " + why + " in '" + spec + "'; expected " + forms);
   };
-  const std::vector<std::string> parts = Split(spec, ':');
+  const std::vector<std::string> parts = SplitOn(spec, ':');
   DelayLaw law;
   law.spec_ = spec;
   auto number = [&](size_t i) { return ParseNumber(parts[i], what + " '" + spec + "'"); };

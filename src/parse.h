@@ -15,6 +15,9 @@ double ParseNumber(const std::string& text, const std::string& what);
 std::vector<double> ParseNumberList(const std::string& text, char separator,
                                     const std::string& what);
 
+// Splits on `separator`, keeping empty parts ("a::b" -> "a", "", "b"): the fields of a law spec.
+std::vector<std::string> SplitOn(const std::string& text, char separator);
+
 // Splits on any whitespace; empty tokens are dropped.
 std::vector<std::string> SplitWords(const std::string& text);
 
