@@ -132,10 +132,13 @@ TEST_F(FramePlanFleetTest, CameraFollowsTheCentroidWithoutLag) {
   EXPECT_GT((poses.back().lookat - poses.front().lookat).norm(), 900);
 }
 
-// Every drone and slot projects inside the picture for the camera of MuJoCo's free camera.
-bool AllInView(const TelemetrySample& s, const std::vector<Eigen::Vector2d>& offsets,
-               const CameraPose& pose, const CameraSettings& settings, double altitude,
-               double top = 0.95) {
+// The free camera's frame: its axes, its eye and tan(fovy / 2).
+struct CameraBasis {
+  Eigen::Vector3d forward, up, right, eye;
+  double tan_half;
+};
+
+CameraBasis Basis(const CameraPose& pose, const CameraSettings& settings, double altitude) {
   const double az = pose.azimuth_deg * std::numbers::pi / 180;
   const double el = pose.elevation_deg * std::numbers::pi / 180;
   const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
@@ -146,6 +149,14 @@ bool AllInView(const TelemetrySample& s, const std::vector<Eigen::Vector2d>& off
   const Eigen::Vector3d eye =
       Eigen::Vector3d(pose.lookat.x(), pose.lookat.y(), altitude) - pose.distance * forward;
   const double tan_half = std::tan(settings.fovy_deg * std::numbers::pi / 360);
+  return {forward, up, right, eye, tan_half};
+}
+
+// Every drone and slot projects inside the picture for the camera of MuJoCo's free camera.
+bool AllInView(const TelemetrySample& s, const std::vector<Eigen::Vector2d>& offsets,
+               const CameraPose& pose, const CameraSettings& settings, double altitude,
+               double top = 0.95) {
+  const auto [forward, up, right, eye, tan_half] = Basis(pose, settings, altitude);
   auto inside = [&](const Eigen::Vector2d& p) {
     const Eigen::Vector3d v = Eigen::Vector3d(p.x(), p.y(), altitude) - eye;
     const double z = v.dot(forward);
@@ -281,7 +292,8 @@ TEST_F(FramePlanFleetTest, AWindowThatDropsTooMuchLosesTrail) {
   window.DropBefore(11.0);  // the trail at 12 s reaches back to 2 s
   const FrameState in_window =
       MakeFrameState(window.telemetry(), fleet_->offsets, fleet_->target_velocity, 12.0, {}, {});
-  const FrameState whole = MakeFrameState(t, fleet_->offsets, fleet_->target_velocity, 12.0, {}, {});
+  const FrameState whole =
+      MakeFrameState(t, fleet_->offsets, fleet_->target_velocity, 12.0, {}, {});
   EXPECT_TRUE(SameSample(in_window.sample, whole.sample));
   EXPECT_FALSE(SameTrails(in_window, whole));
 }
@@ -301,22 +313,14 @@ Fleet Polygon(int n) {
 // The largest |x| and |y| of the drones in normalized picture coordinates (1 = the edge).
 Eigen::Vector2d PictureExtent(const TelemetrySample& s, const CameraPose& pose,
                               const CameraSettings& settings, double altitude) {
-  const double az = pose.azimuth_deg * std::numbers::pi / 180;
-  const double el = pose.elevation_deg * std::numbers::pi / 180;
-  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                std::sin(el));
-  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
-                           std::cos(el));
-  const Eigen::Vector3d right = forward.cross(up);
-  const Eigen::Vector3d eye =
-      Eigen::Vector3d(pose.lookat.x(), pose.lookat.y(), altitude) - pose.distance * forward;
-  const double tan_half = std::tan(settings.fovy_deg * std::numbers::pi / 360);
+  const auto [forward, up, right, eye, tan_half] = Basis(pose, settings, altitude);
   Eigen::Vector2d extent = Eigen::Vector2d::Zero();
   for (const DroneSample& d : s.drones) {
     const Eigen::Vector3d v = Eigen::Vector3d(d.x, d.y, altitude) - eye;
     const double z = v.dot(forward);
-    extent = extent.cwiseMax(Eigen::Vector2d(std::abs(v.dot(right) / (z * tan_half * settings.aspect)),
-                                             std::abs(v.dot(up) / (z * tan_half))));
+    extent =
+        extent.cwiseMax(Eigen::Vector2d(std::abs(v.dot(right) / (z * tan_half * settings.aspect)),
+                                        std::abs(v.dot(up) / (z * tan_half))));
   }
   return extent;
 }
@@ -346,8 +350,7 @@ TEST(FramePlanScaleTest, CameraFramesAndFillsWithA200And500DroneFleet) {
     CameraSettings far = settings;
     far.margin = 4 * settings.margin;
     const auto distant = PlanCamera(t, fleet.offsets, 0, 10, count, far);
-    EXPECT_LT(PictureExtent(InterpolateTelemetry(t, 6.0), distant.back(), far, 10).maxCoeff(),
-              0.33)
+    EXPECT_LT(PictureExtent(InterpolateTelemetry(t, 6.0), distant.back(), far, 10).maxCoeff(), 0.33)
         << n;
   }
 }
@@ -360,7 +363,7 @@ TEST(FramePlanScaleTest, TrailPointsAreBoundedAtScale) {
   EXPECT_DOUBLE_EQ(TrailLength(trails, 100), 5);
   EXPECT_DOUBLE_EQ(TrailLength(trails, 500), 2.5);
   EXPECT_DOUBLE_EQ(TrailStep(trails, 5), 0.2);
-  EXPECT_DOUBLE_EQ(TrailStep(trails, 200), 0.2);  // 2.5 s: 200 x 13 points
+  EXPECT_DOUBLE_EQ(TrailStep(trails, 200), 0.2);   // 2.5 s: 200 x 13 points
   EXPECT_DOUBLE_EQ(TrailStep(trails, 1000), 0.6);  // 2.5 s: 1000 x 5 points
   const Fleet fleet = Polygon(1000);
   const Telemetry t = SyntheticConvergingTelemetry(fleet, 12.0, 10);
