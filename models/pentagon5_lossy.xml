@@ -1,8 +1,10 @@
 <!-- pentagon5.xml over a real radio network: every drone broadcasts its state at 20 Hz; each
      link has a 10 ms latency plus up to 20 ms of jitter and loses 20 % of the packets, never more
-     than 2 in a row. The worst-case age of information is 0.01 + 0.02 + 3 / 20 = 0.18 s, below
-     the pentagon's rate-free small-gain certificate (formation analyze). The formation/* custom
-     fields, the network's among them, are documented in models/README.md. -->
+     than 2 in a row. The worst-case age of information is 0.01 + 0.02 + 3 / 20 = 0.18 s. Each
+     drone reads its own state for the self terms (formation/self_terms local: it needs no radio
+     for that), and the per-link certificate of these gains is then 0.296 s (formation analyze;
+     with the self terms delayed like the links it would be 0.146 s, below 0.18 s). The
+     formation/* custom fields, the network's among them, are documented in models/README.md. -->
 <mujoco model="pentagon5_lossy">
   <compiler angle="radian" autolimits="true"/>
   <!-- Planar flight at a fixed altitude: no gravity, no contacts. -->
@@ -58,6 +60,7 @@
     <numeric name="formation/broadcast_rate" size="1" data="20"/>
     <text name="formation/loss" data="bernoulli:0.2:2"/>
     <text name="formation/jitter" data="uniform:0:0.02"/>
+    <text name="formation/self_terms" data="local"/>
     <numeric name="formation/network_seed" size="1" data="1"/>
     <numeric name="formation/delay_rate_bound" size="1" data="0.5"/>
     <numeric name="formation/sideslip_damping" size="1" data="400"/>

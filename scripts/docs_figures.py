@@ -240,7 +240,7 @@ FIGURES: List[Figure] = [
     Figure("README.md", "default-run", fenced(shell("run" + RUN_OUTPUTS, tail=1))),
     Figure("README.md", "default-analyze", fenced(shell("analyze"))),
     Figure("models/README.md", "lossy-analyze",
-           fenced(shell("analyze --model models/pentagon5_lossy.xml --bounds smallgain", tail=3))),
+           fenced(shell("analyze --model models/pentagon5_lossy.xml --bounds smallgain", tail=4))),
     Figure("models/README.md", "fleet-table", fleet_table, partial=True),
     Figure("docs/errata.md", "paper-gains-analyze",
            shell("analyze --gains 2,2,2.5,4 --json", indent="    ",

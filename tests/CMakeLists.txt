@@ -40,6 +40,7 @@ formation_add_test(lmi_test LIBS formation_analysis)
 formation_add_test(delay_margin_test LIBS formation_analysis)
 formation_add_test(analyze_test LIBS formation_analysis)
 formation_add_test(delay_verdict_test LIBS formation_analysis)
+formation_add_test(network_certificate_test LIBS formation_analysis)
 formation_add_test(small_gain_test LIBS formation_analysis)
 # Issue 5, swappable fleets: shipped fleets fly, the generator, fleet and flag validation.
 formation_add_test(fleets_test LIBS formation_analysis nlohmann_json::nlohmann_json)

@@ -88,38 +88,64 @@ NetworkSpec Network(double rate_hz, const std::string& loss, const std::string& 
   return network;
 }
 
-TEST(DelayVerdictTest, NetworkIsJudgedByItsWorstCaseAgeAgainstTheRateFreeBounds) {
-  const AnalysisReport report = Report();  // rate-free: Theorem 2 0.2, small-gain 0.25
+const Gains kShipped{0.3269, 1.191, 2.325, 0.9025};  // models/pentagon5.xml
+
+// The pentagon's per-link certificate with its shipped gains (network_certificate_test): T_link
+// 0.146 s with the self terms delayed, 0.296 s with them local.
+TEST(DelayVerdictTest, NetworkIsJudgedByItsWorstCaseAgesPerChannel) {
+  const AnalysisReport report = Report();
   const DelayLaw latency = ParseDelayLaw("const:0.01", "test");
-  // 0.01 + 0.02 + 3 / 20 = 0.18 <= 0.25.
-  const NetworkSpec capped = Network(20, "bernoulli:0.2:2", "uniform:0:0.02");
-  EXPECT_NEAR(NetworkAgeBound(report, latency, capped).worst_age_s, 0.18, 1e-12);
-  EXPECT_DOUBLE_EQ(NetworkAgeBound(report, latency, capped).certified_t_s, 0.25);
-  EXPECT_EQ(Verdict(report, latency, capped), DelayVerdict::kCertifiedNetwork);
-  // The twin: K = 4 gives 0.03 + 5 / 20 = 0.28 > 0.25, although the latency alone (0.01 s) is
-  // certified by every theorem.
-  EXPECT_EQ(Verdict(report, latency, Network(20, "bernoulli:0.2:4", "uniform:0:0.02")),
+  // 0.01 + 0.02 + 3 / 20 = 0.18 s on every link: within T_link with the self terms local ...
+  NetworkSpec local = Network(20, "bernoulli:0.2:2", "uniform:0:0.02");
+  local.self_terms = NetworkSpec::SelfTerms::kLocal;
+  const NetworkAge age = NetworkAgeBound(testing::Pentagon(), kShipped, latency, local);
+  EXPECT_NEAR(age.worst_age_s, 0.18, 1e-12);
+  EXPECT_NEAR(age.certified_t_s, 0.296, 0.003);
+  EXPECT_EQ(age.certificate.channels, 6);
+  EXPECT_NEAR(age.certificate.margin, age.certified_t_s / 0.18, 1e-12);
+  EXPECT_EQ(Verdict(report, age), DelayVerdict::kCertifiedNetwork);
+  // ... the twin: not with them delayed (11 channels, T_link 0.146 s), although one shared delay
+  // of 0.18 s is certified by the small-gain bound of this report (0.25 s) and of these gains.
+  const NetworkAge delayed = NetworkAgeBound(testing::Pentagon(), kShipped, latency,
+                                             Network(20, "bernoulli:0.2:2", "uniform:0:0.02"));
+  EXPECT_EQ(delayed.certificate.channels, 11);
+  EXPECT_LT(delayed.certified_t_s, 0.15);
+  EXPECT_EQ(Verdict(report, delayed), DelayVerdict::kNotCertified);
+  // A longer burst cap: K = 4 gives 0.03 + 5 / 20 = 0.28 s, within 0.296 s; K = 5, 0.33 s, not.
+  local.loss = ParseLossSpec("bernoulli:0.2:4", "test");
+  EXPECT_EQ(Verdict(report, NetworkAgeBound(testing::Pentagon(), kShipped, latency, local)),
+            DelayVerdict::kCertifiedNetwork);
+  local.loss = ParseLossSpec("bernoulli:0.2:5", "test");
+  EXPECT_EQ(Verdict(report, NetworkAgeBound(testing::Pentagon(), kShipped, latency, local)),
             DelayVerdict::kNotCertified);
-  EXPECT_EQ(Verdict(report, latency), DelayVerdict::kCertifiedTheorem1);
-  // Without a burst cap the age has no bound: never certified, the exceedance bound reported.
-  const NetworkSpec uncapped = Network(20, "bernoulli:0.2", "uniform:0:0.02");
-  const NetworkAge age = NetworkAgeBound(report, latency, uncapped);
-  EXPECT_TRUE(std::isinf(age.worst_age_s));
-  ASSERT_TRUE(age.exceedance_per_link_hour.has_value());
-  // k = floor((0.25 - 0.03) 20) = 4 losses in a row, 72000 broadcasts an hour.
-  EXPECT_NEAR(*age.exceedance_per_link_hour, std::min(1.0, 72000 * std::pow(0.2, 4)), 1e-12);
-  EXPECT_EQ(Verdict(report, latency, uncapped), DelayVerdict::kNotCertified);
-  // Continuous reading keeps the delay-law verdict.
-  EXPECT_EQ(Verdict(report, latency, NetworkSpec{}), DelayVerdict::kCertifiedTheorem1);
+  // An unstable delay-free loop stays that.
+  AnalysisReport unstable = Report();
+  unstable.status = AnalysisStatus::kUnstableWithoutDelay;
+  EXPECT_EQ(Verdict(unstable, age), DelayVerdict::kUnstableWithoutDelay);
 }
 
-TEST(DelayVerdictTest, TheoremOneNeverCertifiesANetwork) {
-  // The age grows at rate 1 between packets, past any d < 1: Theorem 1 alone covers nothing.
-  AnalysisReport report = Report();
-  report.theorem2.reset();
-  report.smallgain.reset();
-  EXPECT_EQ(Verdict(report, ParseDelayLaw("none", "test"), Network(100, "none", "none")),
-            DelayVerdict::kNotCertified);
+TEST(DelayVerdictTest, UncappedLossIsNeverCertifiedAndGetsAnExceedanceBound) {
+  NetworkSpec uncapped = Network(20, "bernoulli:0.2", "uniform:0:0.02");
+  uncapped.self_terms = NetworkSpec::SelfTerms::kLocal;
+  const NetworkAge age = NetworkAgeBound(testing::Pentagon(), kShipped,
+                                         ParseDelayLaw("const:0.01", "test"), uncapped);
+  EXPECT_TRUE(std::isinf(age.worst_age_s));
+  EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kNotCertified);
+  ASSERT_TRUE(age.exceedance_per_link_hour.has_value());
+  // k = floor((T_link - 0.03) 20) losses in a row, 72000 broadcasts an hour.
+  const int k = static_cast<int>(std::floor((age.certified_t_s - 0.03) * 20));
+  EXPECT_EQ(k, 5);
+  EXPECT_NEAR(*age.exceedance_per_link_hour, std::min(1.0, 72000 * std::pow(0.2, k)), 1e-12);
+}
+
+// The age grows at rate 1 between packets, past any d < 1: even without latency or loss, a
+// network's verdict is never Theorem 1's (nor another shared-delay bound's).
+TEST(DelayVerdictTest, ANetworkIsNeverJudgedByASharedDelayBound) {
+  const NetworkAge age = NetworkAgeBound(testing::Pentagon(), kShipped,
+                                         ParseDelayLaw("none", "test"), Network(100, "none", "none"));
+  EXPECT_NEAR(age.worst_age_s, 0.01, 1e-12);
+  EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kCertifiedNetwork);
+  EXPECT_EQ(Verdict(Report(), ParseDelayLaw("none", "test")), DelayVerdict::kCertifiedTheorem1);
 }
 
 }  // namespace

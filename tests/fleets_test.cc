@@ -97,15 +97,13 @@ TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   const DelayLaw law = ParseDelayLaw(fleet.delay, "formation/delay");
   ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay;
   if (fleet.network.sampled()) {
-    // Over packets the delay is the age of information (a slope-1 sawtooth): only a rate-free
-    // certificate covers it, at the network's worst-case age (delay_verdict.h).
-    const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
-    ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
-    AnalysisReport report;
-    report.smallgain = bound;
-    const NetworkAge age = NetworkAgeBound(report, law, fleet.network);
-    EXPECT_LE(age.worst_age_s, bound.t_max_s);
-    EXPECT_EQ(Verdict(report, law, fleet.network), DelayVerdict::kCertifiedNetwork);
+    // Over packets the delay is each link's age of information (a slope-1 sawtooth): only the
+    // per-channel rate-free certificate covers it, at the network's worst-case ages
+    // (delay_verdict.h, network_certificate.h).
+    const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains, law, fleet.network);
+    ASSERT_EQ(age.certificate.status, SmallGainStatus::kCertified) << age.certificate.reason;
+    EXPECT_LE(age.worst_age_s, age.certified_t_s);
+    EXPECT_EQ(Verdict(AnalysisReport{}, age), DelayVerdict::kCertifiedNetwork);
     return;
   }
   if (fleet.size() > kLmiMaxDrones) {

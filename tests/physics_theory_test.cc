@@ -9,6 +9,7 @@
 
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
+#include "analysis/delay_verdict.h"
 #include "analysis/small_gain.h"
 #include "model.h"
 #include "simulation.h"
@@ -63,18 +64,20 @@ TEST(PhysicsTheoryTest, DivergesAboveTheExactMargin) {
 }
 
 // Issue 12: a sampled, lossy, jittery network whose worst-case age of information (link.h:
-// latency 10 ms + jitter 20 ms + (K + 1) / f with K = 2 at 20 Hz: 0.18 s) is below the pentagon's
-// rate-free small-gain certificate forms the pentagon ...
+// latency 10 ms + jitter 20 ms + (K + 1) / f with K = 2 at 20 Hz: 0.18 s) is within the
+// pentagon's per-link certificate (network_certificate.h, self terms local) forms the pentagon ...
 TEST(PhysicsTheoryTest, LossyNetworkWithinTheCertifiedAgeForms) {
   Fleet fleet = LoadFleet(kPentagon);
-  const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
-  ASSERT_EQ(bound.status, SmallGainStatus::kCertified);
   fleet.network.broadcast_rate_hz = 20;
   fleet.network.loss = ParseLossSpec("bernoulli:0.2:2", "test");
   fleet.network.jitter = ParseJitterSpec("uniform:0:0.02", "test");
+  fleet.network.self_terms = NetworkSpec::SelfTerms::kLocal;
   fleet.network.seed = 3;
   const double worst_age = WorstCaseAge(0.01 + 0.02, 2, 20);
-  ASSERT_LT(worst_age, bound.t_max_s);
+  const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains,
+                                         ParseDelayLaw("const:0.01", "test"), fleet.network);
+  ASSERT_DOUBLE_EQ(age.worst_age_s, worst_age);
+  ASSERT_EQ(age.certificate.status, SmallGainStatus::kCertified) << age.certificate.reason;
   const RunSummary s = FlyWithDelay(fleet, "const:0.01");
   EXPECT_FALSE(s.diverged) << s.divergence_reason;
   EXPECT_LE(s.final.formation_error_m, 0.1);

@@ -43,6 +43,7 @@ add_library(formation_analysis STATIC
   dense_eigen.cc
   delay_system.cc
   delay_verdict.cc
+  network_certificate.cc
   lmi.cc
   sdp.cc
   small_gain.cc

@@ -48,10 +48,17 @@ nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subje
     if (!fleet.note.empty()) json["note"] = fleet.note;
     if (fleet.network) {
       const NetworkAge& age = *fleet.network;
+      const NetworkCertificate& c = age.certificate;
       json["network"] = {
           {"worst_case_age_s",
            std::isfinite(age.worst_age_s) ? nlohmann::json(age.worst_age_s) : nullptr},
-          {"certified_rate_free_s", age.certified_t_s},
+          {"self_terms", ToString(age.self_terms)},
+          {"channels", c.channels},
+          {"certified_per_link_s", age.certified_t_s},
+          {"age_margin", c.margin > 0 && std::isfinite(c.margin) ? nlohmann::json(c.margin)
+                                                                  : nlohmann::json(nullptr)},
+          {"certificate", ToString(c.status)},
+          {"seconds", c.seconds},
           {"exceedance_per_link_hour",
            age.exceedance_per_link_hour ? nlohmann::json(*age.exceedance_per_link_hour) : nullptr}};
     }
@@ -128,7 +135,15 @@ void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, s
     } else {
       out << "unbounded (the loss has no burst cap)";
     }
-    out << ", certified rate-free T " << Seconds(age.certified_t_s);
+    const NetworkCertificate& c = age.certificate;
+    out << "\n  per-link certificate T_link " << Seconds(age.certified_t_s) << " (" << c.channels
+        << " channels, self terms " << ToString(age.self_terms) << "), ages within it: "
+        << ToString(c.status);
+    if (c.margin > 0 && std::isfinite(c.margin)) {
+      char margin[32];
+      std::snprintf(margin, sizeof(margin), " (margin %.3f)", c.margin);
+      out << margin;
+    }
     if (age.exceedance_per_link_hour) {
       out << ", P(age > T within an hour) <= " << *age.exceedance_per_link_hour << " per link";
     }

@@ -76,9 +76,11 @@ AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request) {
         AnalyzeFleet(fleet.topology, gains, d, BoundsFor(request, 3 * fleet.size() - 1, &out.note));
     const DelayLaw law = ParseDelayLaw(fleet.delay, fleet.source);
     out.subject.fleet = AnalyzedFleet{
-        fleet.source, gains, fleet.delay, Verdict(out.report, law, fleet.network), out.note, {}};
+        fleet.source, gains, fleet.delay, Verdict(out.report, law), out.note, {}};
     if (fleet.network.sampled()) {
-      out.subject.fleet->network = NetworkAgeBound(out.report, law, fleet.network);
+      const NetworkAge age = NetworkAgeBound(fleet.topology, gains, law, fleet.network);
+      out.subject.fleet->network = age;
+      out.subject.fleet->verdict = Verdict(out.report, age);
     }
   }
   return out;

@@ -1,6 +1,7 @@
 #include "analysis/delay_verdict.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -54,40 +55,37 @@ DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& law) {
   return DelayVerdict::kNotCertified;
 }
 
-NetworkAge NetworkAgeBound(const AnalysisReport& report, const DelayLaw& latency,
+NetworkAge NetworkAgeBound(const Topology& topology, const Gains& gains, const DelayLaw& latency,
                            const NetworkSpec& network) {
   NetworkAge age;
-  age.certified_t_s = Certified(report.theorem2);
-  if (report.smallgain && report.smallgain->status == SmallGainStatus::kCertified) {
-    age.certified_t_s = std::max(age.certified_t_s, report.smallgain->t_max_s);
-  }
+  age.self_terms = network.self_terms;
   const double latency_max = latency.peak() + network.jitter.UpperBound();
   const LossSpec& loss = network.loss;
-  const bool capped = loss.kind == LossSpec::Kind::kNone || loss.max_burst >= 0;
-  if (capped) {
+  if (loss.kind == LossSpec::Kind::kNone || loss.max_burst >= 0) {
     const int k = loss.kind == LossSpec::Kind::kNone ? 0 : loss.max_burst;
     age.worst_age_s = WorstCaseAge(latency_max, k, network.broadcast_rate_hz);
   } else {
     age.worst_age_s = std::numeric_limits<double>::infinity();
-    if (loss.kind == LossSpec::Kind::kBernoulli) {
-      age.exceedance_per_link_hour =
-          AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
-                             3600.0 * network.broadcast_rate_hz);
-    }
+  }
+  const NetworkLoop loop = NetworkSmallGainLoop(topology, gains, network.self_terms);
+  age.certificate = CertifyNetwork(loop, ChannelAgeBounds(
+      loop, [&](const NetworkChannel&) { return age.worst_age_s; }, latency.peak()));
+  age.certified_t_s = age.certificate.link_t_s;
+  if (!std::isfinite(age.worst_age_s) && loss.kind == LossSpec::Kind::kBernoulli &&
+      age.certified_t_s > 0) {
+    age.exceedance_per_link_hour =
+        AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
+                           3600.0 * network.broadcast_rate_hz);
   }
   return age;
 }
 
-DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& latency,
-                     const NetworkSpec& network) {
-  if (!network.sampled()) return Verdict(report, latency);
+DelayVerdict Verdict(const AnalysisReport& report, const NetworkAge& age) {
   if (report.status == AnalysisStatus::kUnstableWithoutDelay) {
     return DelayVerdict::kUnstableWithoutDelay;
   }
-  const NetworkAge age = NetworkAgeBound(report, latency, network);
-  return age.certified_t_s > 0 && age.worst_age_s <= age.certified_t_s
-             ? DelayVerdict::kCertifiedNetwork
-             : DelayVerdict::kNotCertified;
+  return age.certificate.status == SmallGainStatus::kCertified ? DelayVerdict::kCertifiedNetwork
+                                                                : DelayVerdict::kNotCertified;
 }
 
 }  // namespace formation

@@ -648,7 +648,10 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
 }  // namespace
 
 SmallGainResult SmallGainTmax(const DelaySystem& system, const SmallGainOptions& options) {
-  const StateSpace g = SmallGainLoop(system);
+  return SmallGainTmax(SmallGainLoop(system), options);
+}
+
+SmallGainResult SmallGainTmax(const StateSpace& g, const SmallGainOptions& options) {
   return Certify(
       g, [&g](double omega) { return FrequencyResponse(g, omega); }, options);
 }

@@ -186,6 +186,10 @@ struct SmallGainResult {
 // Preconditions: ValidateDelaySystem (InputError); B != 0 (std::invalid_argument).
 SmallGainResult SmallGainTmax(const DelaySystem& system, const SmallGainOptions& options = {});
 
+// The certificate for a given loop G (stable A; evaluated by its realisation), e.g. one whose
+// channels carry independent delays (network_certificate.h: there only kNone or kDiagonal apply).
+SmallGainResult SmallGainTmax(const StateSpace& g, const SmallGainOptions& options);
+
 // The certificate for the formation loop (per axis) of `topology` with `gains`: the reduced
 // realisation for the Hamiltonian, the n x n formula on grids. Fast for ring20 (~1 s).
 // Preconditions: those of ReducedConsensusSystem (std::invalid_argument).
