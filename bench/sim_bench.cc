@@ -45,7 +45,7 @@ double Median(std::vector<double> v) {
 
 class DropSink final : public TelemetrySink {
  public:
-  void Begin(const std::vector<std::string>&) override {}
+  void Begin(const TelemetryLayout&) override {}
   void Add(const TelemetrySample&) override { ++rows; }
   long rows = 0;
 };

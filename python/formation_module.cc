@@ -53,18 +53,26 @@ struct PyRunResult {
   Telemetry telemetry;
 };
 
-// The CSV's columns (telemetry.h): t, tau, then N_x .. N_thrust_rate per drone.
-std::vector<std::string> TelemetryColumns(const std::vector<std::string>& drones) {
+// The CSV's columns (telemetry.h): t, tau, then N_x .. N_thrust_rate per drone, then under
+// packets N_aoi, N_lost per drone.
+std::vector<std::string> TelemetryColumns(const Telemetry& telemetry) {
   std::vector<std::string> columns = {"t", "tau"};
-  for (const std::string& name : drones) {
+  for (const std::string& name : telemetry.drone_names) {
     for (const char* column : kDroneTelemetryColumns) columns.push_back(name + "_" + column);
+  }
+  for (size_t i = 0; telemetry.packets && i < telemetry.drone_names.size(); ++i) {
+    for (const char* column : kDroneNetworkColumns) {
+      columns.push_back(telemetry.drone_names[i] + "_" + column);
+    }
   }
   return columns;
 }
 
 py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
   const size_t n = telemetry.drone_names.size();
-  const size_t width = 2 + kDroneTelemetryColumns.size() * n;
+  const size_t per_drone = kDroneTelemetryColumns.size();
+  const size_t network = telemetry.packets ? kDroneNetworkColumns.size() * n : 0;
+  const size_t width = 2 + per_drone * n + network;
   py::array_t<double> out({telemetry.samples.size(), width});
   auto a = out.mutable_unchecked<2>();
   for (size_t r = 0; r < telemetry.samples.size(); ++r) {
@@ -74,9 +82,11 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
     for (size_t i = 0; i < n; ++i) {
       const DroneSample& d = s.drones[i];
       const double values[] = {d.x, d.y, d.theta, d.v, d.omega, d.thrust, d.torque, d.thrust_rate};
-      for (size_t c = 0; c < kDroneTelemetryColumns.size(); ++c) {
-        a(r, 2 + kDroneTelemetryColumns.size() * i + c) = values[c];
-      }
+      for (size_t c = 0; c < per_drone; ++c) a(r, 2 + per_drone * i + c) = values[c];
+    }
+    for (size_t i = 0; network > 0 && i < n; ++i) {
+      a(r, 2 + per_drone * n + 2 * i) = s.network[i].aoi;
+      a(r, 3 + per_drone * n + 2 * i) = static_cast<double>(s.network[i].lost);
     }
   }
   return out;
@@ -320,8 +330,8 @@ PYBIND11_MODULE(_formation, m) {
       .def_property_readonly("summary", [](const PyRunResult& r) { return ToPython(r.summary); })
       .def_property_readonly("drone_names",
                              [](const PyRunResult& r) { return r.telemetry.drone_names; })
-      .def_property_readonly(
-          "columns", [](const PyRunResult& r) { return TelemetryColumns(r.telemetry.drone_names); })
+      .def_property_readonly("columns",
+                             [](const PyRunResult& r) { return TelemetryColumns(r.telemetry); })
       .def("array", [](const PyRunResult& r) { return TelemetryArray(r.telemetry); });
   m.def(
       "_simulate",

@@ -215,6 +215,14 @@ double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {
   return latency_max_s + (max_burst + 1) / rate_hz;
 }
 
+std::optional<double> WorstCaseAge(const NetworkSpec& network, double latency_peak_s) {
+  if (!network.sampled()) return std::nullopt;
+  const bool lossless = network.loss.kind == LossSpec::Kind::kNone;
+  if (!lossless && network.loss.max_burst < 0) return std::nullopt;
+  return WorstCaseAge(latency_peak_s + network.jitter.UpperBound(),
+                      lossless ? 0 : network.loss.max_burst, network.broadcast_rate_hz);
+}
+
 double AgeExceedanceBound(double p, double threshold_s, double latency_max_s, double rate_hz,
                           double broadcasts) {
   FORMATION_DEMAND(IsProbability(p) && rate_hz > 0 && broadcasts >= 0, p, rate_hz, broadcasts);

@@ -40,6 +40,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,11 @@ std::string ToString(NetworkSpec::SelfTerms self_terms);
 
 // The (AoI bound) above: l_max + (K + 1) / f. Preconditions: rate > 0, K >= 0, l_max >= 0.
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz);
+
+// The (AoI bound) for a network whose latency law peaks at `latency_peak_s`: l_max = the peak +
+// the jitter's bound, K = 0 without loss. nullopt for continuous reading (rate 0) and for a loss
+// without a burst cap (the age has no hard bound).
+std::optional<double> WorstCaseAge(const NetworkSpec& network, double latency_peak_s);
 
 // Union bound on the probability that a Bernoulli(p) link's age exceeds T at some time during
 // `broadcasts` packets (see above), at most 1; 1 when k(T) = 0 (the age can pass T without a

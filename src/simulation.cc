@@ -143,13 +143,7 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
 double HistoryReach(const Fleet& fleet, const NetworkSpec& network, const DelayLaw& delay,
                     double flight_s, const std::string& what) {
   double peak = delay.peak();
-  if (network.sampled()) {
-    const bool capped = network.loss.kind == LossSpec::Kind::kNone || network.loss.max_burst >= 0;
-    const int k = network.loss.kind == LossSpec::Kind::kNone ? 0 : network.loss.max_burst;
-    peak = capped ? WorstCaseAge(delay.peak() + network.jitter.UpperBound(), k,
-                                 network.broadcast_rate_hz)
-                  : flight_s;
-  }
+  if (network.sampled()) peak = WorstCaseAge(network, delay.peak()).value_or(flight_s);
   const double reach = std::min(peak, flight_s);
   const double dt = fleet.model->opt.timestep;
   const double bytes = (std::ceil(reach / dt) + 3) * fleet.size() * sizeof(PublishedState);
@@ -219,7 +213,11 @@ class Flight {
         delayed_(n_),
         commands_(n_) {
     sample_.drones.resize(n_);
-    if (network_.sampled()) MakeLinks();
+    if (network_.sampled()) {
+      MakeLinks();
+      sample_.network.resize(n_);
+      drone_aoi_.assign(n_, 0.0);
+    }
   }
 
   void Fly(TelemetrySink& sink) {
@@ -227,7 +225,7 @@ class Flight {
     std::vector<std::string> names;
     names.reserve(n_);
     for (const Drone& drone : fleet_.drones) names.push_back(drone.name);
-    sink.Begin(names);
+    sink.Begin({names, network_.sampled()});
     ScopedGrip grip(&grip_);
     mj_resetDataKeyframe(m_, d, fleet_.keyframe);
     mj_forward(m_, d);
@@ -292,6 +290,7 @@ class Flight {
     double oldest = 0.0;
     mjData* d = data_.get();
     for (int i = 0; i < n_; ++i) {
+      drone_aoi_[i] = 0.0;
       received_.clear();
       self_at_stamps_.clear();
       double newest =
@@ -300,7 +299,8 @@ class Flight {
       for (int l = link_begin_[i]; l < link_begin_[i + 1]; ++l) {
         Link& link = links_[l];
         link.Deliver(t);
-        oldest = std::max(oldest, link.Observe(t));
+        drone_aoi_[i] = std::max(drone_aoi_[i], link.Observe(t));
+        oldest = std::max(oldest, drone_aoi_[i]);
         const double stamp = link.receiver().held_stamp();
         received_.push_back({link.held(), fleet_.offsets[summary_.links[l].from]});
         self_at_stamps_.push_back(history_.At(i, stamp));
@@ -396,6 +396,11 @@ class Flight {
                            commands_[i].torque,
                            commands_[i].thrust_rate};
     }
+    for (int i = 0; i < static_cast<int>(sample_.network.size()); ++i) {
+      std::int64_t lost = 0;
+      for (int l = link_begin_[i]; l < link_begin_[i + 1]; ++l) lost += links_[l].lost();
+      sample_.network[i] = {drone_aoi_[i], lost};
+    }
     return sample_;
   }
 
@@ -442,6 +447,7 @@ class Flight {
   std::vector<int> link_begin_;  // n + 1 offsets into links_
   long broadcast_stride_ = 0;    // control steps per broadcast
   std::vector<PublishedState> self_at_stamps_;
+  std::vector<double> drone_aoi_;  // per drone, this step's largest age over its in-links
   TelemetrySample sample_;
   double last_unsettled_ = 0;
 };
@@ -459,6 +465,12 @@ SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rat
     options.delay = delay;
   }
   return options;
+}
+
+std::optional<double> RunWorstCaseAge(const Fleet& fleet, const SimulationOptions& options) {
+  const DelayLaw delay =
+      ParseDelayLaw(options.delay.value_or(fleet.delay), options.delay ? "--delay" : fleet.source);
+  return WorstCaseAge(EffectiveNetwork(fleet, options), delay.peak());
 }
 
 NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options) {

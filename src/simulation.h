@@ -67,6 +67,11 @@ struct SimulationOptions {
 // The fleet's network with the options' overrides.
 NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options);
 
+// The hard bound on every link's age of information in a flight over packets (link.h's
+// WorstCaseAge with the flight's delay law and network); nullopt for continuous reading and for a
+// loss without a burst cap. Throws InputError on a delay spec that does not parse.
+std::optional<double> RunWorstCaseAge(const Fleet& fleet, const SimulationOptions& options);
+
 // Parses --broadcast-rate, --loss and --jitter into `options` (empty text: the model's; a
 // negative rate: the model's). InputError naming the flag.
 void ParseNetworkOptions(double broadcast_rate_hz, const std::string& loss,

@@ -1,6 +1,7 @@
 #include "telemetry.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,15 +23,22 @@ void AppendNumber(std::string& line, double value) {
   line += buffer;
 }
 
+std::string FormatValue(double value) {
+  std::string text;
+  AppendNumber(text, value);
+  return text;
+}
+
 }  // namespace
 
-void TelemetryRecorder::Begin(const std::vector<std::string>& drone_names) {
-  telemetry.drone_names = drone_names;
+void TelemetryRecorder::Begin(const TelemetryLayout& layout) {
+  telemetry.drone_names = layout.drone_names;
+  telemetry.packets = layout.packets;
   telemetry.samples.clear();
 }
 
-void TelemetryFanOut::Begin(const std::vector<std::string>& drone_names) {
-  for (TelemetrySink* sink : sinks_) sink->Begin(drone_names);
+void TelemetryFanOut::Begin(const TelemetryLayout& layout) {
+  for (TelemetrySink* sink : sinks_) sink->Begin(layout);
 }
 
 void TelemetryFanOut::Add(const TelemetrySample& sample) {
@@ -68,10 +76,16 @@ void TelemetryCsvWriter::Write() {
   }
 }
 
-void TelemetryCsvWriter::Begin(const std::vector<std::string>& drone_names) {
+void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
   line_ = "t,tau";
-  for (const std::string& name : drone_names) {
+  for (const std::string& name : layout.drone_names) {
     for (const char* column : kColumns) line_ += "," + name + "_" + column;
+  }
+  packets_ = layout.packets;
+  if (packets_) {
+    for (const std::string& name : layout.drone_names) {
+      for (const char* column : kDroneNetworkColumns) line_ += "," + name + "_" + column;
+    }
   }
   line_ += "\n";
   Write();
@@ -86,6 +100,14 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
     for (double value : {d.x, d.y, d.theta, d.v, d.omega, d.thrust, d.torque, d.thrust_rate}) {
       line_ += ",";
       AppendNumber(line_, value);
+    }
+  }
+  if (packets_) {
+    for (const DroneNetworkSample& n : sample.network) {
+      line_ += ",";
+      AppendNumber(line_, n.aoi);
+      line_ += ",";
+      line_ += std::to_string(n.lost);
     }
   }
   line_ += "\n";
@@ -113,7 +135,7 @@ void TelemetryCsvWriter::Commit() {
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   TelemetryCsvWriter writer(path, "--telemetry");
-  writer.Begin(telemetry.drone_names);
+  writer.Begin({telemetry.drone_names, telemetry.packets});
   for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
   writer.Commit();
 }
@@ -129,23 +151,48 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
     std::string field;
     while (std::getline(fields, field, ',')) header.push_back(field);
   }
-  const int drone_columns = static_cast<int>(header.size()) - 2;
-  if (header.size() < 2 || header[0] != "t" || header[1] != "tau" || drone_columns <= 0 ||
-      drone_columns % kColumnsPerDrone != 0) {
-    throw InputError("telemetry file '" + path +
-                     "': line 1: expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,"
-                     "N_torque,N_thrust_rate,... for each drone N");
+  const std::string where = "telemetry file '" + path + "': line 1: ";
+  if (header.size() < 2 || header[0] != "t" || header[1] != "tau") {
+    throw InputError(where +
+                     "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
+                     "N_thrust_rate,... for each drone N (then N_aoi,N_lost for each drone N "
+                     "under packets)");
   }
-  for (int d = 0; d < drone_columns / kColumnsPerDrone; ++d) {
-    const std::string& first = header[2 + d * kColumnsPerDrone];
-    const std::string name = first.substr(0, first.size() - 2);
+  // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost.
+  size_t at = 2;
+  while (at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
+         header[at].ends_with("_x")) {
+    const std::string name = header[at].substr(0, header[at].size() - 2);
     for (int c = 0; c < kColumnsPerDrone; ++c) {
-      if (header[2 + d * kColumnsPerDrone + c] != name + "_" + kColumns[c]) {
-        throw InputError("telemetry file '" + path + "': line 1: expected column '" + name + "_" +
-                         kColumns[c] + "', got '" + header[2 + d * kColumnsPerDrone + c] + "'");
+      if (header[at + c] != name + "_" + kColumns[c]) {
+        throw InputError(where + "expected column '" + name + "_" + kColumns[c] + "', got '" +
+                         header[at + c] + "'");
       }
     }
     drone_names_.push_back(name);
+    at += kColumnsPerDrone;
+  }
+  const size_t rest = header.size() - at, n = drone_names_.size();
+  if (n == 0) {
+    throw InputError(where +
+                     "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
+                     "N_thrust_rate,... for each drone N");
+  }
+  if (rest != 0 && rest != kDroneNetworkColumns.size() * n) {
+    throw InputError(where + "after the " + std::to_string(n) +
+                     " drones' columns expected nothing or N_aoi,N_lost for each drone N (a "
+                     "fleet over packets), got " +
+                     std::to_string(rest) + " more columns from '" + header[at] + "'");
+  }
+  packets_ = rest != 0;
+  for (size_t d = 0; packets_ && d < n; ++d) {
+    for (size_t c = 0; c < kDroneNetworkColumns.size(); ++c) {
+      const std::string expected = drone_names_[d] + "_" + kDroneNetworkColumns[c];
+      const std::string& got = header[at + d * kDroneNetworkColumns.size() + c];
+      if (got != expected) {
+        throw InputError(where + "expected column '" + expected + "', got '" + got + "'");
+      }
+    }
   }
   columns_ = header.size();
 }
@@ -170,6 +217,21 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
       const double* v = &values[2 + d * kColumnsPerDrone];
       sample->drones[d] = DroneSample{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
     }
+    sample->network.resize(packets_ ? drone_names_.size() : 0);
+    for (size_t d = 0; d < sample->network.size(); ++d) {
+      const size_t column = 2 + drone_names_.size() * kColumnsPerDrone + 2 * d;
+      const double aoi = values[column], lost = values[column + 1];
+      if (!(aoi >= 0) || !std::isfinite(aoi)) {
+        throw InputError(where + ": column " + drone_names_[d] +
+                         "_aoi: expected an age of information >= 0 s, got " + FormatValue(aoi));
+      }
+      if (!(lost >= 0) || lost != std::floor(lost) || lost > 9e15) {
+        throw InputError(where + ": column " + drone_names_[d] +
+                         "_lost: expected a whole number of packets >= 0, got " +
+                         FormatValue(lost));
+      }
+      sample->network[d] = {aoi, static_cast<std::int64_t>(lost)};
+    }
     return true;
   }
   return false;
@@ -179,6 +241,7 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
   TelemetryCsvReader reader(path);
   Telemetry telemetry;
   telemetry.drone_names = reader.drone_names();
+  telemetry.packets = reader.packets();
   for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;
 }

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -129,6 +131,38 @@ TEST(SimulationTest, PacketsAt20HzReproduceTheContinuousConvergence) {
     EXPECT_NEAR(link.max_age_s, 0.15, 1e-9);
   }
   EXPECT_TRUE(continuous.links.empty());
+}
+
+TEST(SimulationTest, AgeOfInformationIsRecordedPerDroneOnlyUnderPackets) {
+  SimulationOptions options;
+  options.duration_s = 2;
+  options.telemetry_rate_hz = 50;
+  const Fleet fleet = PentagonWithPackets(20, "bernoulli:0.2:2", "uniform:0:0.02", 3);
+  const RunResult packets = Simulate(fleet, options);
+  ASSERT_TRUE(packets.telemetry.packets);
+  const std::optional<double> bound = RunWorstCaseAge(fleet, options);
+  ASSERT_TRUE(bound);
+  EXPECT_NEAR(*bound, 0.15 + 0.02 + 3 / 20.0, 1e-12);  // sin2:0.15 + jitter + (K + 1) / f
+  for (const TelemetrySample& s : packets.telemetry.samples) {
+    ASSERT_EQ(s.network.size(), 5u);
+    double largest = 0;
+    for (const DroneNetworkSample& n : s.network) {
+      EXPECT_GE(n.aoi, 0);
+      EXPECT_LE(n.aoi, *bound + 1e-9);
+      largest = std::max(largest, n.aoi);
+    }
+    EXPECT_EQ(s.tau, largest);  // tau is the largest age over every link
+  }
+  // The running loss counts end at the links' totals, receiver by receiver.
+  std::vector<std::int64_t> lost(5, 0);
+  for (const LinkSummary& link : packets.summary.links) lost[link.to] += link.lost;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(packets.telemetry.samples.back().network[i].lost, lost[i]);
+  EXPECT_GT(packets.telemetry.samples.back().network[1].lost, 0);
+  // The twin: continuous reading records no network samples and has no bound.
+  const RunResult continuous = Simulate(LoadFleet(kPentagon), options);
+  EXPECT_FALSE(continuous.telemetry.packets);
+  for (const TelemetrySample& s : continuous.telemetry.samples) EXPECT_TRUE(s.network.empty());
+  EXPECT_FALSE(RunWorstCaseAge(LoadFleet(kPentagon), options));
 }
 
 TEST(SimulationTest, PacketsAreNotContinuousReading) {
@@ -278,6 +312,32 @@ TEST(SimulationTest, StreamedCsvEqualsTheRecordedOne) {
   writer.Commit();
   EXPECT_EQ(FileText(dir + "/streamed.csv"), FileText(dir + "/recorded.csv"));
   EXPECT_EQ(SummaryJson(fleet, options, streamed), SummaryJson(fleet, options, recorded));
+  std::filesystem::remove_all(dir);
+}
+
+// Under packets too, and only there the header ends with the drones' age columns.
+TEST(SimulationTest, StreamedCsvOverPacketsHasTheAgeColumns) {
+  SimulationOptions options;
+  options.duration_s = 1;
+  const std::string dir = ::testing::TempDir() + "/simulation_test_aoi";
+  std::filesystem::create_directories(dir);
+  const Fleet fleet = PentagonWithPackets(20, "bernoulli:0.2:2", "none", 1);
+  WriteTelemetryCsv(Simulate(fleet, options).telemetry, dir + "/recorded.csv");
+  TelemetryCsvWriter writer(dir + "/streamed.csv", "--telemetry");
+  Simulate(fleet, options, writer);
+  writer.Commit();
+  const std::string packets = FileText(dir + "/streamed.csv");
+  EXPECT_EQ(packets, FileText(dir + "/recorded.csv"));
+  const std::string header = packets.substr(0, packets.find('\n'));
+  EXPECT_TRUE(
+      header.ends_with(",d4_thrust_rate,d5_x,d5_y,d5_theta,d5_v,d5_omega,d5_F,d5_torque,"
+                       "d5_thrust_rate,d1_aoi,d1_lost,d2_aoi,d2_lost,d3_aoi,d3_lost,d4_aoi,"
+                       "d4_lost,d5_aoi,d5_lost"))
+      << header;
+  // The twin: the continuous flight's header stops at the last drone's thrust rate.
+  WriteTelemetryCsv(Simulate(LoadFleet(kPentagon), options).telemetry, dir + "/continuous.csv");
+  const std::string continuous = FileText(dir + "/continuous.csv");
+  EXPECT_TRUE(continuous.substr(0, continuous.find('\n')).ends_with(",d5_torque,d5_thrust_rate"));
   std::filesystem::remove_all(dir);
 }
 

@@ -97,7 +97,9 @@ class SimulationResult:
     summary:     dict, exactly what `formation run` writes to summary.json
     diverged:    summary["diverged"] (a diverged flight is a result, not an exception)
     columns:     the telemetry CSV's columns: t, tau, then N_x, N_y, N_theta, N_v, N_omega, N_F,
-                 N_torque, N_thrust_rate per drone N (SI units, theta in rad)
+                 N_torque, N_thrust_rate per drone N (SI units, theta in rad), then over packets
+                 N_aoi, N_lost per drone N (largest age of information over N's in-links [s],
+                 packets lost on them so far)
     array:       float64 numpy array, one row per sample, in `columns` order
     t, tau:      1-D arrays [s]
     states:      float64 array (samples, drones, 8): x, y, theta, v, omega, F, torque,
@@ -126,7 +128,8 @@ class SimulationResult:
 
     @property
     def states(self):
-        return self.array[:, 2:].reshape(len(self.array), len(self.drone_names), 8)
+        n = len(self.drone_names)
+        return self.array[:, 2 : 2 + 8 * n].reshape(len(self.array), n, 8)
 
     @property
     def telemetry(self):

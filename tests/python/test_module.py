@@ -58,6 +58,7 @@ def test_simulate_gives_the_clis_summary(pentagon, formation_cli, tmp_path):
     assert list(frame.columns) == rows[0]
     assert all(dtype == np.float64 for dtype in frame.dtypes)
     assert result.array.dtype == np.float64
+    assert not any(c.endswith(("_aoi", "_lost")) for c in result.columns)  # continuous reading
     assert result.array.shape == (len(rows) - 1, 2 + 8 * 5)
     np.testing.assert_allclose(result.array, np.array(rows[1:], dtype=float), rtol=1e-6, atol=1e-9)
     assert result.states.shape == (len(rows) - 1, 5, 8)
@@ -109,6 +110,16 @@ def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
     assert completed.returncode == 0, completed.stderr
     assert result.summary == json.loads((tmp_path / "summary.json").read_text())
     assert result.summary["network"]["packets_lost"] > 0
+    # The age-of-information columns, as in the CSV: after the drones' states, N_aoi, N_lost.
+    csv_frame = pandas.read_csv(tmp_path / "run.csv")
+    assert list(result.telemetry.columns) == list(csv_frame.columns)
+    assert result.columns[-10:] == [f"d{i}_{c}" for i in range(1, 6) for c in ("aoi", "lost")]
+    assert np.allclose(result.telemetry.to_numpy(), csv_frame.to_numpy(), rtol=1e-11, atol=1e-12)
+    lost = sum(result.telemetry[f"d{i}_lost"].iloc[-1] for i in range(1, 6))
+    assert lost == result.summary["network"]["packets_lost"]
+    # sin2:0.15 latency + 20 ms jitter + (K + 1) / f: the hard bound of link.h.
+    assert result.telemetry["d2_aoi"].max() <= 0.15 + 0.02 + 3 / 20 + 1e-12
+    assert result.states.shape == (len(result.array), 5, 8)
 
 
 def test_bad_network_raises_with_the_cli_message(pentagon):
