@@ -124,7 +124,10 @@ FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
   }
 
   mjv_defaultScene(&scene_);
-  mjv_makeScene(m, &scene_, m->ngeom + kExtraGeomsPerDrone * fleet.size() + 16);
+  int links = 0;
+  for (const std::vector<int>& heard : fleet.topology.neighbours) links += heard.size();
+  // Four geoms a link (its glow, its shaft and its head's two strokes) under packets.
+  mjv_makeScene(m, &scene_, m->ngeom + kExtraGeomsPerDrone * fleet.size() + 4 * links + 16);
   mjr_defaultContext(&context_);
   mjr_makeContext(m, &context_, FontScaleFor(height));
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -200,6 +203,17 @@ void MakeDisc(mjvGeom* g, const Eigen::Vector2d& c, double z, double radius, dou
 }
 
 }  // namespace
+
+Rgba AgeColour(double fraction) {
+  const float f =
+      static_cast<float>(std::clamp(std::isfinite(fraction) ? fraction : 1.0, 0.0, 1.0));
+  constexpr Rgba kFresh = {0.0f, 0.7f, 0.15f, 1}, kHalf = {0.9f, 0.72f, 0.0f, 1},
+                 kOld = {0.85f, 0.0f, 0.0f, 1};
+  const Rgba& a = f < 0.5f ? kFresh : kHalf;
+  const Rgba& b = f < 0.5f ? kHalf : kOld;
+  const float w = f < 0.5f ? 2 * f : 2 * f - 1;
+  return {a[0] + (b[0] - a[0]) * w, a[1] + (b[1] - a[1]) * w, a[2] + (b[2] - a[2]) * w, 1};
+}
 
 double FleetRenderer::DroneScale(int drone, double distance) const {
   const double wanted = kDroneScreenRadius * distance / std::max(1e-6, extents_[drone]);
@@ -293,21 +307,90 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
   }
 }
 
+void FleetRenderer::AddLinks(const FrameState& state) {
+  const TelemetrySample& sample = state.sample;
+  const int n = fleet_.size();
+  if (static_cast<int>(sample.network.size()) != n || static_cast<int>(sample.drones.size()) != n) {
+    return;
+  }
+  const double distance = state.camera.distance;
+  // Half as wide as a trail, so that a link reads at any zoom; a glow six times as wide.
+  const double half_width = 0.5 * std::min(std::max(0.35, 0.0045 * distance), 0.15 * slot_spacing_);
+  const double red = state.aoi_red_s > 0 ? state.aoi_red_s : 1.0;
+  std::vector<Eigen::Vector2d> positions(n);
+  std::vector<double> radii(n), heights(n);
+  for (int i = 0; i < n; ++i) {
+    positions[i] = {sample.drones[i].x, sample.drones[i].y};
+    const double scale = DroneScale(i, distance);
+    radii[i] = 1.1 * scale * extents_[i];
+    heights[i] = data_->xpos[3 * fleet_.drones[i].body + 2] - scale * depths_[i] - 0.3;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Rgba colour = AgeColour(sample.network[i].aoi / red);
+    const double flash = i < static_cast<int>(state.loss_flash.size()) ? state.loss_flash[i] : 0;
+    for (int j : fleet_.topology.neighbours[i]) {
+      const Eigen::Vector2d d = positions[i] - positions[j];
+      const double length = d.norm();
+      if (length <= radii[i] + radii[j]) continue;  // overlapping drones: nothing to show
+      const Eigen::Vector2d u = d / length;
+      // Shifted to its right, so that the two links of a pair that hear each other stay apart.
+      const Eigen::Vector2d side = 2 * half_width * Eigen::Vector2d(u.y(), -u.x());
+      const Eigen::Vector2d from = positions[j] + radii[j] * u + side;
+      const Eigen::Vector2d to = positions[i] - radii[i] * u + side;
+      const double z = std::min(heights[i], heights[j]) - 0.1;  // above the trails and ghosts
+      if (flash > 0) {
+        mjvGeom* glow = NewGeom();
+        if (glow == nullptr) return;
+        MakeRibbon(glow, from, to, z - 0.02, 6 * half_width, 0.03,
+                   {1, 1, 1, static_cast<float>(0.85 * flash)});
+      }
+      // The arrow: a flat shaft and a chevron at the receiver, lit by their own colour (the
+      // scene's light would shade them like the ground).
+      const Eigen::Vector2d back = -u;
+      const double head = std::min(6 * half_width, 0.4 * (to - from).norm());
+      const Eigen::Vector2d normal(-u.y(), u.x());
+      const Eigen::Vector2d barbs[2] = {to + head * (0.9 * back + 0.45 * normal),
+                                        to + head * (0.9 * back - 0.45 * normal)};
+      const std::pair<Eigen::Vector2d, Eigen::Vector2d> strokes[3] = {
+          {from, to}, {barbs[0], to}, {barbs[1], to}};
+      for (const auto& [a, b] : strokes) {
+        mjvGeom* g = NewGeom();
+        if (g == nullptr) return;
+        MakeRibbon(g, a, b, z, half_width, 0.04, colour);
+        g->emission = 0.25f;
+      }
+    }
+  }
+}
+
 void FleetRenderer::DrawHud(const FrameState& state) {
   const mjrRect viewport = {0, 0, width_, height_};
   const FormationMetrics& m = state.metrics;
+  // Over packets tau is the largest age of information over the links.
+  const bool packets = !state.sample.network.empty();
   char values[256];
   if (HudLines(height_) == 5) {
     std::snprintf(values, sizeof(values), "%.2f s\n%.3f s\n%.2f m\n%.2f m/s\n%.2f deg", state.t,
                   state.sample.tau, m.formation_error_m, m.speed_spread_mps, m.heading_spread_deg);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
-                "Time\nDelay tau\nFormation error\nSpeed spread\nHeading spread", values,
-                &context_);
+                packets ? "Time\nMax age of info\nFormation error\nSpeed spread\nHeading spread"
+                        : "Time\nDelay tau\nFormation error\nSpeed spread\nHeading spread",
+                values, &context_);
   } else {  // small frames: the same numbers on three lines
     std::snprintf(values, sizeof(values), "%.2f s, %.3f s\n%.2f m\n%.1f m/s, %.1f deg", state.t,
                   state.sample.tau, m.formation_error_m, m.speed_spread_mps, m.heading_spread_deg);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "t, tau\nError\nSpread", values,
-                &context_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
+                packets ? "t, age\nError\nSpread" : "t, tau\nError\nSpread", values, &context_);
+  }
+  if (packets && state.aoi_red_s > 0) {
+    // The links' colour key, bottom left (the camera keeps drones off the top band only, but
+    // one short line rarely hides one).
+    char key[160];
+    std::snprintf(key, sizeof(key),
+                  "Link age of information: green 0 s, yellow %.3f s, red %.3f s\n"
+                  "White glow: a packet to the receiver was lost",
+                  0.5 * state.aoi_red_s, state.aoi_red_s);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, key, "", &context_);
   }
 }
 
@@ -333,7 +416,10 @@ void FleetRenderer::Render(const FrameState& state) {
   camera_.elevation = state.camera.elevation_deg;
   mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   ScaleDrones(state.camera.distance);
-  if (quality_.markers) AddMarkers(state);
+  if (quality_.markers) {
+    AddMarkers(state);
+    AddLinks(state);
+  }
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   if (quality_.hud) DrawHud(state);

@@ -1,6 +1,9 @@
 // Draws one frame of the fleet with MuJoCo's renderer into its offscreen buffer: the drones at
 // their telemetry pose, their trails, ghost markers on the target slots, a marker disc under
-// each drone (so it stays visible when the camera is far) and the HUD.
+// each drone (so it stays visible when the camera is far) and the HUD. A fleet over packets
+// (the telemetry's N_aoi, N_lost columns) also shows its network: each link j -> i as an arrow
+// from sender to receiver, coloured by the receiver's age of information (AgeColour), with a
+// white glow that flashes when a packet on the receiver's in-links was lost (docs/rendering.md).
 #ifndef FORMATION_RENDER_FLEET_RENDERER_H_
 #define FORMATION_RENDER_FLEET_RENDERER_H_
 
@@ -54,6 +57,10 @@ void CheckOffscreenBuffer(const Fleet& fleet, int width, int height);
 // heading spreads: on five lines, or on three below 400 px.
 double HudHeightFraction(int height);
 
+// The colour of a link whose age of information is `fraction` of FrameState::aoi_red_s: green
+// (fresh) at 0, yellow at 0.5, red at 1 and beyond.
+Rgba AgeColour(double fraction);
+
 class FleetRenderer {
  public:
   // Needs an OpenGL context current on this thread (OsMesaContext). Works on its own copy of
@@ -82,6 +89,7 @@ class FleetRenderer {
   double DroneScale(int drone, double distance) const;
   void ScaleDrones(double distance);
   void AddMarkers(const FrameState& state);
+  void AddLinks(const FrameState& state);
   void DrawHud(const FrameState& state);
   mjvGeom* NewGeom();
 

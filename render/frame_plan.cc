@@ -146,7 +146,40 @@ TelemetrySample InterpolateTelemetry(const Telemetry& telemetry, double t) {
     r.torque = Lerp(p.torque, q.torque, alpha);
     r.thrust_rate = Lerp(p.thrust_rate, q.thrust_rate, alpha);
   }
+  if (a.network.size() == a.drones.size() && b.network.size() == a.drones.size()) {
+    out.network.resize(a.network.size());
+    for (size_t i = 0; i < a.network.size(); ++i) {
+      // A count does not interpolate: the losses up to the earlier sample.
+      out.network[i] = {Lerp(a.network[i].aoi, b.network[i].aoi, alpha),
+                        alpha < 1.0 ? a.network[i].lost : b.network[i].lost};
+    }
+  }
   return out;
+}
+
+std::vector<double> LossFlash(const Telemetry& telemetry, double t, double flash_s) {
+  const auto& s = telemetry.samples;
+  if (s.empty() || s.front().network.empty()) return {};
+  const size_t n = s.front().network.size();
+  std::vector<double> flash(n, 0.0);
+  // The samples at or before t, latest first, back to t - flash_s.
+  size_t k = static_cast<size_t>(
+      std::upper_bound(s.begin(), s.end(), t,
+                       [](double value, const TelemetrySample& x) { return value < x.t; }) -
+      s.begin());
+  std::vector<bool> found(n, false);
+  for (; k >= 2 && s[k - 1].t > t - flash_s; --k) {
+    const TelemetrySample& now = s[k - 1];
+    const TelemetrySample& before = s[k - 2];
+    if (now.network.size() != n || before.network.size() != n) break;
+    for (size_t i = 0; i < n; ++i) {
+      if (!found[i] && now.network[i].lost > before.network[i].lost) {
+        found[i] = true;
+        flash[i] = std::clamp(1.0 - (t - now.t) / flash_s, 0.0, 1.0);
+      }
+    }
+  }
+  return flash;
 }
 
 int FrameCount(double duration, double fps) {

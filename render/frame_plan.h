@@ -82,14 +82,26 @@ std::vector<Eigen::Vector2d> TrailPoints(const Telemetry& telemetry, int drone, 
 std::vector<int> SimplifyPolyline(const std::vector<Eigen::Vector2d>& points, double tolerance,
                                   int max_span);
 
+// How long a drone's in-links flash after a packet on them was lost [s], when the broadcast
+// period is not known (RenderOptions::loss_flash_s). Short: at 20 % loss and 20 Hz a link loses
+// four packets a second, and a longer flash would hardly ever go out.
+inline constexpr double kLossFlashS = 0.1;
+
+// Per drone, how brightly its in-links flash at t: 1 - (t - t_loss) / flash_s for the latest
+// sample at or before t (and after t - flash_s) whose N_lost count rose over the sample before
+// it, 0 if none; empty when the telemetry has no network samples (continuous reading).
+std::vector<double> LossFlash(const Telemetry& telemetry, double t, double flash_s);
+
 // Everything frame-specific that the renderer draws.
 struct FrameState {
   double t = 0;
-  TelemetrySample sample;  // interpolated at t
+  TelemetrySample sample;  // interpolated at t (network: aoi interpolated, lost of the earlier)
   CameraPose camera;
   std::vector<std::vector<Eigen::Vector2d>> trails;  // per drone, oldest first
   std::vector<Eigen::Vector2d> slots;                // target slot of each drone
   FormationMetrics metrics;
+  std::vector<double> loss_flash;  // per drone (LossFlash; set by the replay, not MakeFrameState)
+  double aoi_red_s = 0;            // the age drawn red (RenderOptions::aoi_red_s)
 };
 
 struct TrailSettings {

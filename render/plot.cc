@@ -21,7 +21,9 @@
 #include <utility>
 
 #include "errors.h"
+#include "link.h"
 #include "metrics.h"
+#include "network.h"
 #include "plstream.h"
 
 namespace formation {
@@ -101,6 +103,28 @@ Eigen::Vector2d JsonPoint(const json& value, const std::string& where) {
   return {JsonNumber(value[0], where), JsonNumber(value[1], where)};
 }
 
+// The network's worst-case age of information from the summary's `network` and `delay`.
+std::optional<double> WorstCaseAgeOf(const json& network, const json& summary,
+                                     const std::string& file) {
+  const std::string where = file + ": key 'network'";
+  auto text = [&](const json& object, const char* name, const std::string& at) {
+    const auto it = object.find(name);
+    if (it == object.end() || !it->is_string()) {
+      throw InputError(at + ": expected the text '" + name + "'");
+    }
+    return it->get<std::string>();
+  };
+  if (!network.is_object() || !network.contains("broadcast_rate_hz")) {
+    throw InputError(where + ": expected an object with 'broadcast_rate_hz', 'loss' and 'jitter'");
+  }
+  NetworkSpec spec;
+  spec.broadcast_rate_hz = JsonNumber(network["broadcast_rate_hz"], where + ".broadcast_rate_hz");
+  spec.loss = ParseLossSpec(text(network, "loss", where), where + ".loss");
+  spec.jitter = ParseJitterSpec(text(network, "jitter", where), where + ".jitter");
+  const DelayLaw delay = ParseDelayLaw(text(summary, "delay", file), file + ": key 'delay'");
+  return WorstCaseAge(spec, delay.peak());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Data helpers.
 
@@ -153,6 +177,11 @@ void DrawGlyph(plstream& pls, double x, double y, const char* glyph) {
 struct Series {
   std::vector<double> t, tau_ms, formation_error;
   std::vector<std::vector<double>> x, y, v, theta_deg, slot_error;
+  // Over packets: per drone, the largest age of information in each of about kAgeBins bins of
+  // time (a 100 Hz sawtooth of five drones is a solid band), at the bins' centres; the fleet's
+  // mean age per bin.
+  std::vector<double> age_t, mean_age_ms;
+  std::vector<std::vector<double>> max_age_ms;
   std::vector<Eigen::Vector2d> final_slots;  // slot positions at the last sample
 };
 
@@ -166,12 +195,45 @@ void Validate(const FigureInputs& in) {
                      std::to_string(n) + " drones");
   }
   for (size_t k = 0; k < tel.samples.size(); ++k) {
+    const size_t ages = tel.samples[k].network.size();
+    if (ages != (tel.packets ? n : 0)) {
+      std::ostringstream message;
+      message << "telemetry: sample " << k << " (t=" << tel.samples[k].t << ") has " << ages
+              << " drones' ages of information, expected " << (tel.packets ? n : 0);
+      throw InputError(message.str());
+    }
     if (tel.samples[k].drones.size() != n) {
       std::ostringstream message;
       message << "telemetry: sample " << k << " (t=" << tel.samples[k].t << ") has "
               << tel.samples[k].drones.size() << " drones, expected " << n;
       throw InputError(message.str());
     }
+  }
+}
+
+constexpr int kAgeBins = 120;
+
+void BinAges(const Telemetry& tel, Series& s) {
+  const size_t n = tel.drone_names.size();
+  const double t0 = tel.samples.front().t, span = tel.samples.back().t - t0;
+  const int bins = span > 0 ? std::min<int>(kAgeBins, tel.samples.size()) : 1;
+  const double width = span > 0 ? span / bins : 1.0;
+  s.max_age_ms.assign(n, std::vector<double>(bins, NAN));
+  std::vector<double> sum(bins, 0.0);
+  std::vector<int> count(bins, 0);
+  for (const TelemetrySample& sample : tel.samples) {
+    const int b = std::clamp(static_cast<int>((sample.t - t0) / width), 0, bins - 1);
+    for (size_t i = 0; i < n; ++i) {
+      const double age_ms = sample.network[i].aoi * 1e3;
+      double& top = s.max_age_ms[i][b];
+      top = std::isnan(top) ? age_ms : std::max(top, age_ms);
+      sum[b] += age_ms;
+      ++count[b];
+    }
+  }
+  for (int b = 0; b < bins; ++b) {
+    s.age_t.push_back(t0 + (b + 0.5) * width);
+    s.mean_age_ms.push_back(count[b] ? sum[b] / count[b] : NAN);
   }
 }
 
@@ -184,6 +246,7 @@ Series Extract(const FigureInputs& in) {
   s.v.resize(n);
   s.theta_deg.resize(n);
   s.slot_error.resize(n);
+  if (tel.packets) BinAges(tel, s);
   for (const TelemetrySample& sample : tel.samples) {
     s.t.push_back(sample.t);
     s.tau_ms.push_back(sample.tau * 1e3);
@@ -508,6 +571,7 @@ std::string TrajectoryFigure(const FigureInputs& in, const Series& s, const fs::
 
 struct TimePlot {
   std::string file, title, ylabel;
+  const std::vector<double>* t = nullptr;  // the curves' times; nullptr: the samples'
   const std::vector<std::vector<double>>* per_drone = nullptr;  // one curve per drone
   std::vector<double> overlay;                                  // optional black curve
   std::string overlay_label;
@@ -560,6 +624,7 @@ std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& 
     if (plot.reference) y.Add(*plot.reference);
     y = y.Padded(0.05);
   }
+  const std::vector<double>& times = plot.t ? *plot.t : s.t;
   Range t = RangeOf(s.t);
   if (t.Empty() || t.hi <= t.lo) t = t.Padded(0);
 
@@ -581,12 +646,12 @@ std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& 
   if (halo) {
     pls.col0(kHalo);
     pls.width(9.0);
-    DrawPolyline(pls, s.t, curves.back());
+    DrawPolyline(pls, times, curves.back());
   }
   for (size_t i = 0; i < n; ++i) {
     pls.col0(DroneColourIndex(i));
     pls.width(2.0);
-    DrawPolyline(pls, s.t, curves[i]);
+    DrawPolyline(pls, times, curves[i]);
     legend.push_back({in.telemetry.drone_names[i], DroneColourIndex(i), true, 1, 2.0, nullptr});
   }
   if (halo) {
@@ -594,7 +659,7 @@ std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& 
   } else if (!plot.overlay.empty()) {
     pls.col0(kInk);
     pls.width(2.0);
-    DrawPolyline(pls, s.t, curves.back());
+    DrawPolyline(pls, times, curves.back());
     legend.push_back({plot.overlay_label, kInk, true, 1, 2.0, nullptr});
   }
   if (plot.reference) legend.push_back({plot.reference_label, kMuted, true, 2, 1.5, nullptr});
@@ -686,6 +751,9 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
   }
   in.target_velocity =
       JsonPoint(key("target_velocity", "[vx, vy] in m/s"), file + ": key 'target_velocity'");
+  if (const auto network = summary.find("network"); network != summary.end()) {
+    in.worst_case_age_s = WorstCaseAgeOf(*network, summary, file);
+  }
   in.telemetry = std::move(telemetry);
   return in;
 }
@@ -747,6 +815,24 @@ std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string&
   delay_plot.overlay = s.tau_ms;
   delay_plot.overlay_label = "τ(t)";
   paths.push_back(TimeFigure(in, s, delay_plot, dir));
+
+  if (!s.max_age_ms.empty()) {
+    const double bin = s.age_t.size() > 1 ? s.age_t[1] - s.age_t[0] : 0;
+    TimePlot aoi_plot = NewTimePlot(
+        "age_of_information.png",
+        "Age of information: each drone's largest over its in-links per " + Fixed(bin, 2) + " s",
+        "age of information [ms]");
+    aoi_plot.t = &s.age_t;
+    aoi_plot.per_drone = &s.max_age_ms;
+    aoi_plot.overlay = s.mean_age_ms;
+    aoi_plot.overlay_label = "fleet mean";
+    if (in.worst_case_age_s) {
+      aoi_plot.reference = *in.worst_case_age_s * 1e3;
+      aoi_plot.reference_label = "bound " + Compact(*aoi_plot.reference) + " ms";
+      // l_max + (K + 1) / f, link.h
+    }
+    paths.push_back(TimeFigure(in, s, aoi_plot, dir));
+  }
   return paths;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct FigureInputs {
   // Each drone's colour in the model (drone_colours.h), in telemetry drone order; empty: a
   // fixed palette.
   std::vector<std::array<std::uint8_t, 3>> colours;
+  // Over packets with a burst cap: the hard bound l_max + (K + 1) / f on the age of information
+  // (link.h), from the summary's `delay` and `network`; nullopt otherwise.
+  std::optional<double> worst_case_age_s;
 };
 
 // Figure size in pixels.
@@ -33,7 +37,9 @@ inline constexpr int kFigureHeight = 800;
 std::string DefaultSummaryPath(const std::string& telemetry_csv);
 
 // Reads `offsets` ([[x, y], ...] in drone order), `target_velocity` ([vx, vy]) and, if present,
-// `colours` ([[r, g, b], ...] in [0, 1], the model's drone colours) from the run's summary JSON. If
+// `colours` ([[r, g, b], ...] in [0, 1], the model's drone colours) and `network` (its
+// `broadcast_rate_hz`, `loss` and `jitter` with the run's `delay`: the worst-case age) from the
+// run's summary JSON. If
 // the summary has `drones` (names), the offsets are matched to the telemetry's drones by name.
 // Throws InputError naming the file and the key on any problem.
 FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_json);
@@ -42,7 +48,10 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
 FigureInputs LoadFigureInputs(const std::string& telemetry_csv, const std::string& summary_json);
 
 // Writes the five figures into out_dir (created if missing) and returns their paths, in order:
-// trajectories.png, speed.png, heading.png, formation_error.png, delay.png. Each PNG is written
+// trajectories.png, speed.png, heading.png, formation_error.png, delay.png, and a sixth,
+// age_of_information.png, when the telemetry has the N_aoi columns of a fleet over packets
+// (each drone's largest age over its in-links, with the worst-case bound as a dashed line when
+// the network has one). Each PNG is written
 // to a temporary name in out_dir and renamed into place. Throws InputError if out_dir cannot be
 // created or written, or if the inputs are inconsistent (no samples, drone counts that differ).
 std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string& out_dir);

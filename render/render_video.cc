@@ -179,6 +179,11 @@ void CheckSample(const Fleet& fleet, const TelemetrySample& s, double* previous)
                      std::to_string(s.drones.size()) + " drones, the fleet " +
                      std::to_string(fleet.size()));
   }
+  if (!s.network.empty() && s.network.size() != s.drones.size()) {
+    throw InputError("telemetry: the sample at t = " + std::to_string(s.t) + " has " +
+                     std::to_string(s.network.size()) + " drones' ages of information for " +
+                     std::to_string(s.drones.size()) + " drones");
+  }
   for (size_t i = 0; i < s.drones.size(); ++i) {
     const DroneSample& d = s.drones[i];
     if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.theta)) {
@@ -251,6 +256,7 @@ struct ReplayPlan {
   double t0 = 0;
   int count = 0;
   std::vector<CameraPose> camera;
+  double max_aoi_s = 0;  // the largest age of information in the telemetry (0 without)
 };
 
 ReplayPlan PlanReplay(const Fleet& fleet, const OpenTelemetry& open, const RenderOptions& options) {
@@ -258,10 +264,12 @@ ReplayPlan PlanReplay(const Fleet& fleet, const OpenTelemetry& open, const Rende
   const TelemetryPass pass = open();
   CheckDroneNames(fleet, pass.drone_names);
   double previous = -INFINITY;
-  TelemetryWindow window(pass.next,
-                         [&](const TelemetrySample& s) { CheckSample(fleet, s, &previous); });
-  window.ReadPast(-INFINITY);  // the first sample
   ReplayPlan plan;
+  TelemetryWindow window(pass.next, [&](const TelemetrySample& s) {
+    CheckSample(fleet, s, &previous);
+    for (const DroneNetworkSample& n : s.network) plan.max_aoi_s = std::max(plan.max_aoi_s, n.aoi);
+  });
+  window.ReadPast(-INFINITY);  // the first sample
   plan.t0 = window.first_time();
   const CameraSettings settings = CameraSettingsFor(fleet, options);
   const double h = kCameraVelocityHalfWindowS;
@@ -311,6 +319,9 @@ void ValidateRenderOptions(const Fleet& fleet, const RenderOptions& options) {
   if (options.duration > 0 && FrameCount(options.duration, options.fps) < 1) {
     throw InputError("--duration: " + std::to_string(options.duration) +
                      " s is too short for one frame at " + std::to_string(options.fps) + " fps");
+  }
+  if (!(options.loss_flash_s > 0) || !(options.aoi_red_s >= 0)) {
+    throw InputError("render: the loss flash must last > 0 s and the red age be >= 0 s");
   }
   if (options.render_threads < 0 || options.max_frames_in_flight < 0) {
     throw InputError("render threads and frames in flight must not be negative");
@@ -378,7 +389,9 @@ RenderStats RenderReplay(const Fleet& fleet, const OpenTelemetry& open,
     window.ReadPast(t);
     FrameState state = MakeFrameState(window.telemetry(), fleet.offsets, fleet.target_velocity, t,
                                       plan.camera[k], options.trails);
-    window.DropBefore(t - options.trails.length_s);
+    state.aoi_red_s = options.aoi_red_s > 0 ? options.aoi_red_s : plan.max_aoi_s;
+    state.loss_flash = LossFlash(window.telemetry(), t, options.loss_flash_s);
+    window.DropBefore(t - std::max(options.trails.length_s, options.loss_flash_s));
     return state;
   };
   FramePipeline pipeline(count, capacity, static_cast<size_t>(options.width) * options.height * 3,

@@ -31,6 +31,13 @@ struct RenderOptions {
   double duration = 0;    // seconds from the start of the telemetry; 0 = all of it
   RenderQuality quality;  // default: no multisampling, no shadows (see fleet_renderer.h)
   TrailSettings trails;
+  // Over packets, the age of information drawn red on the links (fleet_renderer.h): the network's
+  // worst-case age when it has one (render sets it from the flight, link.h); 0: the largest age
+  // in the telemetry.
+  double aoi_red_s = 0;
+  // How long a receiver's in-links glow after a packet on them was lost: render sets one
+  // broadcast period, 1/f, so that a link glows for the fraction of the time its loss rate says.
+  double loss_flash_s = kLossFlashS;
   double camera_elevation_deg = -55;
   // The encoder competes with the renderer for two cores, so it is the cheapest x264 that
   // still looks right: ultrafast with the deblocking filter back (no blocking at crf 23),

@@ -46,6 +46,38 @@ TEST(FramePlanTest, InterpolatesLinearlyBetweenTheBracketingSamples) {
   EXPECT_DOUBLE_EQ(InterpolateTelemetry(t, 9.0).drones[0].x, 4.0);  // and after the end
 }
 
+// Over packets the age interpolates and the loss count holds the earlier sample's.
+TEST(FramePlanTest, InterpolatesTheAgeAndHoldsTheLossCount) {
+  Telemetry t = TwoSamples();
+  t.samples[0].network = {{0.02, 3}};
+  t.samples[1].network = {{0.06, 4}};
+  const TelemetrySample mid = InterpolateTelemetry(t, 1.25);
+  ASSERT_EQ(mid.network.size(), 1u);
+  EXPECT_DOUBLE_EQ(mid.network[0].aoi, 0.03);
+  EXPECT_EQ(mid.network[0].lost, 3);
+  EXPECT_EQ(InterpolateTelemetry(t, 2.0).network[0].lost, 4);
+  EXPECT_TRUE(InterpolateTelemetry(TwoSamples(), 1.25).network.empty());  // continuous reading
+}
+
+// A receiver's links flash for flash_s after the sample at which its loss count rose.
+TEST(FramePlanTest, LossFlashFadesAfterTheSampleWhereALossShows) {
+  Telemetry t;
+  t.drone_names = {"a", "b"};
+  for (int k = 0; k <= 20; ++k) {
+    TelemetrySample s;
+    s.t = 0.01 * k;
+    s.drones.resize(2);
+    s.network = {{0.05, k >= 10 ? 1 : 0}, {0.05, 0}};  // a loses a packet at t = 0.1
+    t.samples.push_back(s);
+  }
+  EXPECT_DOUBLE_EQ(LossFlash(t, 0.1, 0.05)[0], 1.0);
+  EXPECT_NEAR(LossFlash(t, 0.12, 0.05)[0], 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(LossFlash(t, 0.16, 0.05)[0], 0.0);  // out again after flash_s
+  EXPECT_DOUBLE_EQ(LossFlash(t, 0.09, 0.05)[0], 0.0);  // nothing before the loss
+  EXPECT_DOUBLE_EQ(LossFlash(t, 0.12, 0.05)[1], 0.0);  // b lost nothing
+  EXPECT_TRUE(LossFlash(TwoSamples(), 1.5, 0.05).empty());
+}
+
 TEST(FramePlanTest, FrameCountCoversTheDurationAtTheFrameRate) {
   EXPECT_EQ(FrameCount(3.0, 30), 90);
   EXPECT_EQ(FrameCount(60.0, 30), 1800);

@@ -157,6 +157,43 @@ TEST(PlotTest, WritesFiveReadableFigures) {
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 5);
 }
 
+// A fleet over packets at 20 Hz: each drone's age a sawtooth from 10 ms, one loss in ten.
+FigureInputs SyntheticPacketRun() {
+  FigureInputs in = SyntheticRun(2.0, 0.01);
+  in.telemetry.packets = true;
+  for (TelemetrySample& sample : in.telemetry.samples) {
+    const long k = std::lround(sample.t / 0.05);
+    for (int i = 0; i < 5; ++i) {
+      const bool lost = (k + 2 * i) % 10 == 0;
+      const double age = 0.01 + std::fmod(sample.t, 0.05) + (lost ? 0.05 : 0.0);
+      sample.network.push_back({age, (k + 2 * i) / 10});
+    }
+  }
+  in.worst_case_age_s = 0.18;
+  return in;
+}
+
+TEST(PlotTest, OverPacketsASixthFigureShowsTheAgeOfInformation) {
+  TempDir tmp{"plot_test"};
+  const FigureInputs in = SyntheticPacketRun();
+  const std::vector<std::string> paths = WriteFigures(in, tmp.path().string());
+  ASSERT_EQ(paths.size(), 6u);
+  EXPECT_EQ(fs::path(paths[5]), tmp.path() / "age_of_information.png");
+  ExpectReadableFigure(paths[5], true, in);
+  // The twin: the same flight without its network has the five figures only.
+  FigureInputs continuous = in;
+  continuous.telemetry.packets = false;
+  for (TelemetrySample& sample : continuous.telemetry.samples) sample.network.clear();
+  TempDir other{"plot_test"};
+  EXPECT_EQ(WriteFigures(continuous, other.path().string()).size(), 5u);
+  // A sample without its ages is refused before any figure.
+  FigureInputs broken = in;
+  broken.telemetry.samples[7].network.clear();
+  TempDir third{"plot_test"};
+  EXPECT_THROW(WriteFigures(broken, third.path().string()), InputError);
+  EXPECT_TRUE(fs::is_empty(third.path()));
+}
+
 TEST(PlotTest, SerializesConcurrentCallsAndRewrites) {
   TempDir tmp{"plot_test"};
   const FigureInputs in = SyntheticRun(1.0, 0.05);
@@ -280,6 +317,32 @@ TEST(PlotSummaryTest, ReadsTelemetryCsvAndTheSummaryBesideIt) {
   EXPECT_EQ(in.telemetry.drone_names, run.telemetry.drone_names);
   EXPECT_EQ(in.offsets.size(), 5u);
   EXPECT_THROW(LoadFigureInputs(csv, (tmp.path() / "missing.json").string()), InputError);
+}
+
+// The worst-case age l_max + (K + 1) / f from the summary's delay and network.
+TEST(PlotSummaryTest, ReadsTheNetworksWorstCaseAge) {
+  TempDir tmp{"plot_test"};
+  auto with_network = [&](const std::string& name, const std::string& loss) {
+    std::string text = Summary("", kOffsets);
+    text.replace(
+        text.find("\"delay\": {\"kind\": \"sin2\"}"), std::string::npos,
+        "\"delay\": \"const:0.01\", \"network\": {\"broadcast_rate_hz\": 20, \"loss\": \"" + loss +
+            "\", \"jitter\": \"uniform:0:0.02\"}}");
+    return WriteText(tmp.path() / name, text);
+  };
+  const Telemetry telemetry = SyntheticRun(0.2).telemetry;
+  const FigureInputs capped =
+      LoadFigureInputs(telemetry, with_network("a.json", "bernoulli:0.2:2"));
+  ASSERT_TRUE(capped.worst_case_age_s);
+  EXPECT_NEAR(*capped.worst_case_age_s, 0.01 + 0.02 + 3 / 20.0, 1e-12);
+  // The twins: no burst cap, no bound; no network, no bound; a bad loss names the key.
+  EXPECT_FALSE(
+      LoadFigureInputs(telemetry, with_network("b.json", "bernoulli:0.2")).worst_case_age_s);
+  EXPECT_FALSE(LoadFigureInputs(telemetry, WriteText(tmp.path() / "c.json", Summary("", kOffsets)))
+                   .worst_case_age_s);
+  const std::string bad = with_network("d.json", "bernoulli:2");
+  const std::string message = InputErrorOf([&] { LoadFigureInputs(telemetry, bad); });
+  EXPECT_NE(message.find("'network'.loss"), std::string::npos) << message;
 }
 
 TEST(PlotSummaryTest, RejectsMissingOrMalformedKeysNamingFileAndKey) {

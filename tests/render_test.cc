@@ -188,6 +188,56 @@ TEST_F(RenderTest, ReplayFromABrokenCsvIsRefusedBeforeTheVideo) {
   EXPECT_EQ(entries, 1);  // the CSV alone
 }
 
+// The synthetic flight as if over packets: every drone's age at `aoi` s, and each drone's loss
+// count rising at t = loss_at (none if negative).
+Telemetry WithNetwork(const Telemetry& telemetry, double aoi, double loss_at) {
+  Telemetry out = telemetry;
+  out.packets = true;
+  for (TelemetrySample& s : out.samples) {
+    s.network.assign(s.drones.size(), {aoi, loss_at >= 0 && s.t >= loss_at ? 1 : 0});
+  }
+  return out;
+}
+
+// Saturated yellow to orange pixels (hues 42 to 75 degrees): the links at half the red age.
+int LinkPixels(const RgbImage& image) {
+  return CountPixels(image, 0, 0, image.width, image.height, [](const Hsv& p) {
+    return p.h >= 42 && p.h <= 75 && p.s > 0.6 && p.v > 0.45;
+  });
+}
+
+int WhitePixels(const RgbImage& image) {
+  return CountPixels(image, 0, 0, image.width, image.height,
+                     [](const Hsv& p) { return p.v > 0.9 && p.s < 0.12; });
+}
+
+// Over packets each in-link is drawn in its age's colour, and glows after a loss; without the
+// network (the twin) there are no links.
+TEST_F(RenderTest, LinksShowTheAgeOfInformationAndFlashOnALoss) {
+  RenderOptions options = SmallOptions("");
+  options.fps = 10;
+  options.duration = 1.0;
+  options.aoi_red_s = 0.2;
+  options.loss_flash_s = 0.05;
+  auto frame = [&](const Telemetry& telemetry, const std::string& name) {
+    options.out_path = dir_ / (name + ".mp4");
+    RenderVideo(*fleet_, telemetry, options);
+    return DecodeFrame(options.out_path, 5, dir_ / (name + ".ppm"));
+  };
+  const double t5 = telemetry_->samples.front().t + 0.5;  // frame 5
+  const RgbImage plain = frame(*telemetry_, "plain");
+  const RgbImage links = frame(WithNetwork(*telemetry_, 0.1, -1), "links");
+  const RgbImage flash = frame(WithNetwork(*telemetry_, 0.1, t5 - 0.01), "flash");
+  ASSERT_FALSE(plain.pixels.empty() || links.pixels.empty() || flash.pixels.empty());
+  EXPECT_GT(LinkPixels(links), LinkPixels(plain) + 150)
+      << "link pixels " << LinkPixels(links) << " against " << LinkPixels(plain);
+  EXPECT_GT(WhitePixels(flash), WhitePixels(links) + 150)
+      << "white pixels " << WhitePixels(flash) << " against " << WhitePixels(links);
+  EXPECT_EQ(AgeColour(0)[1], AgeColour(-1)[1]);  // fresh and clamped below
+  EXPECT_GT(AgeColour(0)[1], AgeColour(0)[0]);   // green ...
+  EXPECT_GT(AgeColour(1)[0], AgeColour(1)[1]);   // ... to red
+}
+
 TEST_F(RenderTest, ProbeCheckFailsOnAFileThatIsNoVideo) {
   { std::ofstream(dir_ / "not_a_video.mp4") << "not a video"; }
   EXPECT_EQ(testing::ProbeVideo(dir_ / "not_a_video.mp4").count("codec_name"), 0u);

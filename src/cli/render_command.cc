@@ -50,6 +50,11 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     render.width = flags->width;
     render.height = flags->height;
     render.duration = flags->flight.duration_s;
+    // Over packets the links are drawn red at the network's worst-case age, if it has one.
+    render.aoi_red_s = RunWorstCaseAge(fleet, options).value_or(0.0);
+    if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
+      render.loss_flash_s = 1.0 / network.broadcast_rate_hz;
+    }
     const std::string telemetry =
         flags->telemetry.empty() ? Beside(flags->out, "run.csv") : flags->telemetry;
     const std::string summary =
