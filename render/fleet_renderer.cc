@@ -383,14 +383,16 @@ void FleetRenderer::DrawHud(const FrameState& state) {
                 packets ? "t, age\nError\nSpread" : "t, tau\nError\nSpread", values, &context_);
   }
   if (packets && state.aoi_red_s > 0) {
-    // The links' colour key, bottom left (the camera keeps drones off the top band only, but
-    // one short line rarely hides one).
+    // The links' colour key, top right: inside the band the camera keeps free for the HUD.
     char key[160];
-    std::snprintf(key, sizeof(key),
-                  "Link age of information: green 0 s, yellow %.3f s, red %.3f s\n"
-                  "White glow: a packet to the receiver was lost",
-                  0.5 * state.aoi_red_s, state.aoi_red_s);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, key, "", &context_);
+    if (HudLines(height_) == 5) {
+      std::snprintf(key, sizeof(key),
+                    "Link age: green 0 s, yellow %.3f s, red %.3f s\nWhite glow: a packet lost",
+                    0.5 * state.aoi_red_s, state.aoi_red_s);
+    } else {
+      std::snprintf(key, sizeof(key), "Age: green 0, red %.2f s", state.aoi_red_s);
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, key, "", &context_);
   }
 }
 

@@ -322,7 +322,8 @@ def plot(telemetry="out/run.csv", summary=None, out_dir="out/figures"):
     """The paper's figures of a recorded run (formation plot) -> dict {"figures": [PNG paths]}.
 
     telemetry: the run's CSV; summary: its summary.json (default beside the telemetry);
-    out_dir: folder for trajectories, speed, heading, formation_error and delay .png.
+    out_dir: folder for trajectories, speed, heading, formation_error and delay .png, and
+    age_of_information.png when the telemetry is of a fleet over packets.
     """
     return {"figures": _formation._plot(str(telemetry), "" if summary is None else str(summary), str(out_dir))}
 
