@@ -52,6 +52,30 @@ Eigen::VectorXcd StateSpaceMu(const DelaySystem& system, double omega) {
   }
 }
 
+// The k eigenvalues closest to the unit circle (in | |mu| - 1 |).
+std::vector<Complex> ClosestToCircle(const Eigen::VectorXcd& mu, size_t k) {
+  std::vector<Complex> mus(mu.begin(), mu.end());
+  k = std::min(k, mus.size());
+  std::partial_sort(mus.begin(), mus.begin() + k, mus.end(), [](Complex x, Complex y) {
+    return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
+  });
+  mus.resize(k);
+  return mus;
+}
+
+// The element of `mu` nearest to z.
+Complex Nearest(const Eigen::VectorXcd& mu, Complex z) {
+  Eigen::Index i = 0;
+  (mu.array() - z).abs().minCoeff(&i);
+  return mu(i);
+}
+
+// arg in [0, 2 pi).
+double Angle(Complex z) {
+  const double angle = std::arg(z);
+  return angle < 0.0 ? angle + 2.0 * std::numbers::pi : angle;
+}
+
 struct Crossing {
   double omega;
   double tau;
@@ -78,15 +102,18 @@ class Sweeper {
     }
   }
 
-  // Locates the cells whose count changed: all of them, or (prioritised) in the order of an
-  // estimate of their crossing delay, (smallest arg mu of the k + 1 eigenvalues closest to the
-  // circle at either end, k the count's change, - 0.3 rad) / the cell's upper frequency, until
-  // that estimate exceeds the smallest delay located. A heuristic (an eigenvalue's argument moves
-  // by less than 0.3 rad across a cell of the 200-per-decade grid); the check catches a miss.
+  // Locates the cells whose count changed: all of them, or (prioritised) in the order of a lower
+  // estimate of their crossing delay, until that estimate exceeds the smallest delay located. The
+  // estimate: for each of the k + 1 eigenvalues closest to the circle at either end of the cell (k
+  // the count's change) and its nearest eigenvalue at the other end, (the smaller argument of the
+  // two - 3 x its change across the cell - 0.02 rad) / the cell's upper frequency. A heuristic (an
+  // eigenvalue's argument moves smoothly across a cell of the 200-per-decade grid); the check
+  // (VerifyConsensusMargin) catches a miss.
   void LocatePending(bool prioritised) {
     width_ = prioritised ? 1e-10 : 1e-14;  // Newton polishes the located crossing anyway
+    guided_ = prioritised;
     if (!prioritised) {
-      for (const auto& [a, b] : pending_) Locate(a, b);
+      for (const auto& [a, b] : pending_) Locate(a, b, false);
       pending_.clear();
       return;
     }
@@ -95,15 +122,13 @@ class Sweeper {
       double estimate = std::numeric_limits<double>::infinity();
       const auto& [a, b] = pending_[i];
       const size_t take = std::abs(b.count - a.count) + 1;
-      for (const SweepPoint* p : {&a, &b}) {
-        std::vector<Complex> mus(p->mu.begin(), p->mu.end());
-        std::sort(mus.begin(), mus.end(), [](Complex x, Complex y) {
-          return std::abs(std::abs(x) - 1.0) < std::abs(std::abs(y) - 1.0);
-        });
-        for (size_t k = 0; k < take && k < mus.size(); ++k) {
-          double angle = std::arg(mus[k]);
-          if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-          estimate = std::min(estimate, std::max(0.0, angle - 0.3) / b.omega);
+      for (const auto& [p, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+        for (const Complex& mu : ClosestToCircle(p->mu, take)) {
+          const Complex match = Nearest(other->mu, mu);
+          const double change = std::abs(std::remainder(std::arg(match) - std::arg(mu),
+                                                        2.0 * std::numbers::pi));
+          const double angle = std::min(Angle(mu), Angle(match)) - 3.0 * change - 0.02;
+          estimate = std::min(estimate, std::max(0.0, angle) / b.omega);
         }
       }
       order.push_back({std::isfinite(estimate) ? estimate : 0.0, i});
@@ -115,7 +140,7 @@ class Sweeper {
         if (c.tau > 1e-12) best = std::min(best, c.tau);
       }
       if (estimate > best) break;
-      Locate(pending_[i].first, pending_[i].second);
+      Locate(pending_[i].first, pending_[i].second, true);
     }
     pending_.clear();
   }
@@ -125,17 +150,38 @@ class Sweeper {
 
  private:
   // Bisection on the count down to a relative width of width_ (splitting where it changes more
-  // than once).
-  void Locate(const SweepPoint& a, const SweepPoint& b) {
+  // than once). Guided (prioritised sweeps): the count is evaluated just either side of where
+  // log |mu| of the eigenvalue closest to the circle interpolates to 0, so a simple crossing is
+  // bracketed in a few evaluations instead of 27 halvings; the bracket stays the count's, and a
+  // guess that leaves more than half of the cell falls back to halving.
+  void Locate(const SweepPoint& a, const SweepPoint& b, bool guided) {
     if (a.count == b.count) return;
     if (b.omega - a.omega <= width_ * b.omega) {
       Record(a, b);
       return;
     }
+    const double w = b.omega - a.omega;
+    if (guided && guided_) {
+      const double fa = std::log(std::abs(ClosestToCircle(a.mu, 1).front()));
+      const double fb = std::log(std::abs(ClosestToCircle(b.mu, 1).front()));
+      if (fa * fb < 0.0) {
+        const double x = a.omega + w * fa / (fa - fb);
+        const double h = std::max(1e-3 * w, 0.3 * width_ * b.omega);
+        const double lo = x - h, hi = x + h;
+        if (lo > a.omega && hi < b.omega) {
+          evaluations_ += 2;
+          const SweepPoint p = EvaluateSweep(mu_of_, lo), q = EvaluateSweep(mu_of_, hi);
+          Locate(a, p, lo - a.omega < 0.5 * w);
+          Locate(p, q, true);
+          Locate(q, b, b.omega - hi < 0.5 * w);
+          return;
+        }
+      }
+    }
     ++evaluations_;
     const SweepPoint m = EvaluateSweep(mu_of_, 0.5 * (a.omega + b.omega));
-    Locate(a, m);
-    Locate(m, b);
+    Locate(a, m, true);
+    Locate(m, b, true);
   }
 
   void Record(const SweepPoint& a, const SweepPoint& b) {
@@ -155,6 +201,7 @@ class Sweeper {
 
   MuFunction mu_of_;
   double width_ = 1e-14;
+  bool guided_ = false;
   std::vector<std::pair<SweepPoint, SweepPoint>> pending_;
   std::vector<Crossing> crossings_;
   int evaluations_ = 0;
@@ -504,8 +551,9 @@ bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
   const Complex below = RefineConsensusRoot(topology, gains, (1.0 - 1e-3) * tau, s0, &ok_below);
   const Complex above = RefineConsensusRoot(topology, gains, (1.0 + 1e-3) * tau, s0, &ok_above);
   if (!ok_below || !ok_above || !(below.real() < 0.0) || !(above.real() > 0.0)) return false;
-  return ConsensusRightHalfPlaneRoots(topology, gains, (1.0 - 1e-3) * tau) == 0 &&
-         ConsensusRightHalfPlaneRoots(topology, gains, (1.0 + 1e-3) * tau) > 0;
+  // Above tau* the converged root right of the axis already is a right-half-plane root; the
+  // count (one phase tracking, minutes at 500 drones) is needed only below.
+  return ConsensusRightHalfPlaneRoots(topology, gains, (1.0 - 1e-3) * tau) == 0;
 }
 
 }  // namespace formation

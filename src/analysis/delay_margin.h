@@ -96,9 +96,9 @@ std::complex<double> RightmostRoot(const DelaySystem& system, double tau, int no
 //
 // Check at scale (VerifyConsensusMargin), replacing the O((17 n)^3) pseudospectral spectrum: the
 // crossing root, refined by Newton at (1 -+ 1e-3) tau*, lies left of the axis below tau* and right
-// of it above (so tau* is a genuine crossing, in the unstabilising direction), and the argument
-// principle along the imaginary axis counts the roots of det T(s) / det(s^3 I + Q(s)) in the
-// open right half plane at (1 - 1e-3) tau* (zero: stable below) and at (1 + 1e-3) tau* (> 0),
+// of it above (so tau* is a genuine crossing, in the unstabilising direction: a root in the right
+// half plane above tau*), and the argument principle along the imaginary axis counts no root of
+// det T(s) / det(s^3 I + Q(s)) in the open right half plane at (1 - 1e-3) tau* (stable below),
 // the phase tracked with steps that keep each change below pi / 8 (an independent count, not the
 // sweep's).
 DelayMarginResult ExactConsensusMargin(const Topology& topology, const Gains& gains,
