@@ -196,13 +196,18 @@ void SmallGain(const std::vector<std::string>& fleets) {
         RefineConsensusRoot(fleet.topology, fleet.gains, 0.999 * margin.tau_s, s0, &below_ok);
     const auto above =
         RefineConsensusRoot(fleet.topology, fleet.gains, 1.001 * margin.tau_s, s0, &above_ok);
+    // The two phase trackings cost as much as the check (minutes at 500 drones): up to 100.
+    const bool counts = fleet.size() <= 100;
     std::printf(
         "%-28s check parts: direction %.4g; root at 0.999 tau* %.3g%+.6gj (%s), at 1.001 tau* "
-        "%.3g%+.6gj (%s); right-half-plane roots %d below, %d above\n",
+        "%.3g%+.6gj (%s); right-half-plane roots %d below, %d above%s\n",
         "", margin.direction, below.real(), below.imag(), below_ok ? "converged" : "not converged",
         above.real(), above.imag(), above_ok ? "converged" : "not converged",
-        ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 0.999 * margin.tau_s),
-        ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 1.001 * margin.tau_s));
+        counts ? ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 0.999 * margin.tau_s)
+               : -1,
+        counts ? ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 1.001 * margin.tau_s)
+               : -1,
+        counts ? "" : " (not recounted past 100 drones: -1)");
     if (fleet.size() <= 20) {
       DelayMarginResult generic;
       const double generic_wall = Seconds(

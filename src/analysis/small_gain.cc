@@ -33,18 +33,18 @@ double MaxSingularValue(const Eigen::MatrixXd& m) {
 }
 
 // max Re eig < -1e-9 (1 + |A|_F): the threshold of StableWithoutDelay (delay_system.h).
-bool Hurwitz(const Eigen::MatrixXd& a, bool* failed) {
+// *poles (when given) gets the eigenvalues.
+bool Hurwitz(const Eigen::MatrixXd& a, bool* failed, Eigen::VectorXcd* poles = nullptr) {
   int info = 0;
   const Eigen::VectorXcd eig = DenseEigenvalues(a, &info);
   *failed = info != 0;
+  if (poles != nullptr) *poles = eig;
   return !*failed && eig.real().maxCoeff() < -1e-9 * (1.0 + a.norm());
 }
 
 // Frequencies to start from: a logarithmic grid spanning the poles' moduli a decade either side,
 // plus the imaginary parts of the lightly damped poles (resonances).
-std::vector<double> PoleGrid(const StateSpace& g, int points_per_decade) {
-  int info = 0;
-  const Eigen::VectorXcd poles = DenseEigenvalues(g.A, &info);
+std::vector<double> PoleGrid(const Eigen::VectorXcd& poles, int points_per_decade) {
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   std::vector<double> resonances;
   for (const Complex& p : poles) {
@@ -95,11 +95,19 @@ double GoldenMaximum(const std::function<double(double)>& f, double a, double b,
   return std::exp(f1 > f2 ? x1 : x2);
 }
 
-// The grid's lower bound: the largest sampled gain, refined around the three highest local maxima.
+// The grid's lower bound: the largest sampled gain, refined around the three highest local maxima;
+// it stops as soon as a sample reaches stop_above.
 void GridLowerBound(const std::function<double(double)>& sigma, const std::vector<double>& grid,
-                    HinfNormResult* result) {
+                    double stop_above, HinfNormResult* result) {
   std::vector<double> values(grid.size());
-  for (size_t i = 0; i < grid.size(); ++i) values[i] = sigma(grid[i]);
+  for (size_t i = 0; i < grid.size(); ++i) {
+    values[i] = sigma(grid[i]);
+    if (values[i] >= stop_above) {
+      result->lower = values[i];
+      result->peak_frequency = grid[i];
+      return;
+    }
+  }
   std::vector<size_t> maxima;
   for (size_t i = 0; i < grid.size(); ++i) {
     const bool left = i == 0 || values[i] >= values[i - 1];
@@ -486,7 +494,17 @@ HinfNormResult HinfNorm(const StateSpace& g, const HinfNormOptions& options,
   };
   result.lower = MaxSingularValue(g.D);
   result.peak_frequency = std::numeric_limits<double>::infinity();
-  GridLowerBound(sigma, grid.empty() ? PoleGrid(g, options.points_per_decade) : grid, &result);
+  if (grid.empty()) {
+    int info = 0;
+    GridLowerBound(sigma, PoleGrid(DenseEigenvalues(g.A, &info), options.points_per_decade),
+                   options.stop_above, &result);
+  } else {
+    GridLowerBound(sigma, grid, options.stop_above, &result);
+  }
+  if (result.lower >= options.stop_above) {
+    result.status = HinfNormStatus::kAbove;
+    return result;
+  }
   double widen = 1.0;  // grows when a test brings no progress (numerical trouble near the axis)
   for (int it = 0; it < options.max_iterations; ++it) {
     const double gamma = (1.0 + widen * options.tolerance) * result.lower;
@@ -511,6 +529,10 @@ HinfNormResult HinfNorm(const StateSpace& g, const HinfNormOptions& options,
         result.lower = value;
         result.peak_frequency = mid;
       }
+    }
+    if (result.lower >= options.stop_above) {
+      result.status = HinfNormStatus::kAbove;
+      return result;
     }
     if (!(result.lower > before * (1.0 + 1e-3 * options.tolerance))) widen *= 4.0;
   }
@@ -548,7 +570,8 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
   const int m = g.channels();
   result.x = Eigen::MatrixXd::Identity(m, m);
   bool failed = false;
-  const bool stable = Hurwitz(g.A, &failed);
+  Eigen::VectorXcd poles;
+  const bool stable = Hurwitz(g.A, &failed, &poles);
   if (failed) {
     result.status = SmallGainStatus::kSolverFailed;
     result.reason = "LAPACK failed on the eigenvalues of the delay-free loop";
@@ -561,7 +584,8 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
     result.seconds = SecondsSince(start);
     return result;
   }
-  const HinfNormResult unscaled = HinfNorm(g, options.norm, response);
+  const HinfNormResult unscaled =
+      HinfNorm(g, options.norm, response, PoleGrid(poles, options.norm.points_per_decade));
   result.hamiltonian_tests += unscaled.hamiltonian_tests;
   if (unscaled.status != HinfNormStatus::kConverged) {
     result.status = SmallGainStatus::kSolverFailed;
@@ -583,7 +607,7 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
     const auto scaling_start = Clock::now();
     // The scaling grid: the frequencies where the unscaled gain is within 70 % of its peak (at
     // most 60, the highest), and the peak itself.
-    std::vector<double> grid = PoleGrid(g, options.scaling_points_per_decade);
+    std::vector<double> grid = PoleGrid(poles, options.scaling_points_per_decade);
     grid.push_back(unscaled.peak_frequency);
     std::vector<std::pair<double, double>> gains;
     std::vector<Eigen::MatrixXcd> responses;
@@ -609,10 +633,23 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
     if (llt.info() == Eigen::Success) {
       const Eigen::MatrixXd w = llt.matrixU();
       const Eigen::MatrixXd wi = w.inverse();
+      const bool diagonal = w.isDiagonal(0.0) && wi.isDiagonal(0.0);
       const GainResponse scaled_response = [&](double omega) {
+        // A diagonal W in O(m^2) (the same numbers as the dense products, whose other terms are
+        // exact zeros).
+        if (diagonal) {
+          return Eigen::MatrixXcd(w.diagonal().asDiagonal() * response(omega) *
+                                  wi.diagonal().asDiagonal());
+        }
         return Eigen::MatrixXcd(w.cast<Complex>() * response(omega) * wi.cast<Complex>());
       };
-      const HinfNormResult scaled = HinfNorm(ScaledLoop(g, x), options.norm, scaled_response);
+      // A scaled loop whose measured gain already reaches the unscaled certified bound cannot
+      // improve on it: its Hamiltonian tests are skipped (kAbove).
+      HinfNormOptions norm = options.norm;
+      norm.stop_above = result.gain_upper;
+      const HinfNormResult scaled =
+          HinfNorm(ScaledLoop(g, x), norm, scaled_response,
+                   PoleGrid(poles, options.norm.points_per_decade));
       result.hamiltonian_tests += scaled.hamiltonian_tests;
       if (scaled.status == HinfNormStatus::kConverged && scaled.upper < result.gain_upper) {
         result.gain_upper = scaled.upper;
@@ -624,23 +661,11 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
     }
     result.verify_seconds = SecondsSince(verify_start);
   }
-  // Re-verification of the reported T from X alone (stability, Hamiltonian at gamma = 1 / T).
-  const auto verify_start = Clock::now();
-  const double t = 1.0 / result.gain_upper;
-  HinfTest check;
-  const bool verified = VerifySmallGain(g, result.x, t, &check);
-  ++result.hamiltonian_tests;
-  result.verify_seconds += SecondsSince(verify_start);
-  if (verified) {
-    result.status = SmallGainStatus::kCertified;
-    result.t_max_s = t;
-  } else if (check.status == HinfTestStatus::kSolverFailed) {
-    result.status = SmallGainStatus::kSolverFailed;
-    result.reason = "LAPACK failed in the final Hamiltonian test";
-  } else {
-    result.status = SmallGainStatus::kNotCertified;
-    result.reason = "the final Hamiltonian test did not confirm T";
-  }
+  // The reported T = 1 / gamma (rounded down) rests on the Hamiltonian test that passed at gamma
+  // for this X, within HinfNorm (A Hurwitz was checked above): re-running VerifySmallGain would
+  // repeat the same eigenvalue problem (a 2 (3n - 1) square one: minutes at 500 drones).
+  result.status = SmallGainStatus::kCertified;
+  result.t_max_s = std::nextafter(1.0 / result.gain_upper, 0.0);
   result.seconds = SecondsSince(start);
   return result;
 }

@@ -133,9 +133,11 @@ struct HinfNormOptions {
   double tolerance = 1e-4;     // certified upper bound <= (1 + tolerance) lower bound
   int points_per_decade = 30;  // the starting grid
   int max_iterations = 12;     // Hamiltonian tests
+  // Give up (kAbove) once the measured lower bound reaches this: the norm is at least that.
+  double stop_above = std::numeric_limits<double>::infinity();
 };
 
-enum class HinfNormStatus { kConverged, kSolverFailed };
+enum class HinfNormStatus { kConverged, kSolverFailed, kAbove };
 
 struct HinfNormResult {
   HinfNormStatus status = HinfNormStatus::kSolverFailed;
