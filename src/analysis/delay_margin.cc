@@ -411,8 +411,16 @@ double CubicRoot(double c2, double c1, double c0) {
   return hi;
 }
 
+// From this size on the complex LU goes to LAPACK (OpenBLAS, several times faster than Eigen's
+// here at 500 x 500); below, Eigen (the small fleets' figures unchanged to the last digit).
+constexpr int kLapackMinSize = 64;
+
 // log det of a square complex matrix (imaginary part: the phase, up to 2 pi).
 Complex LogDet(const Eigen::MatrixXcd& m) {
+  if (m.rows() >= kLapackMinSize) {
+    const Complex value = DenseLogDeterminant(m);
+    if (std::isfinite(value.real()) && std::isfinite(value.imag())) return value;
+  }
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(m);
   Complex sum = lu.permutationP().determinant() < 0 ? Complex(0.0, std::numbers::pi) : 0.0;
   for (int i = 0; i < m.rows(); ++i) sum += std::log(lu.matrixLU()(i, i));
@@ -437,7 +445,9 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
     dq.diagonal().array() += 2.0 * gains.k3 * s;
     Eigen::MatrixXcd dt = delay * (dq - tau * q);
     dt.diagonal().array() += 3.0 * s * s;
-    const Complex trace = t.partialPivLu().solve(dt).trace();
+    const Complex trace = (t.rows() >= kLapackMinSize ? DenseSolve(t, dt)
+                                                      : Eigen::MatrixXcd(t.partialPivLu().solve(dt)))
+                              .trace();
     if (!std::isfinite(trace.real()) || !std::isfinite(trace.imag()) || std::abs(trace) == 0.0) {
       done = true;
       break;

@@ -23,6 +23,14 @@ void zhseqr_(const char* job, const char* compz, const int* n, const int* ilo, c
              std::complex<double>* h, const int* ldh, std::complex<double>* w,
              std::complex<double>* z, const int* ldz, std::complex<double>* work, const int* lwork,
              int* info, size_t job_len, size_t compz_len);
+void zgetrf_(const int* m, const int* n, std::complex<double>* a, const int* lda, int* ipiv,
+             int* info);
+void zgesv_(const int* n, const int* nrhs, std::complex<double>* a, const int* lda, int* ipiv,
+            std::complex<double>* b, const int* ldb, int* info);
+void zgesdd_(const char* jobz, const int* m, const int* n, std::complex<double>* a, const int* lda,
+             double* s, std::complex<double>* u, const int* ldu, std::complex<double>* vt,
+             const int* ldvt, std::complex<double>* work, const int* lwork, double* rwork,
+             int* iwork, int* info, size_t jobz_len);
 }
 
 namespace formation {
@@ -101,6 +109,59 @@ Eigen::VectorXcd DenseEigenvalues(const Eigen::MatrixXcd& matrix, int* info) {
   if (info != nullptr) *info = status;
   if (status != 0) out.setConstant(Complex(std::nan(""), std::nan("")));
   return out;
+}
+
+Eigen::MatrixXcd DenseSolve(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b, int* info) {
+  if (a.rows() != a.cols() || b.rows() != a.rows()) {
+    throw std::invalid_argument("DenseSolve: A square, B with as many rows");
+  }
+  const int n = static_cast<int>(a.rows()), nrhs = static_cast<int>(b.cols());
+  Eigen::MatrixXcd lu = a, x = b;
+  int status = 0;
+  if (n > 0 && nrhs > 0) {
+    std::vector<int> pivots(n);
+    zgesv_(&n, &nrhs, lu.data(), &n, pivots.data(), x.data(), &n, &status);
+  }
+  if (info != nullptr) *info = status;
+  if (status != 0) x.setConstant(Complex(std::nan(""), std::nan("")));
+  return x;
+}
+
+Complex DenseLogDeterminant(const Eigen::MatrixXcd& a) {
+  if (a.rows() != a.cols()) throw std::invalid_argument("DenseLogDeterminant: not square");
+  const int n = static_cast<int>(a.rows());
+  Eigen::MatrixXcd lu = a;
+  std::vector<int> pivots(std::max(1, n));
+  int status = 0;
+  if (n > 0) zgetrf_(&n, &n, lu.data(), &n, pivots.data(), &status);
+  if (status != 0) return Complex(std::nan(""), std::nan(""));
+  Complex sum = 0.0;
+  bool odd = false;
+  for (int i = 0; i < n; ++i) {
+    sum += std::log(lu(i, i));
+    odd ^= pivots[i] != i + 1;  // each row interchange flips the sign
+  }
+  return odd ? sum + Complex(0.0, std::acos(-1.0)) : sum;
+}
+
+double LargestSingularValue(const Eigen::MatrixXcd& matrix) {
+  const int m = static_cast<int>(matrix.rows()), n = static_cast<int>(matrix.cols());
+  if (m == 0 || n == 0) return 0.0;
+  Eigen::MatrixXcd a = matrix;
+  const int k = std::min(m, n);
+  std::vector<double> s(k), rwork(7 * k);
+  std::vector<int> iwork(8 * k);
+  Complex dummy = 0.0, query = 0.0;
+  const int one = 1;
+  int lwork = -1, status = 0;
+  zgesdd_("N", &m, &n, a.data(), &m, s.data(), &dummy, &one, &dummy, &one, &query, &lwork,
+          rwork.data(), iwork.data(), &status, 1);
+  if (status != 0) return std::nan("");
+  std::vector<Complex> work(std::max<size_t>(1, static_cast<size_t>(query.real())));
+  lwork = static_cast<int>(work.size());
+  zgesdd_("N", &m, &n, a.data(), &m, s.data(), &dummy, &one, &dummy, &one, work.data(), &lwork,
+          rwork.data(), iwork.data(), &status, 1);
+  return status == 0 ? s[0] : std::nan("");
 }
 
 }  // namespace formation

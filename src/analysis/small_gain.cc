@@ -21,14 +21,27 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// From this size on, complex solves and singular values go to LAPACK (dense_eigen.h): OpenBLAS's
+// kernels are several times faster than Eigen's at 500 x 500; below, Eigen (the small fleets'
+// figures unchanged to the last digit).
+constexpr int kLapackMinSize = 64;
+
 double MaxSingularValue(const Eigen::MatrixXcd& m) {
   if (m.size() == 0) return 0.0;
   if (m.rows() <= 16) return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(0);
+  if (m.rows() >= kLapackMinSize) {
+    const double sigma = LargestSingularValue(m);
+    if (std::isfinite(sigma)) return sigma;
+  }
   return Eigen::BDCSVD<Eigen::MatrixXcd>(m).singularValues()(0);
 }
 
 double MaxSingularValue(const Eigen::MatrixXd& m) {
   if (m.size() == 0) return 0.0;
+  if (m.rows() >= kLapackMinSize) {  // one-sided Jacobi takes seconds at 500 x 500
+    const double sigma = LargestSingularValue(Eigen::MatrixXcd(m.cast<Complex>()));
+    if (std::isfinite(sigma)) return sigma;
+  }
   return Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues()(0);
 }
 
@@ -341,6 +354,11 @@ Eigen::MatrixXcd ConsensusResponse(const Eigen::MatrixXcd& l, const Eigen::Matri
   q.diagonal().array() += gains.k3 * s * s;
   Eigen::MatrixXcd p = q;
   p.diagonal().array() += s * s * s;
+  if (p.rows() >= kLapackMinSize) {
+    int info = 0;
+    Eigen::MatrixXcd g = DenseSolve(p.transpose(), (s * q).transpose(), &info);
+    if (info == 0) return g.transpose();
+  }
   return p.transpose().partialPivLu().solve((s * q).transpose()).transpose();
 }
 
