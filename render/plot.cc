@@ -121,6 +121,27 @@ std::optional<double> WorstCaseAgeOf(const json& network, const json& summary,
   spec.broadcast_rate_hz = JsonNumber(network["broadcast_rate_hz"], where + ".broadcast_rate_hz");
   spec.loss = ParseLossSpec(text(network, "loss", where), where + ".loss");
   spec.jitter = ParseJitterSpec(text(network, "jitter", where), where + ".jitter");
+  if (network.contains("link_laws")) {
+    // Per-link laws name drones and links: the graph is the summary's list of links.
+    const auto drones = summary.find("drones");
+    const auto links = network.find("links");
+    if (drones == summary.end() || !drones->is_array() || links == network.end() ||
+        !links->is_array()) {
+      throw InputError(where + ": 'link_laws' needs the summary's 'drones' and the network's "
+                               "'links'");
+    }
+    std::vector<std::string> names;
+    for (const json& name : *drones) names.push_back(name.is_string() ? name.get<std::string>() : "");
+    std::vector<std::vector<int>> heard(names.size());
+    auto index = [&](const json& link, const char* key) {
+      const auto it = std::find(names.begin(), names.end(), text(link, key, where + ".links"));
+      if (it == names.end()) throw InputError(where + ".links: a link names an unknown drone");
+      return static_cast<int>(it - names.begin());
+    };
+    for (const json& link : *links) heard[index(link, "to")].push_back(index(link, "from"));
+    spec.links = ParseLinkOverrides(text(network, "link_laws", where), names, heard,
+                                    where + ".link_laws");
+  }
   const DelayLaw delay = ParseDelayLaw(text(summary, "delay", file), file + ": key 'delay'");
   return WorstCaseAge(spec, delay.peak());
 }

@@ -209,6 +209,89 @@ std::string ToString(NetworkSpec::SelfTerms self_terms) {
   return self_terms == NetworkSpec::SelfTerms::kLocal ? "local" : "delayed";
 }
 
+std::vector<LinkOverride> ParseLinkOverrides(const std::string& spec,
+                                             const std::vector<std::string>& drones,
+                                             const std::vector<std::vector<int>>& neighbours,
+                                             const std::string& what) {
+  const std::string forms =
+      "\"FROM->TO key=VALUE ...; ...\" with keys latency (a delay law), loss and jitter";
+  auto index_of = [&](const std::string& name, const std::string& entry) {
+    const auto it = std::find(drones.begin(), drones.end(), name);
+    if (it == drones.end()) {
+      throw InputError(what + ": entry '" + entry + "': drone '" + name +
+                       "' is not in formation/drones");
+    }
+    return static_cast<int>(it - drones.begin());
+  };
+  std::vector<LinkOverride> links;
+  for (const std::string& raw : SplitOn(spec, ';')) {
+    const std::vector<std::string> words = SplitWords(raw);
+    if (words.empty()) continue;  // a trailing ';'
+    const std::string entry = raw.substr(raw.find_first_not_of(" \t\n"));
+    const size_t arrow = words[0].find("->");
+    if (arrow == std::string::npos || words.size() < 2) {
+      throw InputError(what + ": entry '" + entry + "': expected " + forms);
+    }
+    LinkOverride link;
+    link.from = index_of(words[0].substr(0, arrow), entry);
+    link.to = index_of(words[0].substr(arrow + 2), entry);
+    const std::vector<int>& heard = neighbours[link.to];
+    if (std::find(heard.begin(), heard.end(), link.from) == heard.end()) {
+      throw InputError(what + ": entry '" + entry + "': " + drones[link.to] + " does not hear " +
+                       drones[link.from] + " (formation/neighbours)");
+    }
+    for (const LinkOverride& other : links) {
+      if (other.from == link.from && other.to == link.to) {
+        throw InputError(what + ": link " + words[0] + " is given twice");
+      }
+    }
+    const std::string where = what + " link " + words[0];
+    for (size_t w = 1; w < words.size(); ++w) {
+      const size_t equals = words[w].find('=');
+      const std::string key = words[w].substr(0, equals);
+      const std::string value = equals == std::string::npos ? "" : words[w].substr(equals + 1);
+      if (equals == std::string::npos || value.empty()) {
+        throw InputError(what + ": entry '" + entry + "': expected key=VALUE, got '" + words[w] +
+                         "'");
+      }
+      if (key == "latency" && !link.latency) {
+        link.latency_peak_s = ParseDelayLaw(value, where + " latency").peak();
+        link.latency = value;
+      } else if (key == "loss" && !link.loss) {
+        link.loss = ParseLossSpec(value, where + " loss");
+      } else if (key == "jitter" && !link.jitter) {
+        link.jitter = ParseJitterSpec(value, where + " jitter");
+      } else {
+        throw InputError(what + ": entry '" + entry + "': key '" + key +
+                         "' unknown or repeated; expected each of latency, loss, jitter at most "
+                         "once");
+      }
+    }
+    links.push_back(std::move(link));
+  }
+  return links;
+}
+
+const LinkOverride* NetworkSpec::Override(int from, int to) const {
+  for (const LinkOverride& link : links) {
+    if (link.from == from && link.to == to) return &link;
+  }
+  return nullptr;
+}
+
+double NetworkSpec::WorstLinkAge(int from, int to, double latency_peak_s) const {
+  const LinkOverride* own = Override(from, to);
+  const LossSpec& l = own && own->loss ? *own->loss : loss;
+  const JitterSpec& j = own && own->jitter ? *own->jitter : jitter;
+  const double latency_max = (own && own->latency ? own->latency_peak_s : latency_peak_s) +
+                             j.UpperBound();
+  if (l.kind != LossSpec::Kind::kNone && l.max_burst < 0) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return WorstCaseAge(latency_max, l.kind == LossSpec::Kind::kNone ? 0 : l.max_burst,
+                      broadcast_rate_hz);
+}
+
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {
   FORMATION_DEMAND(rate_hz > 0 && max_burst >= 0 && latency_max_s >= 0, rate_hz, max_burst,
                    latency_max_s);
@@ -217,10 +300,12 @@ double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {
 
 std::optional<double> WorstCaseAge(const NetworkSpec& network, double latency_peak_s) {
   if (!network.sampled()) return std::nullopt;
-  const bool lossless = network.loss.kind == LossSpec::Kind::kNone;
-  if (!lossless && network.loss.max_burst < 0) return std::nullopt;
-  return WorstCaseAge(latency_peak_s + network.jitter.UpperBound(),
-                      lossless ? 0 : network.loss.max_burst, network.broadcast_rate_hz);
+  double worst = network.WorstLinkAge(-1, -1, latency_peak_s);  // the defaults' (no such link)
+  for (const LinkOverride& link : network.links) {
+    worst = std::max(worst, network.WorstLinkAge(link.from, link.to, latency_peak_s));
+  }
+  if (!std::isfinite(worst)) return std::nullopt;
+  return worst;
 }
 
 double AgeExceedanceBound(double p, double threshold_s, double latency_max_s, double rate_hz,

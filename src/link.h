@@ -159,6 +159,23 @@ class Link {
   double max_age_ = 0.0, age_sum_ = 0.0;
 };
 
+// One link's own laws (formation/links, --links), overriding the network's defaults for it.
+struct LinkOverride {
+  int from = -1, to = -1;              // drone indices: the link from -> to
+  std::optional<std::string> latency;  // its delay law (network.h); nullopt: the fleet's
+  double latency_peak_s = 0.0;         // that law's peak, when given
+  std::optional<LossSpec> loss;
+  std::optional<JitterSpec> jitter;
+};
+
+// Parses "FROM->TO key=VALUE [key=VALUE ...]; ..." with keys latency (a delay law), loss and
+// jitter (the laws above), FROM and TO drone names, every link one of `neighbours` (whom each
+// drone hears) and named once. Throws InputError naming `what`, the entry and what was expected.
+std::vector<LinkOverride> ParseLinkOverrides(const std::string& spec,
+                                             const std::vector<std::string>& drones,
+                                             const std::vector<std::vector<int>>& neighbours,
+                                             const std::string& what);
+
 // What a fleet says about its network (models/README.md, `formation/broadcast_rate` and the
 // fields after it). Rate 0 is continuous reading (network.h): every drone reads its neighbours'
 // states at t - tau(t), today's model and the default.
@@ -173,7 +190,14 @@ struct NetworkSpec {
   JitterSpec jitter;
   SelfTerms self_terms = SelfTerms::kDelayed;
   std::uint64_t seed = 0;
+  std::vector<LinkOverride> links;  // per-link laws; the links not named use the ones above
+  std::string links_spec;           // their spec ("" when none)
   bool sampled() const { return broadcast_rate_hz > 0.0; }
+  // Link from -> to's override, or nullptr.
+  const LinkOverride* Override(int from, int to) const;
+  // The AoI bound of link from -> to (its own laws, else the defaults; the fleet's latency law
+  // has peak `latency_peak_s`); +infinity when its loss has no burst cap.
+  double WorstLinkAge(int from, int to, double latency_peak_s) const;
 };
 
 std::string ToString(NetworkSpec::SelfTerms self_terms);
@@ -182,8 +206,9 @@ std::string ToString(NetworkSpec::SelfTerms self_terms);
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz);
 
 // The (AoI bound) for a network whose latency law peaks at `latency_peak_s`: l_max = the peak +
-// the jitter's bound, K = 0 without loss. nullopt for continuous reading (rate 0) and for a loss
-// without a burst cap (the age has no hard bound).
+// the jitter's bound, K = 0 without loss; the largest of the default laws' and each overridden
+// link's own. nullopt for continuous reading (rate 0) and for a loss without a burst cap (the age
+// has no hard bound).
 std::optional<double> WorstCaseAge(const NetworkSpec& network, double latency_peak_s);
 
 // Union bound on the probability that a Bernoulli(p) link's age exceeds T at some time during

@@ -436,6 +436,7 @@ void ReadNetworkFields(const CustomFields& fields, double timestep, Fleet& fleet
   const auto jitter = fields.Text("formation/jitter");
   const auto self_terms = fields.Text("formation/self_terms");
   const auto seed = fields.Numeric("formation/network_seed");
+  const auto links = fields.Text("formation/links");
   if (loss) network.loss = ParseLossSpec(*loss, prefix + "formation/loss'");
   if (jitter) network.jitter = ParseJitterSpec(*jitter, prefix + "formation/jitter'");
   if (self_terms) {
@@ -457,7 +458,8 @@ void ReadNetworkFields(const CustomFields& fields, double timestep, Fleet& fleet
     for (const auto& [name, given] : {std::pair{"formation/loss", loss.has_value()},
                                       {"formation/jitter", jitter.has_value()},
                                       {"formation/self_terms", self_terms.has_value()},
-                                      {"formation/network_seed", seed.has_value()}}) {
+                                      {"formation/network_seed", seed.has_value()},
+                                      {"formation/links", links.has_value()}}) {
       if (given) fields.Fail(name, "needs formation/broadcast_rate > 0 (packets)");
     }
     return;
@@ -473,6 +475,13 @@ void ReadNetworkFields(const CustomFields& fields, double timestep, Fleet& fleet
                 "expected a rate whose period is a whole number of control steps (timestep " +
                     format(timestep) + " s, so at most " + format(1.0 / timestep) +
                     " Hz, e.g. 20, 50 or 100)");
+  }
+  if (links) {
+    std::vector<std::string> names;
+    for (const Drone& drone : fleet.drones) names.push_back(drone.name);
+    network.links = ParseLinkOverrides(*links, names, fleet.topology.neighbours,
+                                       prefix + "formation/links'");
+    network.links_spec = *links;
   }
 }
 

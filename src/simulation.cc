@@ -1,10 +1,12 @@
 #include "simulation.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,8 +133,10 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
                        FormatNumber(dt) + " s, e.g. 20, 50 or 100 Hz), got " +
                        FormatNumber(network.broadcast_rate_hz));
     }
-  } else if (options.loss || options.jitter) {
-    throw InputError(std::string(options.loss ? "--loss" : "--jitter") +
+  } else if (options.loss || options.jitter || options.links) {
+    throw InputError(std::string(options.loss     ? "--loss"
+                                 : options.jitter ? "--jitter"
+                                                  : "--links") +
                      ": needs packets: a --broadcast-rate > 0 or a model with "
                      "formation/broadcast_rate");
   }
@@ -266,7 +270,12 @@ class Flight {
       link_begin_.push_back(static_cast<int>(links_.size()));
       for (int j : fleet_.topology.neighbours[i]) {
         SplitMix64 mix(network.seed ^ (0x9e3779b97f4a7c15ULL * (links_.size() + 1)));
-        links_.emplace_back(network.loss, network.jitter, mix.Next());
+        const LinkOverride* own = network.Override(j, i);
+        links_.emplace_back(own && own->loss ? *own->loss : network.loss,
+                            own && own->jitter ? *own->jitter : network.jitter, mix.Next());
+        link_latency_.push_back(own && own->latency
+                                    ? std::optional(ParseDelayLaw(*own->latency, "link latency"))
+                                    : std::nullopt);
         summary_.links.push_back({j, i});
       }
     }
@@ -284,7 +293,8 @@ class Flight {
       }
     } else if (k % broadcast_stride_ == 0) {
       for (size_t l = 0; l < links_.size(); ++l) {
-        links_[l].Send(t, tau, published_[summary_.links[l].from]);
+        const double latency = link_latency_[l] ? link_latency_[l]->Tau(t) : tau;
+        links_[l].Send(t, latency, published_[summary_.links[l].from]);
       }
     }
     double oldest = 0.0;
@@ -444,6 +454,7 @@ class Flight {
   std::vector<ActuatorCommand> commands_;
   std::vector<ReceivedState> received_;
   std::vector<Link> links_;      // sampled networks only
+  std::vector<std::optional<DelayLaw>> link_latency_;  // a link's own latency law (formation/links)
   std::vector<int> link_begin_;  // n + 1 offsets into links_
   long broadcast_stride_ = 0;    // control steps per broadcast
   std::vector<PublishedState> self_at_stamps_;
@@ -478,6 +489,12 @@ NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& option
   if (options.broadcast_rate_hz) network.broadcast_rate_hz = *options.broadcast_rate_hz;
   if (options.loss) network.loss = *options.loss;
   if (options.jitter) network.jitter = *options.jitter;
+  if (options.links) {
+    std::vector<std::string> names;
+    for (const Drone& drone : fleet.drones) names.push_back(drone.name);
+    network.links = ParseLinkOverrides(*options.links, names, fleet.topology.neighbours, "--links");
+    network.links_spec = *options.links;
+  }
   return network;
 }
 

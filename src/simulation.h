@@ -58,10 +58,12 @@ struct SimulationOptions {
   double telemetry_rate_hz = 100.0;
   std::optional<Gains> gains;        // overrides the model's
   std::optional<std::string> delay;  // overrides the model's delay law
-  // Override the model's network fields (--broadcast-rate, --loss, --jitter; link.h).
+  // Override the model's network fields (--broadcast-rate, --loss, --jitter, --links; link.h).
   std::optional<double> broadcast_rate_hz;
   std::optional<LossSpec> loss;
   std::optional<JitterSpec> jitter;
+  // Replaces the model's formation/links (per-link laws, link.h); checked against the fleet.
+  std::optional<std::string> links;
 };
 
 // The fleet's network with the options' overrides.

@@ -124,6 +124,27 @@ TEST(DelayVerdictTest, NetworkIsJudgedByItsWorstCaseAgesPerChannel) {
   EXPECT_EQ(Verdict(unstable, age), DelayVerdict::kUnstableWithoutDelay);
 }
 
+// Heterogeneous links (issue 12): one slow link d5 -> d2 (0.55 s latency, age up to 0.6 s) among
+// fresh ones (0.05 s) is certified channel by channel, where the uniform worst case (every link
+// at 0.6 s) is not.
+TEST(DelayVerdictTest, HeterogeneousLinksAreCertifiedChannelByChannel) {
+  const Topology pentagon = testing::Pentagon();
+  const DelayLaw none = ParseDelayLaw("none", "test");
+  NetworkSpec network = Network(20, "none", "none");
+  network.links = ParseLinkOverrides("d5->d2 latency=const:0.55", {"d1", "d2", "d3", "d4", "d5"},
+                                     pentagon.neighbours, "test");
+  const NetworkAge age = NetworkAgeBound(pentagon, Gains{1, 3, 4, 4}, none, network);
+  EXPECT_DOUBLE_EQ(age.worst_age_s, 0.6);
+  EXPECT_LT(age.certified_t_s, 0.6);
+  EXPECT_GT(age.certificate.margin, 1.0);
+  EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kCertifiedNetwork);
+  const NetworkAge uniform = NetworkAgeBound(pentagon, Gains{1, 3, 4, 4},
+                                             ParseDelayLaw("const:0.55", "test"),
+                                             Network(20, "none", "none"));
+  EXPECT_DOUBLE_EQ(uniform.worst_age_s, 0.6);
+  EXPECT_EQ(Verdict(Report(), uniform), DelayVerdict::kNotCertified);
+}
+
 TEST(DelayVerdictTest, UncappedLossIsNeverCertifiedAndGetsAnExceedanceBound) {
   NetworkSpec uncapped = Network(20, "bernoulli:0.2", "uniform:0:0.02");
   uncapped.self_terms = NetworkSpec::SelfTerms::kLocal;

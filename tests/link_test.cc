@@ -226,3 +226,59 @@ TEST(AgeExceedanceTest, UnionBound) {
 
 }  // namespace
 }  // namespace formation
+
+namespace formation {
+namespace {
+
+const std::vector<std::string> kDrones{"d1", "d2", "d3"};
+const std::vector<std::vector<int>> kHeard{{1}, {0, 2}, {1}};  // d1 hears d2; d2 d1, d3; d3 d2
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::string OverrideError(const std::string& spec) {
+  try {
+    ParseLinkOverrides(spec, kDrones, kHeard, "--links");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LinkOverrideTest, ParsesEachLinksOwnLaws) {
+  const auto links =
+      ParseLinkOverrides("d2->d1 latency=sin2:0.1 ;d3->d2 loss=gilbert:0.1:0.5:0:1:3;", kDrones,
+                         kHeard, "--links");
+  ASSERT_EQ(links.size(), 2u);
+  EXPECT_EQ(links[0].from, 1);
+  EXPECT_EQ(links[0].to, 0);
+  EXPECT_DOUBLE_EQ(links[0].latency_peak_s, 0.1);
+  EXPECT_FALSE(links[0].loss.has_value());
+  EXPECT_EQ(links[1].loss->max_burst, 3);
+  EXPECT_FALSE(links[1].latency.has_value());
+}
+
+TEST(LinkOverrideTest, BadEntriesNameTheFlagTheEntryAndTheRule) {
+  EXPECT_PRED2(Contains, OverrideError("d2-d1 loss=none"), "--links: entry 'd2-d1 loss=none': expected \"FROM->TO");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1"), "entry 'd2->d1': expected");
+  EXPECT_PRED2(Contains, OverrideError("d9->d1 loss=none"), "drone 'd9' is not in formation/drones");
+  EXPECT_PRED2(Contains, OverrideError("d3->d1 loss=none"), "d1 does not hear d3");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=none; d2->d1 jitter=none"), "link d2->d1 is given twice");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 delay=const:1"), "key 'delay' unknown");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=none loss=none"), "repeated");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss"), "expected key=VALUE, got 'loss'");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=bernoulli:2"), "--links link d2->d1 loss");
+  EXPECT_EQ(OverrideError("d2->d1 jitter=uniform:0:0.01"), "");
+}
+
+TEST(LinkOverrideTest, UncappedLossHasNoWorstAge) {
+  NetworkSpec network;
+  network.broadcast_rate_hz = 10;
+  network.links = ParseLinkOverrides("d2->d1 loss=bernoulli:0.1", kDrones, kHeard, "test");
+  EXPECT_TRUE(std::isinf(network.WorstLinkAge(1, 0, 0.0)));
+  EXPECT_DOUBLE_EQ(network.WorstLinkAge(0, 1, 0.02), 0.12);
+}
+
+}  // namespace
+}  // namespace formation

@@ -335,6 +335,23 @@ INSTANTIATE_TEST_SUITE_P(
                               <text name="formation/self_terms" data="mine"/>
                               <text name="formation/drones")"),
                 "'formation/self_terms': expected 'delayed' or 'local'"},
+        BadCase{"per-link laws without packets",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<text name="formation/links" data="b->a loss=none"/>
+                              <text name="formation/drones")"),
+                "'formation/links': needs formation/broadcast_rate > 0"},
+        BadCase{"a link that is not in the graph",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <text name="formation/links" data="a->a loss=none"/>
+                              <text name="formation/drones")"),
+                "'formation/links'.*entry 'a->a loss=none': a does not hear a"},
+        BadCase{"a per-link law that does not parse",
+                WithCustom(R"(<text name="formation/drones")",
+                           R"(<numeric name="formation/broadcast_rate" data="20"/>
+                              <text name="formation/links" data="b->a latency=const:-1"/>
+                              <text name="formation/drones")"),
+                "'formation/links' link b->a latency"},
         BadCase{"fractional network seed",
                 WithCustom(R"(<text name="formation/drones")",
                            R"(<numeric name="formation/broadcast_rate" data="20"/>
@@ -409,6 +426,27 @@ TEST(ModelTest, InitialStateFieldsFillTheReservedKey) {
   EXPECT_EQ(m->key_act[a.thrust_act], 2);
   EXPECT_EQ(m->key_qpos[fleet.drones[1].qpos_x], 4);
   EXPECT_EQ(m->key_qvel[fleet.drones[1].dof_x], 21);
+}
+
+// Issue 12: per-link laws, each link named FROM->TO; the others keep the fleet's.
+TEST(ModelTest, PerLinkLawsOverrideTheirLinksOnly) {
+  FleetXmlParts parts;
+  parts.custom += R"(<numeric name="formation/broadcast_rate" data="20"/>
+      <text name="formation/loss" data="bernoulli:0.1:1"/>
+      <text name="formation/links" data="b->a latency=const:0.2 loss=none; a->b jitter=uniform:0:0.05"/>)";
+  const Fleet fleet = Load(parts);
+  const NetworkSpec& network = fleet.network;
+  ASSERT_EQ(network.links.size(), 2u);
+  const LinkOverride* ba = network.Override(1, 0);
+  ASSERT_NE(ba, nullptr);
+  EXPECT_EQ(*ba->latency, "const:0.2");
+  EXPECT_DOUBLE_EQ(ba->latency_peak_s, 0.2);
+  EXPECT_EQ(ba->loss->kind, LossSpec::Kind::kNone);
+  EXPECT_FALSE(ba->jitter.has_value());
+  // b -> a: 0.2 + 1 / 20; a -> b: the fleet's latency (peak 0.15 here) + 0.05 + (1 + 1) / 20.
+  EXPECT_DOUBLE_EQ(network.WorstLinkAge(1, 0, 0.15), 0.25);
+  EXPECT_DOUBLE_EQ(network.WorstLinkAge(0, 1, 0.15), 0.15 + 0.05 + 0.1);
+  EXPECT_EQ(network.Override(0, 0), nullptr);
 }
 
 // Twins: the fields without a reserved key, with a named key as well, or missing for one drone.

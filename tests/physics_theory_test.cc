@@ -85,6 +85,28 @@ TEST(PhysicsTheoryTest, LossyNetworkWithinTheCertifiedAgeForms) {
   for (const LinkSummary& link : s.links) EXPECT_LE(link.max_age_s, worst_age + 1e-9);
 }
 
+// Heterogeneous links: models/pentagon5_lossy.xml with one slow link d5 -> d2 (0.5 s latency, no
+// loss: its age reaches 0.57 s, past T_link = 0.296 s, which the uniform worst case would need)
+// is certified channel by channel and forms the pentagon.
+TEST(PhysicsTheoryTest, OneSlowLinkWithinTheStructuredCertificateForms) {
+  Fleet fleet = LoadFleet(FORMATION_SOURCE_DIR "/models/pentagon5_lossy.xml");
+  fleet.network.links = ParseLinkOverrides("d5->d2 latency=const:0.5 loss=none",
+                                           {"d1", "d2", "d3", "d4", "d5"},
+                                           fleet.topology.neighbours, "test");
+  const DelayLaw latency = ParseDelayLaw(fleet.delay, "test");
+  const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains, latency, fleet.network);
+  ASSERT_NEAR(age.worst_age_s, 0.57, 1e-12);
+  ASSERT_LT(age.certified_t_s, age.worst_age_s);
+  ASSERT_EQ(age.certificate.status, SmallGainStatus::kCertified) << age.certificate.reason;
+  const RunSummary s = FlyWithDelay(fleet, fleet.delay);
+  EXPECT_FALSE(s.diverged) << s.divergence_reason;
+  EXPECT_LE(s.final.formation_error_m, 0.1);
+  EXPECT_LE(s.final_velocity_error_mps, 0.05);
+  for (const LinkSummary& link : s.links) {
+    EXPECT_LE(link.max_age_s, fleet.network.WorstLinkAge(link.from, link.to, latency.peak()) + 1e-9);
+  }
+}
+
 // ... and a 100 Hz network whose constant latency is 1.15 x the exact constant-delay margin
 // does not.
 TEST(PhysicsTheoryTest, NetworkAboveTheExactMarginDiverges) {

@@ -340,6 +340,16 @@ TEST(PlotSummaryTest, ReadsTheNetworksWorstCaseAge) {
       LoadFigureInputs(telemetry, with_network("b.json", "bernoulli:0.2")).worst_case_age_s);
   EXPECT_FALSE(LoadFigureInputs(telemetry, WriteText(tmp.path() / "c.json", Summary("", kOffsets)))
                    .worst_case_age_s);
+  // Per-link laws count: one slow link d5 -> d2 (0.3 s latency, no loss) raises the bound.
+  std::string slow = Summary(R"(["d1", "d2", "d3", "d4", "d5"])", kOffsets);
+  slow.replace(slow.find("\"delay\": {\"kind\": \"sin2\"}"), std::string::npos,
+               R"("delay": "const:0.01", "network": {"broadcast_rate_hz": 20, "loss": )"
+               R"("bernoulli:0.2:2", "jitter": "uniform:0:0.02", "link_laws": )"
+               R"("d5->d2 latency=const:0.3 loss=none", "links": [{"from": "d3", "to": "d2"}, )"
+               R"({"from": "d5", "to": "d2"}]}})");
+  const FigureInputs own = LoadFigureInputs(telemetry, WriteText(tmp.path() / "e.json", slow));
+  ASSERT_TRUE(own.worst_case_age_s);
+  EXPECT_NEAR(*own.worst_case_age_s, 0.3 + 0.02 + 1 / 20.0, 1e-12);
   const std::string bad = with_network("d.json", "bernoulli:2");
   const std::string message = InputErrorOf([&] { LoadFigureInputs(telemetry, bad); });
   EXPECT_NE(message.find("'network'.loss"), std::string::npos) << message;

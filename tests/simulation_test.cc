@@ -165,6 +165,30 @@ TEST(SimulationTest, AgeOfInformationIsRecordedPerDroneOnlyUnderPackets) {
   EXPECT_FALSE(RunWorstCaseAge(LoadFleet(kPentagon), options));
 }
 
+// Per-link laws (formation/links, --links): one slow link d5 -> d2 ages by its own latency, the
+// others keep the fleet's.
+TEST(SimulationTest, PerLinkLatencyDelaysOnlyItsLink) {
+  const Fleet fleet = PentagonWithPackets(20, "none", "none", 0);
+  SimulationOptions options;
+  options.duration_s = 5;
+  options.delay = "const:0.01";
+  const RunResult shared = Simulate(fleet, options);
+  options.links = "d5->d2 latency=const:0.2";
+  const RunResult own = Simulate(fleet, options);
+  EXPECT_DOUBLE_EQ(*RunWorstCaseAge(fleet, options), 0.2 + 0.05);  // the slow link's bound
+  ASSERT_EQ(own.summary.links.size(), 6u);
+  for (const LinkSummary& link : own.summary.links) {
+    const bool slow = link.from == 4 && link.to == 1;
+    EXPECT_NEAR(link.max_age_s, slow ? 0.2 + 0.05 : 0.01 + 0.05, 1e-9) << link.from << link.to;
+  }
+  EXPECT_FALSE(SameTelemetry(shared.telemetry, own.telemetry));
+  // Twin: the fleet's own law named for that link is the same flight, bit for bit.
+  options.links = "d5->d2 latency=const:0.01";
+  EXPECT_TRUE(SameTelemetry(shared.telemetry, Simulate(fleet, options).telemetry));
+  options.links = "d4->d2 latency=const:0.01";  // d2 does not hear d4
+  EXPECT_THROW(Simulate(fleet, options), InputError);
+}
+
 TEST(SimulationTest, PacketsAreNotContinuousReading) {
   // The twin: the sampled run is a different flight, not the continuous one renamed.
   SimulationOptions options;

@@ -59,24 +59,32 @@ NetworkAge NetworkAgeBound(const Topology& topology, const Gains& gains, const D
                            const NetworkSpec& network) {
   NetworkAge age;
   age.self_terms = network.self_terms;
-  const double latency_max = latency.peak() + network.jitter.UpperBound();
-  const LossSpec& loss = network.loss;
-  if (loss.kind == LossSpec::Kind::kNone || loss.max_burst >= 0) {
-    const int k = loss.kind == LossSpec::Kind::kNone ? 0 : loss.max_burst;
-    age.worst_age_s = WorstCaseAge(latency_max, k, network.broadcast_rate_hz);
-  } else {
-    age.worst_age_s = std::numeric_limits<double>::infinity();
-  }
   const NetworkLoop loop = NetworkSmallGainLoop(topology, gains, network.self_terms);
-  age.certificate = CertifyNetwork(loop, ChannelAgeBounds(
-      loop, [&](const NetworkChannel&) { return age.worst_age_s; }, latency.peak()));
-  age.certified_t_s = age.certificate.link_t_s;
-  if (!std::isfinite(age.worst_age_s) && loss.kind == LossSpec::Kind::kBernoulli &&
-      age.certified_t_s > 0) {
-    age.exceedance_per_link_hour =
-        AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
-                           3600.0 * network.broadcast_rate_hz);
+  const auto link_age = [&](const NetworkChannel& link) {
+    return network.WorstLinkAge(link.from, link.drone, latency.peak());
+  };
+  for (const NetworkChannel& channel : loop.channels) {
+    if (!channel.self()) age.worst_age_s = std::max(age.worst_age_s, link_age(channel));
   }
+  age.certificate = CertifyNetwork(loop, ChannelAgeBounds(loop, link_age, latency.peak()));
+  age.certified_t_s = age.certificate.link_t_s;
+  if (std::isfinite(age.worst_age_s) || !(age.certified_t_s > 0)) return age;
+  // Uncapped links: the union bound of the worst Bernoulli link (none if another law is
+  // uncapped: its bursts have no such bound here).
+  double worst = 0;
+  for (const NetworkChannel& link : loop.channels) {
+    if (link.self() || std::isfinite(link_age(link))) continue;
+    const LinkOverride* own = network.Override(link.from, link.drone);
+    const LossSpec& loss = own && own->loss ? *own->loss : network.loss;
+    if (loss.kind != LossSpec::Kind::kBernoulli) return age;
+    const JitterSpec& jitter = own && own->jitter ? *own->jitter : network.jitter;
+    const double latency_max =
+        (own && own->latency ? own->latency_peak_s : latency.peak()) + jitter.UpperBound();
+    worst = std::max(worst, AgeExceedanceBound(loss.p, age.certified_t_s, latency_max,
+                                               network.broadcast_rate_hz,
+                                               3600.0 * network.broadcast_rate_hz));
+  }
+  age.exceedance_per_link_hour = worst;
   return age;
 }
 

@@ -71,12 +71,16 @@ void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
   app.add_option("--jitter", flags.jitter,
                  "none | uniform:LO:HI | shexp:SHIFT:MEAN:CAP seconds, per packet (default: the "
                  "model's formation/jitter)");
+  app.add_option("--links", flags.links,
+                 "Per-link laws replacing the model's formation/links: \"FROM->TO latency=LAW "
+                 "loss=LAW jitter=LAW; ...\" (each key optional)");
 }
 
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
   SimulationOptions options =
       ParseSimulationOptions(flags.duration_s, flags.telemetry_rate_hz, flags.gains, flags.delay);
   ParseNetworkOptions(flags.broadcast_rate_hz, flags.loss, flags.jitter, options);
+  if (!flags.links.empty()) options.links = flags.links;
   return options;
 }
 

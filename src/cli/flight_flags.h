@@ -32,6 +32,7 @@ struct FlightFlags {
   std::string delay;              // empty: the model's
   double broadcast_rate_hz = -1;  // < 0: the model's
   std::string loss, jitter;       // empty: the model's
+  std::string links;              // empty: the model's formation/links
 };
 
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);

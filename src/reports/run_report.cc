@@ -76,6 +76,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
                           {"packets_late", late},
                           {"max_age_s", max_age},
                           {"links", links}};
+    if (!network.links_spec.empty()) summary["network"]["link_laws"] = network.links_spec;
   }
   return summary;
 }

@@ -10,7 +10,8 @@
 //   5  FleetFromModel with the input's lines as the values of the formation/* fields (escaped,
 //      so MuJoCo always parses the file and every byte reaches our field parsers)
 //   6  ParseLossSpec and ParseJitterSpec (link.h), then a few draws: rates in [0, 1], bursts
-//      within K, jitter within its bounds
+//      within K, jitter within its bounds; ParseLinkOverrides over a three-drone graph: every
+//      link in it, each link's worst-case age >= 0
 // InputError is the expected outcome for bad input; anything else (another exception, a crash,
 // a sanitizer report, a broken invariant) is a finding.
 #include <mujoco/mujoco.h>
@@ -152,6 +153,18 @@ void CheckLink(const std::string& text) {
     for (int k = 0; k < 16; ++k) {
       const double j = sampler.Next();
       if (!(j >= 0 && j <= jitter.UpperBound())) Finding("jitter " + std::to_string(j));
+    }
+  } catch (const InputError&) {
+  }
+  try {
+    NetworkSpec network;
+    network.broadcast_rate_hz = 20;
+    const std::vector<std::vector<int>> heard{{1}, {0, 2}, {1}};
+    network.links = ParseLinkOverrides(text, {"d1", "d2", "d3"}, heard, "fuzz");
+    for (const LinkOverride& link : network.links) {
+      const auto& in = heard.at(link.to);
+      if (std::find(in.begin(), in.end(), link.from) == in.end()) Finding("link not in graph");
+      if (!(network.WorstLinkAge(link.from, link.to, 0.0) >= 0)) Finding("negative age bound");
     }
   } catch (const InputError&) {
   }
