@@ -94,11 +94,13 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
 
 PyRunResult SimulateFleet(const FleetPtr& fleet, double duration, const std::string& gains,
                           const std::string& delay, double telemetry_rate, double broadcast_rate,
-                          const std::string& loss, const std::string& jitter) {
+                          const std::string& loss, const std::string& jitter,
+                          const std::string& links) {
   PyRunResult out;
   py::gil_scoped_release release;
   SimulationOptions options = ParseSimulationOptions(duration, telemetry_rate, gains, delay);
   ParseNetworkOptions(broadcast_rate, loss, jitter, options);
+  if (!links.empty()) options.links = links;
   RunResult result = Simulate(*fleet, options);
   out.summary = SummaryJson(*fleet, options, result);
   out.telemetry = std::move(result.telemetry);
@@ -337,12 +339,13 @@ PYBIND11_MODULE(_formation, m) {
       "_simulate",
       [](const std::shared_ptr<Fleet>& fleet, double duration, const std::string& gains,
          const std::string& delay, double telemetry_rate, double broadcast_rate,
-         const std::string& loss, const std::string& jitter) {
+         const std::string& loss, const std::string& jitter, const std::string& links) {
         return SimulateFleet(fleet, duration, gains, delay, telemetry_rate, broadcast_rate, loss,
-                             jitter);
+                             jitter, links);
       },
       py::arg("fleet"), py::arg("duration"), py::arg("gains"), py::arg("delay"),
-      py::arg("telemetry_rate"), py::arg("broadcast_rate"), py::arg("loss"), py::arg("jitter"));
+      py::arg("telemetry_rate"), py::arg("broadcast_rate"), py::arg("loss"), py::arg("jitter"),
+      py::arg("links"));
 
   m.def("_analyze", &PyAnalyze, py::arg("model"), py::arg("gains"), py::arg("d"), py::arg("system"),
         py::arg("bounds"));

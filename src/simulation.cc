@@ -484,6 +484,10 @@ std::optional<double> RunWorstCaseAge(const Fleet& fleet, const SimulationOption
   return WorstCaseAge(EffectiveNetwork(fleet, options), delay.peak());
 }
 
+void ValidateSimulationOptions(const Fleet& fleet, const SimulationOptions& options) {
+  ValidateOptions(fleet, options);
+}
+
 NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options) {
   NetworkSpec network = fleet.network;
   if (options.broadcast_rate_hz) network.broadcast_rate_hz = *options.broadcast_rate_hz;

@@ -66,6 +66,9 @@ struct SimulationOptions {
   std::optional<std::string> links;
 };
 
+// Checks `options` against `fleet` as Simulate does before flying (InputError naming the flag).
+void ValidateSimulationOptions(const Fleet& fleet, const SimulationOptions& options);
+
 // The fleet's network with the options' overrides.
 NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options);
 

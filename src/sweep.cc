@@ -20,6 +20,7 @@
 #include "atomic_file.h"
 #include "errors.h"
 #include "gains.h"
+#include "link.h"
 #include "metrics.h"
 #include "network.h"
 #include "parse.h"
@@ -30,7 +31,9 @@ namespace formation {
 namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
-const char* const kKeys[] = {"model", "gains", "gain_scale", "delay", "seed", "duration", "bounds"};
+const char* const kKeys[] = {"model", "gains",    "gain_scale", "delay",
+                             "seed",  "network", "duration",   "bounds"};
+const char* const kNetworkKeys = "broadcast_rate, loss, jitter, links";
 
 const char* const kBoundColumns[] = {"d",
                                      "spectral_abscissa",
@@ -82,6 +85,35 @@ std::string Hex64(std::uint64_t value) {
   return text;
 }
 
+// A case's network overrides, checked, with only the keys given (canonical: sorted).
+nlohmann::json CaseNetwork(const nlohmann::json& network, const std::string& what) {
+  if (!network.is_object()) {
+    throw InputError(what + ": expected an object with any of " + std::string(kNetworkKeys) +
+                     ", got " + network.dump());
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [key, value] : network.items()) {
+    const std::string where = what + ": " + key;
+    if (key == "broadcast_rate") {
+      const double f = Number(value, where);
+      if (!(f >= 0) || !std::isfinite(f)) {
+        throw InputError(where + ": expected a rate >= 0 Hz (0: continuous reading), got " +
+                         value.dump());
+      }
+      out[key] = f;
+    } else if (key == "loss" || key == "jitter" || key == "links") {
+      if (!value.is_string()) throw InputError(where + ": expected a text, got " + value.dump());
+      const std::string text = value.get<std::string>();
+      if (key == "loss") ParseLossSpec(text, where);
+      if (key == "jitter") ParseJitterSpec(text, where);
+      out[key] = text;
+    } else {
+      throw InputError(what + ": unknown key '" + key + "' (expected " + kNetworkKeys + ")");
+    }
+  }
+  return out;
+}
+
 // What a resolved case flies with this fleet.
 SimulationOptions CaseOptions(const nlohmann::json& c, const Fleet& fleet,
                               const std::string& what) {
@@ -96,6 +128,12 @@ SimulationOptions CaseOptions(const nlohmann::json& c, const Fleet& fleet,
   std::string delay = c["delay"].is_null() ? fleet.delay : c["delay"].get<std::string>();
   if (!c["seed"].is_null()) delay = SeededDelay(delay, c["seed"].get<std::uint64_t>(), what);
   options.delay = delay;
+  if (c.contains("network")) {
+    const nlohmann::json& network = c["network"];
+    ParseNetworkOptions(network.value("broadcast_rate", -1.0), network.value("loss", ""),
+                        network.value("jitter", ""), options);
+    if (network.contains("links")) options.links = network["links"].get<std::string>();
+  }
   return options;
 }
 
@@ -182,6 +220,9 @@ nlohmann::json ResolveCase(const nlohmann::json& overrides, const std::string& w
     throw InputError(what + ": bounds: expected true or false, got " + bounds.dump());
   }
   c["bounds"] = bounds.is_boolean() && bounds.get<bool>();
+  // Only when given: the ids of the cases without a network stay what they were.
+  const nlohmann::json network = get("network");
+  if (!network.is_null()) c["network"] = CaseNetwork(network, what + ": network");
   c["id"] = CaseId(c);
   return c;
 }
@@ -241,7 +282,11 @@ std::vector<nlohmann::json> ExpandSweep(const nlohmann::json& sweep, const std::
     const std::string model = c["model"].get<std::string>();
     auto& fleet = fleets[model];
     if (!fleet) fleet = std::make_unique<Fleet>(LoadFleet(model));
-    CaseOptions(c, *fleet, name);  // the seed against the model's own delay law
+    try {  // the seed against the model's own delay law, the network against its graph
+      ValidateSimulationOptions(*fleet, CaseOptions(c, *fleet, name));
+    } catch (const InputError& e) {
+      throw InputError(name + ": " + e.what());
+    }
     const auto [it, fresh] = ids.emplace(c["id"].get<std::string>(), i);
     if (!fresh) {
       throw InputError(name + ": the same parameters as case " + std::to_string(it->second) +
@@ -274,6 +319,10 @@ nlohmann::json RunSweepCase(const nlohmann::json& c, const Fleet* fleet) {
       {"gain_scale", c["gain_scale"]},
       {"delay", summary["delay"]},
       {"seed", c["seed"]},
+      {"broadcast_rate_hz", nullptr},
+      {"loss", nullptr},
+      {"jitter", nullptr},
+      {"link_laws", nullptr},
       {"duration_s", summary["duration_s"]},
       {"end_time_s", summary["end_time_s"]},
       {"settle_time_s", summary["settle_time_s"]},
@@ -281,6 +330,16 @@ nlohmann::json RunSweepCase(const nlohmann::json& c, const Fleet* fleet) {
       {"divergence_reason", summary.value("divergence_reason", "")},
   };
   for (const auto& [key, value] : summary["final"].items()) row[key] = value;
+  row["max_age_s"] = row["packets_lost"] = nullptr;
+  if (summary.contains("network")) {
+    const nlohmann::json& network = summary["network"];
+    row["broadcast_rate_hz"] = network["broadcast_rate_hz"];
+    row["loss"] = network["loss"];
+    row["jitter"] = network["jitter"];
+    row["link_laws"] = network.value("link_laws", nlohmann::json());
+    row["max_age_s"] = network["max_age_s"];
+    row["packets_lost"] = network["packets_lost"];
+  }
   // Half-way through, for the trend: a slowly converging flight has shrunk since then.
   const std::vector<TelemetrySample>& samples = result.telemetry.samples;
   row["mid_formation_error_m"] = nullptr;
@@ -317,6 +376,10 @@ std::vector<std::string> SweepColumns(bool bounds) {
                                       "gain_scale",
                                       "delay",
                                       "seed",
+                                      "broadcast_rate_hz",
+                                      "loss",
+                                      "jitter",
+                                      "link_laws",
                                       "duration_s",
                                       "end_time_s",
                                       "mid_formation_error_m",
@@ -327,7 +390,9 @@ std::vector<std::string> SweepColumns(bool bounds) {
                                       "max_sideslip_ratio",
                                       "settle_time_s",
                                       "diverged",
-                                      "divergence_reason"};
+                                      "divergence_reason",
+                                      "max_age_s",
+                                      "packets_lost"};
   if (bounds) {
     for (const char* key : kBoundColumns) columns.push_back(key);
   }

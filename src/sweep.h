@@ -9,11 +9,14 @@
 //   gain_scale  s > 0: every gain times s, applied after `gains`
 //   delay       a delay law, e.g. "const:0.2" (default: the model's formation/delay)
 //   seed        whole number: the SEED of a random:PEAK:RATE:SEED delay law
+//   network     {"broadcast_rate": Hz, "loss": law, "jitter": law, "links": per-link laws}, each
+//               optional: the flags --broadcast-rate, --loss, --jitter, --links (link.h)
 //   duration    simulated seconds (default 60)
 //   bounds      true: also the certified bounds of the case's gains (Theorems 1 and 2 at the
 //               model's d up to 20 states, the small-gain certificate and the exact
 //               constant-delay margin; analysis/analyze.h, AnalyzeFleet)
-// Grid keys vary in sorted order, the last fastest. (Issue 12's `network` does not exist yet.)
+// Grid keys vary in sorted order, the last fastest. A row's network columns (broadcast_rate_hz,
+// loss, jitter, link_laws, max_age_s, packets_lost) are null for a flight that reads continuously.
 //
 // A resolved case has every key, null where the model's value applies, and an `id`: the first
 // 16 hex digits of the 64-bit FNV-1a hash of the resolved keys' canonical JSON (sorted keys,

@@ -79,7 +79,20 @@ TEST_F(SweepTest, BadSweepsNameTheCaseAndKey) {
   };
   EXPECT_EQ(message({{"cases", {{{"gain", "1,2,3,4"}}}}}),
             "s.json: case 0: unknown key 'gain' (expected model, gains, gain_scale, delay, seed, "
-            "duration, bounds)");
+            "network, duration, bounds)");
+  // The network: its own keys, laws and the fleet's graph, named with the case.
+  EXPECT_EQ(message({{"cases", {{{"network", {{"rate", 20}}}}}}}),
+            "s.json: case 0: network: unknown key 'rate' (expected broadcast_rate, loss, jitter, "
+            "links)");
+  EXPECT_NE(message({{"cases", {{{"network", {{"broadcast_rate", 20}, {"loss", "bernoulli:2"}}}}}}})
+                .find("case 0: network: loss"),
+            std::string::npos);
+  EXPECT_NE(message({{"cases", {{{"network", {{"broadcast_rate", 20}, {"links", "d4->d2 loss=none"}}}}}}})
+                .find("case 0: --links: entry 'd4->d2 loss=none': d2 does not hear d4"),
+            std::string::npos);
+  EXPECT_NE(message({{"cases", {{{"network", {{"loss", "bernoulli:0.1"}}}}}}})
+                .find("case 0: --loss: needs packets"),
+            std::string::npos);
   EXPECT_NE(message({{"cases", {{{"duration", 0.1}}, {{"duration", 0.1}}}}})
                 .find("s.json: case 1: the same parameters as case 0"),
             std::string::npos);
@@ -109,6 +122,36 @@ TEST_F(SweepTest, RowIsTheFlightsSummary) {
   EXPECT_EQ(row["k3"].get<double>(), fleet.gains.k3 * 1.5);
   EXPECT_EQ(row["diverged"].get<bool>(), alone.summary.diverged);
   EXPECT_EQ(row["id"], c["id"]);
+}
+
+// A case over packets (issue 12) is the flight with those flags; a case without a network keeps
+// the id it had before the key existed (the stability map's CSV quotes ids).
+TEST_F(SweepTest, NetworkCaseIsTheFlightOverThosePackets) {
+  const json c = ResolveCase({{"model", kPentagon},
+                              {"duration", 2},
+                              {"delay", "const:0.01"},
+                              {"network", {{"loss", "bernoulli:0.2:2"}, {"broadcast_rate", 20}}}},
+                             "case");
+  const json row = RunSweepCase(c);
+  const Fleet fleet = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 2;
+  options.delay = "const:0.01";
+  options.broadcast_rate_hz = 20;
+  options.loss = ParseLossSpec("bernoulli:0.2:2", "test");
+  const RunResult alone = Simulate(fleet, options);
+  EXPECT_EQ(row["formation_error_m"].get<double>(), alone.summary.final.formation_error_m);
+  EXPECT_EQ(row["broadcast_rate_hz"], 20.0);
+  EXPECT_EQ(row["loss"], "bernoulli:0.2:2");
+  EXPECT_GT(row["packets_lost"].get<int>(), 0);
+  EXPECT_LE(row["max_age_s"].get<double>(), 0.01 + 3 / 20.0 + 1e-9);
+  const json plain = RunSweepCase(
+      ResolveCase({{"model", kPentagon}, {"duration", 2}, {"delay", "const:0.01"}}, "plain"));
+  EXPECT_TRUE(plain["packets_lost"].is_null());
+  EXPECT_NE(plain["formation_error_m"], row["formation_error_m"]);
+  EXPECT_EQ(ResolveCase({{"model", "models/pentagon5.xml"}, {"gain_scale", 0.6}, {"delay", "const:0.528"}},
+                        "map")["id"],
+            "349730937a6ca541");  // docs/stability_map.csv, line 35
 }
 
 TEST_F(SweepTest, ThreadsGiveTheRowsOfASerialLoop) {
@@ -187,7 +230,10 @@ TEST_F(SweepTest, CommandWritesTheTableAndResumesFromItsJournal) {
   std::ifstream table(out);
   std::string header;
   std::getline(table, header);
-  EXPECT_EQ(header.rfind("id,model,k1,k2,k3,k4,gain_scale,delay,seed,duration_s,", 0), 0u);
+  EXPECT_EQ(header.rfind(
+                "id,model,k1,k2,k3,k4,gain_scale,delay,seed,broadcast_rate_hz,loss,jitter,link_laws,"
+                "duration_s,",
+                0), 0u);
   int rows = 0;
   for (std::string line; std::getline(table, line);) ++rows;
   EXPECT_EQ(rows, 6);

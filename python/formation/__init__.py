@@ -157,17 +157,19 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
     network:         None: the model's network fields; else a dict overriding them, with
                      the keys of the CLI's flags: broadcast_rate [Hz] (--broadcast-rate; 0 reads
                      continuously), loss ("bernoulli:P[:K]", "gilbert:PGB:PBG:LG:LB[:K]",
-                     --loss) and jitter ("uniform:LO:HI", "shexp:SHIFT:MEAN:CAP", --jitter)
+                     --loss), jitter ("uniform:LO:HI", "shexp:SHIFT:MEAN:CAP", --jitter) and
+                     links (per-link laws "FROM->TO latency=LAW loss=LAW jitter=LAW; ...",
+                     --links)
     telemetry_rate:  telemetry rows per second (--telemetry-rate)
 
     The same flags give the same numbers as `formation run`. Raises InputError with the CLI's
     message (e.g. "--gains: ..."). The GIL is released while MuJoCo runs.
     """
     network = dict(network or {})
-    unknown = sorted(set(network) - {"broadcast_rate", "loss", "jitter"})
+    unknown = sorted(set(network) - {"broadcast_rate", "loss", "jitter", "links"})
     if unknown:
         raise InputError(f"network: unknown key '{unknown[0]}'; expected broadcast_rate, loss, "
-                         "jitter")
+                         "jitter, links")
     raw = _formation._simulate(
         self,
         float(duration),
@@ -177,6 +179,7 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
         float(network.get("broadcast_rate", -1.0)),
         str(network.get("loss", "")),
         str(network.get("jitter", "")),
+        str(network.get("links", "")),
     )
     return SimulationResult(raw)
 

@@ -29,8 +29,10 @@ def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=Tru
 
     base:           overrides applied to every case: model (fleet file, default
                     models/pentagon5.xml), gains ("k1,k2,k3,k4" or 4 numbers), gain_scale,
-                    delay (a law), seed (of a random: delay law), duration [s] (default 60),
-                    bounds (True: also the certified bounds and the exact margin)
+                    delay (a law), seed (of a random: delay law), network (a dict with any of
+                    broadcast_rate, loss, jitter, links: the flags --broadcast-rate, --loss,
+                    --jitter, --links), duration [s] (default 60), bounds (True: also the
+                    certified bounds and the exact margin)
     grid_or_cases:  a dict {key: [values]} (every combination, the last sorted key fastest) or a
                     list of override dicts (the cases as listed)
     client:         None: the local cores (the C++ thread pool, GIL released); a
@@ -45,9 +47,11 @@ def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=Tru
                     after each finished case, returning False stops the sweep (rows so far are
                     returned; with out= the rest can be resumed later)
 
-    Columns: id, model, k1..k4, gain_scale, delay, seed, duration_s, end_time_s,
-    mid_formation_error_m, formation_error_m, velocity_error_mps, heading_error_deg,
-    max_sideslip_mps, max_sideslip_ratio, settle_time_s, diverged, divergence_reason (and d,
+    Columns: id, model, k1..k4, gain_scale, delay, seed, broadcast_rate_hz, loss, jitter,
+    link_laws, duration_s, end_time_s, mid_formation_error_m, formation_error_m,
+    velocity_error_mps, heading_error_deg, max_sideslip_mps, max_sideslip_ratio, settle_time_s,
+    diverged, divergence_reason, max_age_s, packets_lost (the network's columns null for a flight
+    that reads continuously; and d,
     spectral_abscissa, exact_margin_s, theorem1_tmax_s, theorem2_tmax_s, smallgain_tmax_s,
     analysis_status with bounds). Bad cases raise InputError before any flight.
     """

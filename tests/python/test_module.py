@@ -101,12 +101,14 @@ def test_divergence_is_a_result_not_an_exception(pentagon):
 
 
 def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
-    network = {"broadcast_rate": 20, "loss": "bernoulli:0.2:2", "jitter": "uniform:0:0.02"}
+    network = {"broadcast_rate": 20, "loss": "bernoulli:0.2:2", "jitter": "uniform:0:0.02",
+               "links": "d5->d2 latency=const:0.2"}
     result = formation.load_fleet(pentagon).simulate(duration=3, network=network)
     completed = run_cli(
         formation_cli, "run", "--model", pentagon, "--duration", "3", "--broadcast-rate", "20",
-        "--loss", "bernoulli:0.2:2", "--jitter", "uniform:0:0.02", "--telemetry",
-        str(tmp_path / "run.csv"), "--summary", str(tmp_path / "summary.json"), cwd=tmp_path)
+        "--loss", "bernoulli:0.2:2", "--jitter", "uniform:0:0.02", "--links",
+        "d5->d2 latency=const:0.2", "--telemetry", str(tmp_path / "run.csv"), "--summary",
+        str(tmp_path / "summary.json"), cwd=tmp_path)
     assert completed.returncode == 0, completed.stderr
     assert result.summary == json.loads((tmp_path / "summary.json").read_text())
     assert result.summary["network"]["packets_lost"] > 0
@@ -117,9 +119,12 @@ def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
     assert np.allclose(result.telemetry.to_numpy(), csv_frame.to_numpy(), rtol=1e-11, atol=1e-12)
     lost = sum(result.telemetry[f"d{i}_lost"].iloc[-1] for i in range(1, 6))
     assert lost == result.summary["network"]["packets_lost"]
-    # sin2:0.15 latency + 20 ms jitter + (K + 1) / f: the hard bound of link.h.
-    assert result.telemetry["d2_aoi"].max() <= 0.15 + 0.02 + 3 / 20 + 1e-12
+    # sin2:0.15 latency + 20 ms jitter + (K + 1) / f: the hard bound of link.h (d1 hears d2
+    # only, over the default laws; d2 hears d5 over its own 0.2 s latency).
+    assert result.telemetry["d1_aoi"].max() <= 0.15 + 0.02 + 3 / 20 + 1e-12
+    assert result.telemetry["d2_aoi"].max() > 0.2
     assert result.states.shape == (len(result.array), 5, 8)
+    assert result.summary["network"]["link_laws"] == "d5->d2 latency=const:0.2"
 
 
 def test_bad_network_raises_with_the_cli_message(pentagon):
@@ -128,6 +133,8 @@ def test_bad_network_raises_with_the_cli_message(pentagon):
         fleet.simulate(duration=1, network={"broadcast_rate": 20, "loss": "bernoulli:2"})
     with pytest.raises(formation.InputError, match="unknown key 'rate'"):
         fleet.simulate(duration=1, network={"rate": 20})
+    with pytest.raises(formation.InputError, match="--links: entry 'd4->d2 loss=none': d2 does not"):
+        fleet.simulate(duration=1, network={"broadcast_rate": 20, "links": "d4->d2 loss=none"})
 
 
 def test_python_threads_give_the_serial_results(pentagon):

@@ -34,6 +34,20 @@ def test_a_sweep_has_one_row_per_case_with_the_case_parameters(pentagon):
     assert table.loc[2, "diverged"] == summary["diverged"]
 
 
+def test_a_loss_sweep_flies_each_case_over_its_network(pentagon):
+    base = {"model": pentagon, "duration": 2, "delay": "const:0.01"}
+    losses = [{"broadcast_rate": 20, "loss": f"bernoulli:{p}:2"} for p in (0.1, 0.4)]
+    table = formation.sweep(base, {"network": losses}, threads=2, progress=False)
+    assert list(table["loss"]) == ["bernoulli:0.1:2", "bernoulli:0.4:2"]
+    assert table.loc[0, "packets_lost"] < table.loc[1, "packets_lost"]
+    fleet = formation.load_fleet(pentagon)
+    summary = fleet.simulate(duration=2, delay="const:0.01", network=losses[1]).summary
+    assert table.loc[1, "formation_error_m"] == summary["final"]["formation_error_m"]
+    assert table.loc[1, "max_age_s"] == summary["network"]["max_age_s"]
+    with pytest.raises(formation.InputError, match="case 0: network: unknown key 'rate'"):
+        formation.sweep(base, [{"network": {"rate": 20}}], progress=False)
+
+
 def test_a_bad_case_is_an_input_error_before_any_flight(pentagon):
     before = flights()
     with pytest.raises(formation.InputError, match="case 1: gain_scale"):
