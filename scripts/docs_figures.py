@@ -165,6 +165,59 @@ def long_rings(tool: Tool) -> str:
     return "| drones | delay-free spectral abscissa |\n|---|---|\n" + rows
 
 
+# docs/network.md: the lowest broadcast rate at which the pentagon still forms (10 ms latency,
+# no jitter), without loss and with bernoulli:0.2:2, its self terms local (pentagon5_lossy.xml)
+# and delayed (the same file with formation/self_terms delayed), beside the rate that the
+# per-channel certificate guarantees.
+NETWORK_RATES = [20, 10, 5, 4, 2.5, 2, 1.25]
+NETWORK_LOSSES = ["none", "bernoulli:0.2:2"]
+
+
+def network_rates(tool: Tool) -> str:
+    lossy = open(os.path.join(ROOT, "models/pentagon5_lossy.xml")).read()
+    with tempfile.TemporaryDirectory() as tmp:
+        # The include (drone.xml) resolves beside the model: both go to the scratch folder.
+        open(f"{tmp}/drone.xml", "w").write(open(os.path.join(ROOT, "models/drone.xml")).read())
+        models = {"local": f"{tmp}/local.xml", "delayed": f"{tmp}/delayed.xml"}
+        open(models["local"], "w").write(lossy)
+        open(models["delayed"], "w").write(lossy.replace(
+            '<text name="formation/self_terms" data="local"/>',
+            '<text name="formation/self_terms" data="delayed"/>'))
+
+        def flight(args: str) -> str:
+            tool.run(f"{args} --telemetry {tmp}/r.csv --summary {tmp}/r.json", ok=(0, 3))
+            s = json.load(open(f"{tmp}/r.json"))
+            if s["diverged"]:
+                return f"diverged at {s['end_time_s']:.1f} s"
+            error, settle = s["final"]["formation_error_m"], s["settle_time_s"]
+            return (f"settled at {settle:.2f} s, {error:.3g} m" if settle is not None
+                    else f"not settled, {error:.3g} m")
+
+        header, rule = "| broadcast rate |", "|---|"
+        for self_terms in models:
+            for loss in NETWORK_LOSSES:
+                header += f" self terms {self_terms}, loss {loss} |"
+                rule += "---|"
+        rows = [header, rule]
+        for rate in NETWORK_RATES:
+            row = f"| {rate:g} Hz |"
+            for model in models.values():
+                for loss in NETWORK_LOSSES:
+                    args = f"run --model {model} --jitter none --loss {loss} --broadcast-rate {rate:g}"
+                    row += f" {flight(args)} |"
+            rows.append(row)
+        continuous = flight(f"run --model {models['local']} --broadcast-rate 0")
+        rows += [f"| continuous reading | {continuous} | | | |", "",
+                 "| self terms | T_link | certified without loss: f >= 1 / (T_link - 0.01 s) | "
+                 "with K = 2: f >= 3 / (T_link - 0.01 s) |", "|---|---|---|---|"]
+        for self_terms, model in models.items():
+            t = json.loads(tool.run(f"analyze --json --bounds smallgain --model {model}"))[
+                "network"]["certified_per_link_s"]
+            rows.append(f"| {self_terms} | {t:.4f} s | {1 / (t - 0.01):.2f} Hz | "
+                        f"{3 / (t - 0.01):.2f} Hz |")
+    return "\n".join(rows) + "\n"
+
+
 STABILITY_MAP = "scripts/stability_map.py --out docs/stability_map"
 
 
@@ -263,6 +316,7 @@ FIGURES: List[Figure] = [
                                           if re.search("spectral|status", l)),))(tool) +
                shell("run --model models/ring20.xml --gains 1,3,4,4" + RUN_OUTPUTS, tail=1)(tool))),
     Figure("docs/stability_map.md", "stability-map", stability_map, slow=True),
+    Figure("docs/network.md", "network-rates", network_rates),
     Figure("docs/rendering.md", "render-scale", render_scale, slow=True),
 ]
 
