@@ -283,8 +283,8 @@ double NetworkSpec::WorstLinkAge(int from, int to, double latency_peak_s) const 
   const LinkOverride* own = Override(from, to);
   const LossSpec& l = own && own->loss ? *own->loss : loss;
   const JitterSpec& j = own && own->jitter ? *own->jitter : jitter;
-  const double latency_max = (own && own->latency ? own->latency_peak_s : latency_peak_s) +
-                             j.UpperBound();
+  const double latency_max =
+      (own && own->latency ? own->latency_peak_s : latency_peak_s) + j.UpperBound();
   if (l.kind != LossSpec::Kind::kNone && l.max_burst < 0) {
     return std::numeric_limits<double>::infinity();
   }

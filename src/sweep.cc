@@ -31,7 +31,7 @@ namespace formation {
 namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
-const char* const kKeys[] = {"model", "gains",    "gain_scale", "delay",
+const char* const kKeys[] = {"model", "gains",   "gain_scale", "delay",
                              "seed",  "network", "duration",   "bounds"};
 const char* const kNetworkKeys = "broadcast_rate, loss, jitter, links";
 

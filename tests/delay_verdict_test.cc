@@ -138,9 +138,9 @@ TEST(DelayVerdictTest, HeterogeneousLinksAreCertifiedChannelByChannel) {
   EXPECT_LT(age.certified_t_s, 0.6);
   EXPECT_GT(age.certificate.margin, 1.0);
   EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kCertifiedNetwork);
-  const NetworkAge uniform = NetworkAgeBound(pentagon, Gains{1, 3, 4, 4},
-                                             ParseDelayLaw("const:0.55", "test"),
-                                             Network(20, "none", "none"));
+  const NetworkAge uniform =
+      NetworkAgeBound(pentagon, Gains{1, 3, 4, 4}, ParseDelayLaw("const:0.55", "test"),
+                      Network(20, "none", "none"));
   EXPECT_DOUBLE_EQ(uniform.worst_age_s, 0.6);
   EXPECT_EQ(Verdict(Report(), uniform), DelayVerdict::kNotCertified);
 }
@@ -148,8 +148,8 @@ TEST(DelayVerdictTest, HeterogeneousLinksAreCertifiedChannelByChannel) {
 TEST(DelayVerdictTest, UncappedLossIsNeverCertifiedAndGetsAnExceedanceBound) {
   NetworkSpec uncapped = Network(20, "bernoulli:0.2", "uniform:0:0.02");
   uncapped.self_terms = NetworkSpec::SelfTerms::kLocal;
-  const NetworkAge age = NetworkAgeBound(testing::Pentagon(), kShipped,
-                                         ParseDelayLaw("const:0.01", "test"), uncapped);
+  const NetworkAge age =
+      NetworkAgeBound(testing::Pentagon(), kShipped, ParseDelayLaw("const:0.01", "test"), uncapped);
   EXPECT_TRUE(std::isinf(age.worst_age_s));
   EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kNotCertified);
   ASSERT_TRUE(age.exceedance_per_link_hour.has_value());
@@ -162,8 +162,8 @@ TEST(DelayVerdictTest, UncappedLossIsNeverCertifiedAndGetsAnExceedanceBound) {
 // The age grows at rate 1 between packets, past any d < 1: even without latency or loss, a
 // network's verdict is never Theorem 1's (nor another shared-delay bound's).
 TEST(DelayVerdictTest, ANetworkIsNeverJudgedByASharedDelayBound) {
-  const NetworkAge age = NetworkAgeBound(testing::Pentagon(), kShipped,
-                                         ParseDelayLaw("none", "test"), Network(100, "none", "none"));
+  const NetworkAge age = NetworkAgeBound(
+      testing::Pentagon(), kShipped, ParseDelayLaw("none", "test"), Network(100, "none", "none"));
   EXPECT_NEAR(age.worst_age_s, 0.01, 1e-12);
   EXPECT_EQ(Verdict(Report(), age), DelayVerdict::kCertifiedNetwork);
   EXPECT_EQ(Verdict(Report(), ParseDelayLaw("none", "test")), DelayVerdict::kCertifiedTheorem1);

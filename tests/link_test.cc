@@ -247,9 +247,8 @@ std::string OverrideError(const std::string& spec) {
 }
 
 TEST(LinkOverrideTest, ParsesEachLinksOwnLaws) {
-  const auto links =
-      ParseLinkOverrides("d2->d1 latency=sin2:0.1 ;d3->d2 loss=gilbert:0.1:0.5:0:1:3;", kDrones,
-                         kHeard, "--links");
+  const auto links = ParseLinkOverrides(
+      "d2->d1 latency=sin2:0.1 ;d3->d2 loss=gilbert:0.1:0.5:0:1:3;", kDrones, kHeard, "--links");
   ASSERT_EQ(links.size(), 2u);
   EXPECT_EQ(links[0].from, 1);
   EXPECT_EQ(links[0].to, 0);
@@ -260,11 +259,14 @@ TEST(LinkOverrideTest, ParsesEachLinksOwnLaws) {
 }
 
 TEST(LinkOverrideTest, BadEntriesNameTheFlagTheEntryAndTheRule) {
-  EXPECT_PRED2(Contains, OverrideError("d2-d1 loss=none"), "--links: entry 'd2-d1 loss=none': expected \"FROM->TO");
+  EXPECT_PRED2(Contains, OverrideError("d2-d1 loss=none"),
+               "--links: entry 'd2-d1 loss=none': expected \"FROM->TO");
   EXPECT_PRED2(Contains, OverrideError("d2->d1"), "entry 'd2->d1': expected");
-  EXPECT_PRED2(Contains, OverrideError("d9->d1 loss=none"), "drone 'd9' is not in formation/drones");
+  EXPECT_PRED2(Contains, OverrideError("d9->d1 loss=none"),
+               "drone 'd9' is not in formation/drones");
   EXPECT_PRED2(Contains, OverrideError("d3->d1 loss=none"), "d1 does not hear d3");
-  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=none; d2->d1 jitter=none"), "link d2->d1 is given twice");
+  EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=none; d2->d1 jitter=none"),
+               "link d2->d1 is given twice");
   EXPECT_PRED2(Contains, OverrideError("d2->d1 delay=const:1"), "key 'delay' unknown");
   EXPECT_PRED2(Contains, OverrideError("d2->d1 loss=none loss=none"), "repeated");
   EXPECT_PRED2(Contains, OverrideError("d2->d1 loss"), "expected key=VALUE, got 'loss'");

@@ -116,8 +116,8 @@ TEST(NetworkCertificateTest, SelfChannelOfADroneThatHearsNobodyTakesTheLatency) 
   // Drone 0 hears nobody: it reads itself through the fleet's delay law.
   const Topology chain{{{}, {0}, {1}}, {true, false, false}};
   const NetworkLoop loop = NetworkSmallGainLoop(chain, kHandPicked, SelfTerms::kDelayed);
-  const std::vector<double> bounds =
-      ChannelAgeBounds(loop, [](const NetworkChannel&) { return 0.2; }, 0.01);
+  const std::vector<double> bounds = ChannelAgeBounds(
+      loop, [](const NetworkChannel&) { return 0.2; }, 0.01);
   ASSERT_EQ(bounds.size(), 5u);  // self 0; link 0->1, self 1; link 1->2, self 2
   EXPECT_TRUE(loop.channels[0].self());
   EXPECT_DOUBLE_EQ(bounds[0], 0.01);

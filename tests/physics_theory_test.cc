@@ -90,9 +90,9 @@ TEST(PhysicsTheoryTest, LossyNetworkWithinTheCertifiedAgeForms) {
 // is certified channel by channel and forms the pentagon.
 TEST(PhysicsTheoryTest, OneSlowLinkWithinTheStructuredCertificateForms) {
   Fleet fleet = LoadFleet(FORMATION_SOURCE_DIR "/models/pentagon5_lossy.xml");
-  fleet.network.links = ParseLinkOverrides("d5->d2 latency=const:0.5 loss=none",
-                                           {"d1", "d2", "d3", "d4", "d5"},
-                                           fleet.topology.neighbours, "test");
+  fleet.network.links =
+      ParseLinkOverrides("d5->d2 latency=const:0.5 loss=none", {"d1", "d2", "d3", "d4", "d5"},
+                         fleet.topology.neighbours, "test");
   const DelayLaw latency = ParseDelayLaw(fleet.delay, "test");
   const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains, latency, fleet.network);
   ASSERT_NEAR(age.worst_age_s, 0.57, 1e-12);
@@ -103,7 +103,8 @@ TEST(PhysicsTheoryTest, OneSlowLinkWithinTheStructuredCertificateForms) {
   EXPECT_LE(s.final.formation_error_m, 0.1);
   EXPECT_LE(s.final_velocity_error_mps, 0.05);
   for (const LinkSummary& link : s.links) {
-    EXPECT_LE(link.max_age_s, fleet.network.WorstLinkAge(link.from, link.to, latency.peak()) + 1e-9);
+    EXPECT_LE(link.max_age_s,
+              fleet.network.WorstLinkAge(link.from, link.to, latency.peak()) + 1e-9);
   }
 }
 

@@ -87,9 +87,10 @@ TEST_F(SweepTest, BadSweepsNameTheCaseAndKey) {
   EXPECT_NE(message({{"cases", {{{"network", {{"broadcast_rate", 20}, {"loss", "bernoulli:2"}}}}}}})
                 .find("case 0: network: loss"),
             std::string::npos);
-  EXPECT_NE(message({{"cases", {{{"network", {{"broadcast_rate", 20}, {"links", "d4->d2 loss=none"}}}}}}})
-                .find("case 0: --links: entry 'd4->d2 loss=none': d2 does not hear d4"),
-            std::string::npos);
+  EXPECT_NE(
+      message({{"cases", {{{"network", {{"broadcast_rate", 20}, {"links", "d4->d2 loss=none"}}}}}}})
+          .find("case 0: --links: entry 'd4->d2 loss=none': d2 does not hear d4"),
+      std::string::npos);
   EXPECT_NE(message({{"cases", {{{"network", {{"loss", "bernoulli:0.1"}}}}}}})
                 .find("case 0: --loss: needs packets"),
             std::string::npos);
@@ -149,8 +150,9 @@ TEST_F(SweepTest, NetworkCaseIsTheFlightOverThosePackets) {
       ResolveCase({{"model", kPentagon}, {"duration", 2}, {"delay", "const:0.01"}}, "plain"));
   EXPECT_TRUE(plain["packets_lost"].is_null());
   EXPECT_NE(plain["formation_error_m"], row["formation_error_m"]);
-  EXPECT_EQ(ResolveCase({{"model", "models/pentagon5.xml"}, {"gain_scale", 0.6}, {"delay", "const:0.528"}},
-                        "map")["id"],
+  EXPECT_EQ(ResolveCase(
+                {{"model", "models/pentagon5.xml"}, {"gain_scale", 0.6}, {"delay", "const:0.528"}},
+                "map")["id"],
             "349730937a6ca541");  // docs/stability_map.csv, line 35
 }
 
@@ -230,10 +232,12 @@ TEST_F(SweepTest, CommandWritesTheTableAndResumesFromItsJournal) {
   std::ifstream table(out);
   std::string header;
   std::getline(table, header);
-  EXPECT_EQ(header.rfind(
-                "id,model,k1,k2,k3,k4,gain_scale,delay,seed,broadcast_rate_hz,loss,jitter,link_laws,"
-                "duration_s,",
-                0), 0u);
+  EXPECT_EQ(
+      header.rfind(
+          "id,model,k1,k2,k3,k4,gain_scale,delay,seed,broadcast_rate_hz,loss,jitter,link_laws,"
+          "duration_s,",
+          0),
+      0u);
   int rows = 0;
   for (std::string line; std::getline(table, line);) ++rows;
   EXPECT_EQ(rows, 6);

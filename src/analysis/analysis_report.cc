@@ -56,7 +56,7 @@ nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subje
           {"channels", c.channels},
           {"certified_per_link_s", age.certified_t_s},
           {"age_margin", c.margin > 0 && std::isfinite(c.margin) ? nlohmann::json(c.margin)
-                                                                  : nlohmann::json(nullptr)},
+                                                                 : nlohmann::json(nullptr)},
           {"certificate", ToString(c.status)},
           {"seconds", c.seconds},
           {"exceedance_per_link_hour",
@@ -137,8 +137,8 @@ void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, s
     }
     const NetworkCertificate& c = age.certificate;
     out << "\n  per-link certificate T_link " << Seconds(age.certified_t_s) << " (" << c.channels
-        << " channels, self terms " << ToString(age.self_terms) << "), ages within it: "
-        << ToString(c.status);
+        << " channels, self terms " << ToString(age.self_terms)
+        << "), ages within it: " << ToString(c.status);
     if (c.margin > 0 && std::isfinite(c.margin)) {
       char margin[32];
       std::snprintf(margin, sizeof(margin), " (margin %.3f)", c.margin);

@@ -75,8 +75,8 @@ AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request) {
     out.report =
         AnalyzeFleet(fleet.topology, gains, d, BoundsFor(request, 3 * fleet.size() - 1, &out.note));
     const DelayLaw law = ParseDelayLaw(fleet.delay, fleet.source);
-    out.subject.fleet = AnalyzedFleet{
-        fleet.source, gains, fleet.delay, Verdict(out.report, law), out.note, {}};
+    out.subject.fleet =
+        AnalyzedFleet{fleet.source, gains, fleet.delay, Verdict(out.report, law), out.note, {}};
     if (fleet.network.sampled()) {
       const NetworkAge age = NetworkAgeBound(fleet.topology, gains, law, fleet.network);
       out.subject.fleet->network = age;

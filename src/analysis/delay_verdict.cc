@@ -80,9 +80,9 @@ NetworkAge NetworkAgeBound(const Topology& topology, const Gains& gains, const D
     const JitterSpec& jitter = own && own->jitter ? *own->jitter : network.jitter;
     const double latency_max =
         (own && own->latency ? own->latency_peak_s : latency.peak()) + jitter.UpperBound();
-    worst = std::max(worst, AgeExceedanceBound(loss.p, age.certified_t_s, latency_max,
-                                               network.broadcast_rate_hz,
-                                               3600.0 * network.broadcast_rate_hz));
+    worst = std::max(
+        worst, AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
+                                  3600.0 * network.broadcast_rate_hz));
   }
   age.exceedance_per_link_hour = worst;
   return age;
@@ -93,7 +93,7 @@ DelayVerdict Verdict(const AnalysisReport& report, const NetworkAge& age) {
     return DelayVerdict::kUnstableWithoutDelay;
   }
   return age.certificate.status == SmallGainStatus::kCertified ? DelayVerdict::kCertifiedNetwork
-                                                                : DelayVerdict::kNotCertified;
+                                                               : DelayVerdict::kNotCertified;
 }
 
 }  // namespace formation

@@ -47,8 +47,8 @@ DelayVerdict Verdict(const AnalysisReport& report, const DelayLaw& law);
 
 // What a sampled network's ages come to against the per-channel certificate.
 struct NetworkAge {
-  double worst_age_s = 0;    // of every link; infinity when the loss has no burst cap
-  double certified_t_s = 0;  // T_link: the per-link certificate (network_certificate.h)
+  double worst_age_s = 0;          // of every link; infinity when the loss has no burst cap
+  double certified_t_s = 0;        // T_link: the per-link certificate (network_certificate.h)
   NetworkCertificate certificate;  // (NSG) for the channels' worst-case ages
   NetworkSpec::SelfTerms self_terms = NetworkSpec::SelfTerms::kDelayed;
   // For uncapped Bernoulli loss: the union bound on P(some link's age > certified_t_s) within

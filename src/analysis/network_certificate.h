@@ -68,8 +68,8 @@ std::vector<double> ChannelAgeBounds(const NetworkLoop& loop, const LinkBound& l
 
 struct NetworkCertificate {
   SmallGainStatus status = SmallGainStatus::kNotCertified;  // of the channels' own bounds
-  double link_t_s = 0;   // T_link: every channel bounded by it is certified (0 unless certified)
-  double margin = 0;     // rho for the given bounds (0 unless computed and verified)
+  double link_t_s = 0;  // T_link: every channel bounded by it is certified (0 unless certified)
+  double margin = 0;    // rho for the given bounds (0 unless computed and verified)
   SmallGainScaling scaling = SmallGainScaling::kNone;  // of the margin's certificate
   int channels = 0, states = 0;
   double seconds = 0;
