@@ -296,7 +296,7 @@ PYBIND11_MODULE(_formation, m) {
           "gains", [](const Fleet& f) { return f.gains.AsArray(); },
           "formation/gains: (k1, k2, k3, k4).")
       .def_property_readonly(
-          "delay", [](const Fleet& f) { return f.delay; }, "formation/delay: the delay law.")
+          "delay", [](const Fleet& f) { return f.delay.spec(); }, "formation/delay: the delay law.")
       .def_property_readonly(
           "delay_rate_bound", [](const Fleet& f) { return f.delay_rate_bound; },
           "formation/delay_rate_bound: d of Theorem 1.")

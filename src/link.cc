@@ -255,8 +255,7 @@ std::vector<LinkOverride> ParseLinkOverrides(const std::string& spec,
                          "'");
       }
       if (key == "latency" && !link.latency) {
-        link.latency_peak_s = ParseDelayLaw(value, where + " latency").peak();
-        link.latency = value;
+        link.latency = ParseDelayLaw(value, where + " latency");
       } else if (key == "loss" && !link.loss) {
         link.loss = ParseLossSpec(value, where + " loss");
       } else if (key == "jitter" && !link.jitter) {
@@ -284,7 +283,7 @@ double NetworkSpec::WorstLinkAge(int from, int to, double latency_peak_s) const 
   const LossSpec& l = own && own->loss ? *own->loss : loss;
   const JitterSpec& j = own && own->jitter ? *own->jitter : jitter;
   const double latency_max =
-      (own && own->latency ? own->latency_peak_s : latency_peak_s) + j.UpperBound();
+      (own && own->latency ? own->latency->peak() : latency_peak_s) + j.UpperBound();
   if (l.kind != LossSpec::Kind::kNone && l.max_burst < 0) {
     return std::numeric_limits<double>::infinity();
   }

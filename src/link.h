@@ -162,8 +162,7 @@ class Link {
 // One link's own laws (formation/links, --links), overriding the network's defaults for it.
 struct LinkOverride {
   int from = -1, to = -1;              // drone indices: the link from -> to
-  std::optional<std::string> latency;  // its delay law (network.h); nullopt: the fleet's
-  double latency_peak_s = 0.0;         // that law's peak, when given
+  std::optional<DelayLaw> latency;  // its delay law (network.h); nullopt: the fleet's
   std::optional<LossSpec> loss;
   std::optional<JitterSpec> jitter;
 };

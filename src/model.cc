@@ -397,8 +397,8 @@ void ReadOptionalFields(const CustomFields& fields, double speed, Fleet& fleet) 
   if (auto gains = fields.Numeric("formation/gains")) {
     fleet.gains = GainsFromValues(*gains, source + ": custom field 'formation/gains'");
   }
-  fleet.delay = fields.Text("formation/delay").value_or(kDefaultDelay);
-  ParseDelayLaw(fleet.delay, source + ": custom field 'formation/delay'");
+  fleet.delay = ParseDelayLaw(fields.Text("formation/delay").value_or(kDefaultDelay),
+                              source + ": custom field 'formation/delay'");
 
   fleet.delay_rate_bound = fields.Scalar("formation/delay_rate_bound", kDefaultDelayRateBound);
   if (!(fleet.delay_rate_bound >= 0 && fleet.delay_rate_bound < 1)) {

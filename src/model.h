@@ -75,7 +75,7 @@ struct Fleet {
   std::vector<Eigen::Vector2d> offsets;  // Delta_i [m], world frame
   Eigen::Vector2d target_velocity;       // xi* [m/s], world frame
   Gains gains;
-  std::string delay;                                  // delay law spec, network.h
+  DelayLaw delay;                                     // parsed once at load, network.h
   double delay_rate_bound = kDefaultDelayRateBound;   // d in Theorem 1
   double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]: lateral force -c v_lat
   double min_speed = kDefaultMinSpeed;

@@ -46,7 +46,6 @@ DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what) {
       fail("SEED must be a whole number");
     }
     law.seed_ = std::stoull(seed);
-    law.random_ = SplitMix64(law.seed_);
   } else {
     fail("unknown delay law");
   }
@@ -65,24 +64,27 @@ double DelayLaw::rate_bound() const {
   }
 }
 
-double DelayLaw::Tau(double t) {
-  switch (kind_) {
-    case Kind::kNone:
+DelaySampler::DelaySampler(const DelayLaw& law) : law_(law), random_(law.seed()) {}
+
+double DelaySampler::Tau(double t) {
+  const double peak = law_.peak(), rate = law_.rate();
+  switch (law_.kind()) {
+    case DelayLaw::Kind::kNone:
       return 0.0;
-    case Kind::kConstant:
-      return peak_;
-    case Kind::kSin2: {
-      const double s = std::sin(rate_ * t);
-      return peak_ * s * s;
+    case DelayLaw::Kind::kConstant:
+      return peak;
+    case DelayLaw::Kind::kSin2: {
+      const double s = std::sin(rate * t);
+      return peak * s * s;
     }
-    case Kind::kRandom: {
+    case DelayLaw::Kind::kRandom: {
       const double u = std::max(t, 0.0) / kRandomKnotPeriod;
       const size_t k = static_cast<size_t>(u);
-      if (knots_.empty()) knots_.push_back(0.5 * peak_);
-      const double step = rate_ * kRandomKnotPeriod;
+      if (knots_.empty()) knots_.push_back(0.5 * peak);
+      const double step = rate * kRandomKnotPeriod;
       while (knots_.size() < k + 2) {
         const double next = knots_.back() + step * random_.Uniform(-1.0, 1.0);
-        knots_.push_back(std::clamp(next, 0.0, peak_));
+        knots_.push_back(std::clamp(next, 0.0, peak));
       }
       const double w = u - static_cast<double>(k);
       return (1.0 - w) * knots_[k] + w * knots_[k + 1];

@@ -26,6 +26,8 @@ namespace formation {
 
 inline constexpr double kRandomKnotPeriod = 0.05;  // s
 
+// What a delay law says: immutable, parsed once (by ParseDelayLaw), held by the fleet and the
+// options; a run draws tau(t) from its own DelaySampler.
 class DelayLaw {
  public:
   enum class Kind { kNone, kConstant, kSin2, kRandom };
@@ -34,10 +36,9 @@ class DelayLaw {
   Kind kind() const { return kind_; }
   double peak() const { return peak_; }  // T: an upper bound of tau(t)
   double rate_bound() const;             // an upper bound of |tau'(t)|
+  double rate() const { return rate_; }  // sin2's RATE, random's RATE (else 0)
+  std::uint64_t seed() const { return seed_; }
   const std::string& spec() const { return spec_; }
-
-  // tau(t) for t >= 0. Non-const for `random`, whose knots are drawn lazily.
-  double Tau(double t);
 
  private:
   friend DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what);
@@ -45,12 +46,24 @@ class DelayLaw {
   std::string spec_ = "none";
   double peak_ = 0, rate_ = 0;
   std::uint64_t seed_ = 0;
-  SplitMix64 random_;
-  std::vector<double> knots_;
 };
 
 // Throws InputError naming `what` and the accepted forms.
 DelayLaw ParseDelayLaw(const std::string& spec, const std::string& what);
+
+// tau(t) of one law for one run: `random` draws its knots lazily, in order, from its SEED, so
+// two samplers of the same law give the same tau(t) whatever times they are asked.
+class DelaySampler {
+ public:
+  explicit DelaySampler(const DelayLaw& law);
+  const DelayLaw& law() const { return law_; }
+  double Tau(double t);  // t >= 0
+
+ private:
+  DelayLaw law_;
+  SplitMix64 random_;
+  std::vector<double> knots_;
+};
 
 // (xi, xi', xi'') of one drone, world frame.
 struct PublishedState {

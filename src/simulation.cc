@@ -206,9 +206,9 @@ class Flight {
         stride_(std::lround(1.0 / (options.telemetry_rate_hz * dt_))),
         summary_(summary),
         network_(EffectiveNetwork(fleet, options)),
-        delay_(ParseDelayLaw(summary.delay, options.delay ? "--delay" : fleet.source)),
+        delay_(options.delay.value_or(fleet.delay)),
         history_(n_, dt_,
-                 HistoryReach(fleet, network_, delay_, steps_ * dt_,
+                 HistoryReach(fleet, network_, delay_.law(), steps_ * dt_,
                               options.delay ? "--delay" : fleet.source + ": formation/delay")),
         data_(mj_makeData(m_)),
         grip_{&fleet, fleet.sideslip_damping, std::vector<MeasuredHeading>(n_)},
@@ -273,9 +273,8 @@ class Flight {
         const LinkOverride* own = network.Override(j, i);
         links_.emplace_back(own && own->loss ? *own->loss : network.loss,
                             own && own->jitter ? *own->jitter : network.jitter, mix.Next());
-        link_latency_.push_back(own && own->latency
-                                    ? std::optional(ParseDelayLaw(*own->latency, "link latency"))
-                                    : std::nullopt);
+        link_latency_.push_back(own && own->latency ? std::optional(DelaySampler(*own->latency))
+                                                    : std::nullopt);
         summary_.links.push_back({j, i});
       }
     }
@@ -445,7 +444,7 @@ class Flight {
   const long stride_;
   RunSummary& summary_;
   const NetworkSpec network_;
-  DelayLaw delay_;
+  DelaySampler delay_;
   StateHistory history_;
   DataPtr data_;
   SideslipGrip grip_;
@@ -454,7 +453,7 @@ class Flight {
   std::vector<ActuatorCommand> commands_;
   std::vector<ReceivedState> received_;
   std::vector<Link> links_;      // sampled networks only
-  std::vector<std::optional<DelayLaw>> link_latency_;  // a link's own latency law (formation/links)
+  std::vector<std::optional<DelaySampler>> link_latency_;  // a link's own latency law (formation/links)
   std::vector<int> link_begin_;  // n + 1 offsets into links_
   long broadcast_stride_ = 0;    // control steps per broadcast
   std::vector<PublishedState> self_at_stamps_;
@@ -471,17 +470,12 @@ SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rat
   options.duration_s = duration_s;
   options.telemetry_rate_hz = telemetry_rate_hz;
   if (!gains.empty()) options.gains = ParseGains(gains, "--gains");
-  if (!delay.empty()) {
-    ParseDelayLaw(delay, "--delay");
-    options.delay = delay;
-  }
+  if (!delay.empty()) options.delay = ParseDelayLaw(delay, "--delay");
   return options;
 }
 
 std::optional<double> RunWorstCaseAge(const Fleet& fleet, const SimulationOptions& options) {
-  const DelayLaw delay =
-      ParseDelayLaw(options.delay.value_or(fleet.delay), options.delay ? "--delay" : fleet.source);
-  return WorstCaseAge(EffectiveNetwork(fleet, options), delay.peak());
+  return WorstCaseAge(EffectiveNetwork(fleet, options), options.delay.value_or(fleet.delay).peak());
 }
 
 void ValidateSimulationOptions(const Fleet& fleet, const SimulationOptions& options) {
@@ -518,7 +512,7 @@ RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, Teleme
   ValidateOptions(fleet, options);
   RunSummary summary;
   summary.gains = options.gains.value_or(fleet.gains);
-  summary.delay = options.delay.value_or(fleet.delay);
+  summary.delay = options.delay.value_or(fleet.delay).spec();
   Flight(fleet, options, summary).Fly(sink);
   return summary;
 }

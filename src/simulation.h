@@ -57,7 +57,7 @@ struct SimulationOptions {
   double duration_s = 60.0;
   double telemetry_rate_hz = 100.0;
   std::optional<Gains> gains;        // overrides the model's
-  std::optional<std::string> delay;  // overrides the model's delay law
+  std::optional<DelayLaw> delay;  // overrides the model's delay law (parsed once)
   // Override the model's network fields (--broadcast-rate, --loss, --jitter, --links; link.h).
   std::optional<double> broadcast_rate_hz;
   std::optional<LossSpec> loss;

@@ -125,9 +125,9 @@ SimulationOptions CaseOptions(const nlohmann::json& c, const Fleet& fleet,
     gains = Gains{gains.k1 * s, gains.k2 * s, gains.k3 * s, gains.k4 * s};
   }
   options.gains = gains;
-  std::string delay = c["delay"].is_null() ? fleet.delay : c["delay"].get<std::string>();
+  std::string delay = c["delay"].is_null() ? fleet.delay.spec() : c["delay"].get<std::string>();
   if (!c["seed"].is_null()) delay = SeededDelay(delay, c["seed"].get<std::uint64_t>(), what);
-  options.delay = delay;
+  options.delay = ParseDelayLaw(delay, what + ": delay");
   if (c.contains("network")) {
     const nlohmann::json& network = c["network"];
     ParseNetworkOptions(network.value("broadcast_rate", -1.0), network.value("loss", ""),

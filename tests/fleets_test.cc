@@ -94,8 +94,8 @@ TEST_P(FleetsTest, ShippedGainsAreStableWithoutDelay) {
 // large fleets the small-gain certificate (any variation of the delay) at T = the law's peak.
 TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   const Fleet fleet = LoadFleet(ModelPath(GetParam().file));
-  const DelayLaw law = ParseDelayLaw(fleet.delay, "formation/delay");
-  ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay;
+  const DelayLaw& law = fleet.delay;
+  ASSERT_LE(law.rate_bound(), fleet.delay_rate_bound) << fleet.delay.spec();
   if (fleet.network.sampled()) {
     // Over packets the delay is each link's age of information (a slope-1 sawtooth): only the
     // per-channel rate-free certificate covers it, at the network's worst-case ages
@@ -109,7 +109,7 @@ TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   if (fleet.size() > kLmiMaxDrones) {
     const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
     ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
-    EXPECT_LE(law.peak(), bound.t_max_s) << fleet.delay;
+    EXPECT_LE(law.peak(), bound.t_max_s) << fleet.delay.spec();
     std::printf("%s: small-gain T_max %.4f s (unscaled %.4f s, scaling %s), %.2f s\n",
                 GetParam().file.c_str(), bound.t_max_s, bound.unscaled_t_s,
                 ToString(bound.scaling).c_str(), bound.seconds);
@@ -118,7 +118,7 @@ TEST_P(FleetsTest, ShippedGainsAreCertifiedForTheirOwnDelayLaw) {
   const DelaySystem system = ReducedConsensusSystem(fleet.topology, fleet.gains);
   const LmiSolution lmi =
       SolveDelayLmi(system, DelayLmi::kTheorem1, law.peak(), fleet.delay_rate_bound);
-  EXPECT_TRUE(lmi.certified()) << fleet.delay << ": " << lmi.check.reason;
+  EXPECT_TRUE(lmi.certified()) << fleet.delay.spec() << ": " << lmi.check.reason;
 }
 
 // No certificate may exceed the exact constant-delay margin (a constant delay is one of the
@@ -144,7 +144,7 @@ TEST_P(FleetsTest, FliesToConvergenceUnderItsOwnDelayLaw) {
   options.telemetry_rate_hz = 10;
   const RunResult result = Simulate(fleet, options);
   const RunSummary& s = result.summary;
-  EXPECT_EQ(s.delay, fleet.delay);
+  EXPECT_EQ(s.delay, fleet.delay.spec());
   EXPECT_FALSE(s.diverged) << s.divergence_reason;
   EXPECT_DOUBLE_EQ(s.end_time_s, GetParam().duration_s);
   EXPECT_LE(s.final.formation_error_m, 0.1);

@@ -81,7 +81,7 @@ SimulationOptions Options(double duration_s, double rate_hz, const char* delay =
   SimulationOptions options;
   options.duration_s = duration_s;
   options.telemetry_rate_hz = rate_hz;
-  if (delay) options.delay = delay;
+  if (delay) options.delay = ParseDelayLaw(delay, "test");
   return options;
 }
 

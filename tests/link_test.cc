@@ -252,7 +252,7 @@ TEST(LinkOverrideTest, ParsesEachLinksOwnLaws) {
   ASSERT_EQ(links.size(), 2u);
   EXPECT_EQ(links[0].from, 1);
   EXPECT_EQ(links[0].to, 0);
-  EXPECT_DOUBLE_EQ(links[0].latency_peak_s, 0.1);
+  EXPECT_DOUBLE_EQ(links[0].latency->peak(), 0.1);
   EXPECT_FALSE(links[0].loss.has_value());
   EXPECT_EQ(links[1].loss->max_burst, 3);
   EXPECT_FALSE(links[1].latency.has_value());

@@ -31,7 +31,7 @@ TEST(ModelTest, ResolvesDronesAndFormation) {
   EXPECT_EQ(fleet.topology.informed, (std::vector<bool>{true, false}));
   EXPECT_EQ(fleet.offsets[1], Eigen::Vector2d(-5, 0));
   EXPECT_NEAR((fleet.target_velocity - Eigen::Vector2d(20, 0)).norm(), 0, 1e-12);
-  EXPECT_EQ(fleet.delay, kDefaultDelay);
+  EXPECT_EQ(fleet.delay.spec(), kDefaultDelay);
   EXPECT_EQ(fleet.gains.k2, Gains{}.k2);
 }
 
@@ -439,8 +439,8 @@ TEST(ModelTest, PerLinkLawsOverrideTheirLinksOnly) {
   ASSERT_EQ(network.links.size(), 2u);
   const LinkOverride* ba = network.Override(1, 0);
   ASSERT_NE(ba, nullptr);
-  EXPECT_EQ(*ba->latency, "const:0.2");
-  EXPECT_DOUBLE_EQ(ba->latency_peak_s, 0.2);
+  EXPECT_EQ(ba->latency->spec(), "const:0.2");
+  EXPECT_DOUBLE_EQ(ba->latency->peak(), 0.2);
   EXPECT_EQ(ba->loss->kind, LossSpec::Kind::kNone);
   EXPECT_FALSE(ba->jitter.has_value());
   // b -> a: 0.2 + 1 / 20; a -> b: the fleet's latency (peak 0.15 here) + 0.05 + (1 + 1) / 20.

@@ -23,21 +23,20 @@ TEST(DelayLawTest, PaperLawIsSin2) {
   EXPECT_DOUBLE_EQ(law.peak(), 0.15);
   EXPECT_NEAR(law.rate_bound(), 0.3, 1e-15);
   for (double t : {0.0, 0.3, 1.7, 12.0}) {
-    EXPECT_DOUBLE_EQ(law.Tau(t), 0.15 * std::pow(std::sin(2 * t), 2));
+    EXPECT_DOUBLE_EQ(DelaySampler(law).Tau(t), 0.15 * std::pow(std::sin(2 * t), 2));
   }
 }
 
 TEST(DelayLawTest, ConstantAndNone) {
-  DelayLaw c = ParseDelayLaw("const:0.2", "--delay");
-  EXPECT_DOUBLE_EQ(c.Tau(3.0), 0.2);
-  EXPECT_DOUBLE_EQ(ParseDelayLaw("none", "--delay").Tau(3.0), 0.0);
+  EXPECT_DOUBLE_EQ(DelaySampler(ParseDelayLaw("const:0.2", "--delay")).Tau(3.0), 0.2);
+  EXPECT_DOUBLE_EQ(DelaySampler(ParseDelayLaw("none", "--delay")).Tau(3.0), 0.0);
   EXPECT_DOUBLE_EQ(ParseDelayLaw("sin2:0.1:5", "--delay").rate_bound(), 0.5);
 }
 
 TEST(DelayLawTest, RandomIsBoundedRateLimitedAndReproducible) {
-  DelayLaw a = ParseDelayLaw("random:0.2:0.4:42", "--delay");
-  DelayLaw b = ParseDelayLaw("random:0.2:0.4:42", "--delay");
-  DelayLaw other = ParseDelayLaw("random:0.2:0.4:43", "--delay");
+  const DelayLaw law = ParseDelayLaw("random:0.2:0.4:42", "--delay");
+  DelaySampler a(law), b(law);  // two runs of one parsed law
+  DelaySampler other(ParseDelayLaw("random:0.2:0.4:43", "--delay"));
   const double dt = 1e-3;
   double previous = a.Tau(0);
   bool differs = false;
@@ -90,12 +89,13 @@ TEST(StateHistoryTest, DelayChangingBetweenStepsReadsTheRightInstant) {
   // A receiver at t_k reads t_k - tau(t_k) with tau varying every step: the read instant moves
   // at 1 - tau', never backwards for tau' < 1, and lands between stored steps.
   const double dt = 0.001;
-  DelayLaw law = ParseDelayLaw("sin2:0.15", "--delay");
+  const DelayLaw law = ParseDelayLaw("sin2:0.15", "--delay");
+  DelaySampler sampler(law);
   StateHistory history(2, dt, law.peak());
   for (int k = 0; k < 3000; ++k) {
     const double t = k * dt;
     history.Publish({StateAt(t), StateAt(-t)});
-    const double read = t - law.Tau(t);
+    const double read = t - sampler.Tau(t);
     EXPECT_NEAR(history.At(0, read).position.x(), std::max(read, 0.0), 1e-12);
     EXPECT_NEAR(history.At(1, read).position.x(), -std::max(read, 0.0), 1e-12);
   }

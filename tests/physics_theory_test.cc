@@ -37,7 +37,7 @@ double ExactFleetMargin(const Fleet& fleet) {
 RunSummary FlyWithDelay(const Fleet& fleet, const std::string& delay) {
   SimulationOptions options;
   options.duration_s = 60;
-  options.delay = delay;
+  options.delay = ParseDelayLaw(delay, "test");
   return Simulate(fleet, options).summary;
 }
 
@@ -93,12 +93,12 @@ TEST(PhysicsTheoryTest, OneSlowLinkWithinTheStructuredCertificateForms) {
   fleet.network.links =
       ParseLinkOverrides("d5->d2 latency=const:0.5 loss=none", {"d1", "d2", "d3", "d4", "d5"},
                          fleet.topology.neighbours, "test");
-  const DelayLaw latency = ParseDelayLaw(fleet.delay, "test");
+  const DelayLaw latency = fleet.delay;
   const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains, latency, fleet.network);
   ASSERT_NEAR(age.worst_age_s, 0.57, 1e-12);
   ASSERT_LT(age.certified_t_s, age.worst_age_s);
   ASSERT_EQ(age.certificate.status, SmallGainStatus::kCertified) << age.certificate.reason;
-  const RunSummary s = FlyWithDelay(fleet, fleet.delay);
+  const RunSummary s = FlyWithDelay(fleet, fleet.delay.spec());
   EXPECT_FALSE(s.diverged) << s.divergence_reason;
   EXPECT_LE(s.final.formation_error_m, 0.1);
   EXPECT_LE(s.final_velocity_error_mps, 0.05);

@@ -51,7 +51,7 @@ std::string FileText(const std::string& path) {
 TEST(SimulationTest, PentagonFormsUnderThePapersDelay) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
-  options.delay = "sin2:0.15";
+  options.delay = ParseDelayLaw("sin2:0.15", "test");
   const RunResult result = Simulate(fleet, options);
   const RunSummary& s = result.summary;
   EXPECT_FALSE(s.diverged) << s.divergence_reason;
@@ -88,7 +88,7 @@ TEST(SimulationTest, SameInputsSameTelemetryBitForBit) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
   options.duration_s = 5;
-  options.delay = "random:0.15:0.5:9";
+  options.delay = ParseDelayLaw("random:0.15:0.5:9", "test");
   const RunResult a = Simulate(fleet, options);
   const RunResult b = Simulate(fleet, options);
   ASSERT_EQ(a.telemetry.samples.size(), b.telemetry.samples.size());
@@ -115,7 +115,7 @@ Fleet PentagonWithPackets(double rate_hz, const std::string& loss, const std::st
 
 TEST(SimulationTest, PacketsAt20HzReproduceTheContinuousConvergence) {
   SimulationOptions options;
-  options.delay = "const:0.1";
+  options.delay = ParseDelayLaw("const:0.1", "test");
   const RunSummary continuous = Simulate(LoadFleet(kPentagon), options).summary;
   const RunSummary packets = Simulate(PentagonWithPackets(20, "none", "none", 0), options).summary;
   ASSERT_FALSE(packets.diverged) << packets.divergence_reason;
@@ -171,7 +171,7 @@ TEST(SimulationTest, PerLinkLatencyDelaysOnlyItsLink) {
   const Fleet fleet = PentagonWithPackets(20, "none", "none", 0);
   SimulationOptions options;
   options.duration_s = 5;
-  options.delay = "const:0.01";
+  options.delay = ParseDelayLaw("const:0.01", "test");
   const RunResult shared = Simulate(fleet, options);
   options.links = "d5->d2 latency=const:0.2";
   const RunResult own = Simulate(fleet, options);
@@ -193,7 +193,7 @@ TEST(SimulationTest, PacketsAreNotContinuousReading) {
   // The twin: the sampled run is a different flight, not the continuous one renamed.
   SimulationOptions options;
   options.duration_s = 5;
-  options.delay = "const:0.1";
+  options.delay = ParseDelayLaw("const:0.1", "test");
   const RunResult continuous = Simulate(LoadFleet(kPentagon), options);
   const RunResult packets = Simulate(PentagonWithPackets(20, "none", "none", 0), options);
   EXPECT_FALSE(SameTelemetry(continuous.telemetry, packets.telemetry, /*with_tau=*/false));
@@ -202,7 +202,7 @@ TEST(SimulationTest, PacketsAreNotContinuousReading) {
 TEST(SimulationTest, LossyNetworkSameSeedSameTelemetryOtherSeedOther) {
   SimulationOptions options;
   options.duration_s = 5;
-  options.delay = "const:0.02";
+  options.delay = ParseDelayLaw("const:0.02", "test");
   const Fleet a = PentagonWithPackets(20, "bernoulli:0.3", "uniform:0:0.04", 5);
   const Fleet other = PentagonWithPackets(20, "bernoulli:0.3", "uniform:0:0.04", 6);
   const RunResult first = Simulate(a, options), second = Simulate(a, options);
@@ -230,7 +230,7 @@ double WorstJerkResidual(double mass_scale) {
   SimulationOptions options;
   options.duration_s = 1.0;
   options.telemetry_rate_hz = 1000;
-  options.delay = "none";
+  options.delay = ParseDelayLaw("none", "test");
   for (Drone& drone : fleet.drones) drone.mass *= mass_scale;  // the controller's belief
   const RunResult result = Simulate(fleet, options);
   const auto& samples = result.telemetry.samples;
@@ -282,7 +282,7 @@ TEST(SimulationTest, PairFromInlineModelConverges) {
       FleetFromModel(CompileMjcfString(testing::FleetXml(), "pair.xml"), "pair.xml");
   SimulationOptions options;
   options.duration_s = 40;
-  options.delay = "const:0.05";
+  options.delay = ParseDelayLaw("const:0.05", "test");
   const RunResult result = Simulate(fleet, options);
   EXPECT_FALSE(result.summary.diverged);
   EXPECT_LT(result.summary.final.formation_error_m, 0.1);
@@ -371,12 +371,12 @@ TEST(SimulationTest, DelayLongerThanTheFlightReadsTheInitialState) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
   options.duration_s = 1;
-  options.delay = "const:1e9";
+  options.delay = ParseDelayLaw("const:1e9", "test");
   const RunResult long_delay = Simulate(fleet, options);
-  options.delay = "const:2";  // also longer than the flight: the same reads
+  options.delay = ParseDelayLaw("const:2", "test");  // also longer than the flight: the same reads
   EXPECT_TRUE(SameTelemetry(Simulate(fleet, options).telemetry, long_delay.telemetry, false));
   // Twin: a delay shorter than the flight reads the past, and flies otherwise.
-  options.delay = "const:0.5";
+  options.delay = ParseDelayLaw("const:0.5", "test");
   EXPECT_FALSE(SameTelemetry(Simulate(fleet, options).telemetry, long_delay.telemetry, false));
 }
 
@@ -384,7 +384,7 @@ TEST(SimulationTest, DelayHistoryThatCannotFitNamesTheFlag) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
   options.duration_s = 86400;
-  options.delay = "const:1e9";
+  options.delay = ParseDelayLaw("const:1e9", "test");
   try {
     Simulate(fleet, options);
     ADD_FAILURE() << "expected an InputError";

@@ -114,7 +114,7 @@ TEST_F(SweepTest, RowIsTheFlightsSummary) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
   options.duration_s = 0.4;
-  options.delay = "const:0.2";
+  options.delay = ParseDelayLaw("const:0.2", "test");
   options.gains =
       Gains{fleet.gains.k1 * 1.5, fleet.gains.k2 * 1.5, fleet.gains.k3 * 1.5, fleet.gains.k4 * 1.5};
   const RunResult alone = Simulate(fleet, options);
@@ -137,7 +137,7 @@ TEST_F(SweepTest, NetworkCaseIsTheFlightOverThosePackets) {
   const Fleet fleet = LoadFleet(kPentagon);
   SimulationOptions options;
   options.duration_s = 2;
-  options.delay = "const:0.01";
+  options.delay = ParseDelayLaw("const:0.01", "test");
   options.broadcast_rate_hz = 20;
   options.loss = ParseLossSpec("bernoulli:0.2:2", "test");
   const RunResult alone = Simulate(fleet, options);

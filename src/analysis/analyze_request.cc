@@ -74,9 +74,9 @@ AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request) {
     const double d = request.d.value_or(fleet.delay_rate_bound);
     out.report =
         AnalyzeFleet(fleet.topology, gains, d, BoundsFor(request, 3 * fleet.size() - 1, &out.note));
-    const DelayLaw law = ParseDelayLaw(fleet.delay, fleet.source);
+    const DelayLaw& law = fleet.delay;
     out.subject.fleet =
-        AnalyzedFleet{fleet.source, gains, fleet.delay, Verdict(out.report, law), out.note, {}};
+        AnalyzedFleet{fleet.source, gains, law.spec(), Verdict(out.report, law), out.note, {}};
     if (fleet.network.sampled()) {
       const NetworkAge age = NetworkAgeBound(fleet.topology, gains, law, fleet.network);
       out.subject.fleet->network = age;

@@ -79,7 +79,7 @@ NetworkAge NetworkAgeBound(const Topology& topology, const Gains& gains, const D
     if (loss.kind != LossSpec::Kind::kBernoulli) return age;
     const JitterSpec& jitter = own && own->jitter ? *own->jitter : network.jitter;
     const double latency_max =
-        (own && own->latency ? own->latency_peak_s : latency.peak()) + jitter.UpperBound();
+        (own && own->latency ? own->latency->peak() : latency.peak()) + jitter.UpperBound();
     worst = std::max(
         worst, AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
                                   3600.0 * network.broadcast_rate_hz));

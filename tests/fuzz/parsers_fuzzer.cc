@@ -112,19 +112,20 @@ void CheckFleet(const std::string& xml) {
       if (!(g > 0) || !std::isfinite(g)) Finding("gain");
     }
     if (!(fleet.delay_rate_bound >= 0 && fleet.delay_rate_bound < 1)) Finding("d");
-    ParseDelayLaw(fleet.delay, "accepted delay");  // must not throw now
+    ParseDelayLaw(fleet.delay.spec(), "accepted delay");  // must not throw now
   } catch (const InputError&) {
   }
 }
 
 void CheckDelay(const std::string& text) {
   try {
-    DelayLaw law = ParseDelayLaw(text, "fuzz");
+    const DelayLaw law = ParseDelayLaw(text, "fuzz");
+    DelaySampler sampler(law);
     const double peak = law.peak();
     if (!(peak >= 0) || !std::isfinite(peak)) Finding("peak " + std::to_string(peak));
     // Knots every 0.05 s: sample a few, including a late time, but bound the work.
     for (double t : {0.0, 0.01, 0.07, 0.5, 3.0, 20.0}) {
-      const double tau = law.Tau(t);
+      const double tau = sampler.Tau(t);
       if (!(tau >= 0 && tau <= peak * (1 + 1e-12) + 1e-15)) {
         Finding("tau(" + std::to_string(t) + ") = " + std::to_string(tau));
       }
