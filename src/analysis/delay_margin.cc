@@ -556,10 +556,23 @@ bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
                            const DelayMarginResult& margin) {
   if (margin.status != DelayMarginStatus::kFound) return false;
   const double tau = margin.tau_s;
-  const Complex s0(0.0, margin.omega_rad_s);
+  // The crossing root followed from tau* in four steps of 2.5e-4 tau* each way: at 500 drones the
+  // roots lie about 0.02 rad/s apart near the axis, and Newton started from j omega* at
+  // (1 -+ 1e-3) tau* converged to a neighbour instead (swarm500).
+  bool ok_tau = false;
+  const Complex s0 = RefineConsensusRoot(topology, gains, tau, Complex(0.0, margin.omega_rad_s),
+                                         &ok_tau);
+  auto follow = [&](double sign, bool* ok) {
+    Complex s = s0;
+    *ok = ok_tau;
+    for (int i = 1; i <= 4 && *ok; ++i) {
+      s = RefineConsensusRoot(topology, gains, (1.0 + sign * 2.5e-4 * i) * tau, s, ok);
+    }
+    return s;
+  };
   bool ok_below = false, ok_above = false;
-  const Complex below = RefineConsensusRoot(topology, gains, (1.0 - 1e-3) * tau, s0, &ok_below);
-  const Complex above = RefineConsensusRoot(topology, gains, (1.0 + 1e-3) * tau, s0, &ok_above);
+  const Complex below = follow(-1.0, &ok_below);
+  const Complex above = follow(1.0, &ok_above);
   if (!ok_below || !ok_above || !(below.real() < 0.0) || !(above.real() > 0.0)) return false;
   // Above tau* the converged root right of the axis already is a right-half-plane root; the
   // count (one phase tracking, minutes at 500 drones) is needed only below.
