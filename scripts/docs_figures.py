@@ -13,9 +13,11 @@ FIGURES below is the one place that says which command fills which block. Run
     scripts/docs_figures.py --check    fail, with a diff, where a committed block differs
 
 from anywhere; commands run in the repository root with build/formation (or --build DIR).
-Both skip the parts marked slow (ring20's LMIs take 10+ CPU minutes), keeping their committed
-text, unless --all is given. To quote a new figure: add a block to the doc and one
-Figure(...) line here; `ctest -R docs_figures` then keeps it true.
+Both skip the parts marked slow (the large fleets' rows, the stability map), keeping their
+committed text, unless --all is given; --figures NAMES limits either to some blocks
+(`--all --figures fleet-table` recomputes every fleet's row, swarm500's included: about 18 CPU-minutes).
+To quote a new figure: add a block to the doc and one Figure(...) line here; `ctest -R
+docs_figures` then keeps it true.
 """
 
 import argparse
@@ -103,11 +105,12 @@ class FleetRow:
     slow: bool = False  # analyze takes minutes: --check keeps the committed row
 
 
-# analyze skips the LMIs past 20 states (ring20, swarm100: "not computed"); swarm100's exact
-# margin and small-gain certificate take a CPU-minute, so its row is kept unless --all.
+# analyze skips the LMIs past 20 states (ring20, swarm100, swarm500: "not computed"); swarm100's
+# exact margin and small-gain certificate take a CPU-minute and swarm500's about 18, so their rows
+# are kept unless --all.
 FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml"),
-          FleetRow("swarm100.xml", slow=True), FleetRow("line4.xml"),
-          FleetRow("pentagon5_lossy.xml")]
+          FleetRow("swarm100.xml", slow=True), FleetRow("swarm500.xml", slow=True),
+          FleetRow("line4.xml"), FleetRow("pentagon5_lossy.xml")]
 FLEET_HEADER = (
     "| file | gains k1 k2 k3 k4 | delay law | d | delay-free abscissa | "
     "exact constant-delay margin | certified T_max (Theorem 1 at d / Theorem 2 / small-gain) |\n"
@@ -331,10 +334,11 @@ def blocks(text: str, doc: str):
 
 
 def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) -> bool:
-    """Rewrites (or compares) every block; returns whether all matched."""
+    """Rewrites (or compares) every block of `figures` (default: all); returns whether all
+    matched."""
     matched = True
     by_doc = {}
-    for figure in figures or FIGURES:
+    for figure in FIGURES if figures is None else figures:
         by_doc.setdefault(figure.doc, []).append(figure)
     for doc, figures in by_doc.items():
         path = os.path.join(root, doc)
@@ -399,12 +403,24 @@ def main() -> None:
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="the build folder")
     parser.add_argument("--self-test", action="store_true",
                         help="show that --check fails on a changed figure")
+    parser.add_argument("--figures", metavar="NAMES",
+                        help="comma list of block names: only these (e.g. --all --figures "
+                             "fleet-table)")
     args = parser.parse_args()
     tool = Tool(os.path.abspath(args.build))
     if args.self_test:
         self_test(tool)
         return
-    if not update(tool, args.check, args.all, ROOT):
+    figures = None
+    if args.figures is not None:
+        names = [n for n in args.figures.split(",") if n]
+        known = [f.name for f in FIGURES]
+        unknown = [n for n in names if n not in known]
+        if unknown or not names:
+            parser.error(f"--figures: unknown block {', '.join(unknown) or '(none given)'}; "
+                         f"expected a comma list of {', '.join(known)}")
+        figures = [f for f in FIGURES if f.name in names]
+    if not update(tool, args.check, args.all, ROOT, figures):
         if args.check:
             sys.exit("docs_figures: the docs above differ from what the tool prints; "
                      "run scripts/docs_figures.py to rewrite them")
