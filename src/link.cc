@@ -278,17 +278,24 @@ const LinkOverride* NetworkSpec::Override(int from, int to) const {
   return nullptr;
 }
 
-double NetworkSpec::WorstLinkAge(int from, int to, double latency_peak_s) const {
+LinkLaws NetworkSpec::Laws(int from, int to) const {
   const LinkOverride* own = Override(from, to);
-  const LossSpec& l = own && own->loss ? *own->loss : loss;
-  const JitterSpec& j = own && own->jitter ? *own->jitter : jitter;
-  const double latency_max =
-      (own && own->latency ? own->latency->peak() : latency_peak_s) + j.UpperBound();
+  return {own && own->loss ? &*own->loss : &loss, own && own->jitter ? &*own->jitter : &jitter,
+          own && own->latency ? &*own->latency : nullptr};
+}
+
+double LinkLaws::LatencyMax(double fleet_peak_s) const {
+  return (latency ? latency->peak() : fleet_peak_s) + jitter->UpperBound();
+}
+
+double NetworkSpec::WorstLinkAge(int from, int to, double latency_peak_s) const {
+  const LinkLaws laws = Laws(from, to);
+  const LossSpec& l = *laws.loss;
   if (l.kind != LossSpec::Kind::kNone && l.max_burst < 0) {
     return std::numeric_limits<double>::infinity();
   }
-  return WorstCaseAge(latency_max, l.kind == LossSpec::Kind::kNone ? 0 : l.max_burst,
-                      broadcast_rate_hz);
+  return WorstCaseAge(laws.LatencyMax(latency_peak_s),
+                      l.kind == LossSpec::Kind::kNone ? 0 : l.max_burst, broadcast_rate_hz);
 }
 
 double WorstCaseAge(double latency_max_s, int max_burst, double rate_hz) {

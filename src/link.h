@@ -161,7 +161,7 @@ class Link {
 
 // One link's own laws (formation/links, --links), overriding the network's defaults for it.
 struct LinkOverride {
-  int from = -1, to = -1;              // drone indices: the link from -> to
+  int from = -1, to = -1;           // drone indices: the link from -> to
   std::optional<DelayLaw> latency;  // its delay law (network.h); nullopt: the fleet's
   std::optional<LossSpec> loss;
   std::optional<JitterSpec> jitter;
@@ -174,6 +174,16 @@ std::vector<LinkOverride> ParseLinkOverrides(const std::string& spec,
                                              const std::vector<std::string>& drones,
                                              const std::vector<std::vector<int>>& neighbours,
                                              const std::string& what);
+
+// One link's laws, resolved: its own where its override names them, else the network's defaults.
+struct LinkLaws {
+  const LossSpec* loss;
+  const JitterSpec* jitter;
+  const DelayLaw* latency;  // nullptr: the fleet's own delay law
+  // l_max of the (AoI bound): the latency law's peak (`fleet_peak_s` for the fleet's own law) plus
+  // the jitter's bound.
+  double LatencyMax(double fleet_peak_s) const;
+};
 
 // What a fleet says about its network (models/README.md, `formation/broadcast_rate` and the
 // fields after it). Rate 0 is continuous reading (network.h): every drone reads its neighbours'
@@ -194,6 +204,8 @@ struct NetworkSpec {
   bool sampled() const { return broadcast_rate_hz > 0.0; }
   // Link from -> to's override, or nullptr.
   const LinkOverride* Override(int from, int to) const;
+  // Link from -> to's laws (any pair: one without an override has the defaults).
+  LinkLaws Laws(int from, int to) const;
   // The AoI bound of link from -> to (its own laws, else the defaults; the fleet's latency law
   // has peak `latency_peak_s`); +infinity when its loss has no burst cap.
   double WorstLinkAge(int from, int to, double latency_peak_s) const;

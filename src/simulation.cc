@@ -270,11 +270,10 @@ class Flight {
       link_begin_.push_back(static_cast<int>(links_.size()));
       for (int j : fleet_.topology.neighbours[i]) {
         SplitMix64 mix(network.seed ^ (0x9e3779b97f4a7c15ULL * (links_.size() + 1)));
-        const LinkOverride* own = network.Override(j, i);
-        links_.emplace_back(own && own->loss ? *own->loss : network.loss,
-                            own && own->jitter ? *own->jitter : network.jitter, mix.Next());
-        link_latency_.push_back(own && own->latency ? std::optional(DelaySampler(*own->latency))
-                                                    : std::nullopt);
+        const LinkLaws laws = network.Laws(j, i);
+        links_.emplace_back(*laws.loss, *laws.jitter, mix.Next());
+        link_latency_.push_back(laws.latency ? std::optional(DelaySampler(*laws.latency))
+                                             : std::nullopt);
         summary_.links.push_back({j, i});
       }
     }
@@ -452,8 +451,9 @@ class Flight {
   std::vector<PublishedState> published_, delayed_;
   std::vector<ActuatorCommand> commands_;
   std::vector<ReceivedState> received_;
-  std::vector<Link> links_;      // sampled networks only
-  std::vector<std::optional<DelaySampler>> link_latency_;  // a link's own latency law (formation/links)
+  std::vector<Link> links_;  // sampled networks only
+  // A link's own latency law (formation/links); nullopt: the fleet's.
+  std::vector<std::optional<DelaySampler>> link_latency_;
   std::vector<int> link_begin_;  // n + 1 offsets into links_
   long broadcast_stride_ = 0;    // control steps per broadcast
   std::vector<PublishedState> self_at_stamps_;

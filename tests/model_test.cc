@@ -447,6 +447,14 @@ TEST(ModelTest, PerLinkLawsOverrideTheirLinksOnly) {
   EXPECT_DOUBLE_EQ(network.WorstLinkAge(1, 0, 0.15), 0.25);
   EXPECT_DOUBLE_EQ(network.WorstLinkAge(0, 1, 0.15), 0.15 + 0.05 + 0.1);
   EXPECT_EQ(network.Override(0, 0), nullptr);
+  // Resolved per law: b -> a its own latency and loss with the fleet's jitter, a -> b the reverse.
+  const LinkLaws b_to_a = network.Laws(1, 0), a_to_b = network.Laws(0, 1);
+  EXPECT_EQ(b_to_a.latency, &*ba->latency);
+  EXPECT_EQ(b_to_a.loss->kind, LossSpec::Kind::kNone);
+  EXPECT_EQ(b_to_a.jitter, &network.jitter);
+  EXPECT_EQ(a_to_b.latency, nullptr);
+  EXPECT_EQ(a_to_b.loss, &network.loss);
+  EXPECT_DOUBLE_EQ(a_to_b.LatencyMax(0.15), 0.15 + 0.05);
 }
 
 // Twins: the fields without a reserved key, with a named key as well, or missing for one drone.

@@ -74,15 +74,11 @@ NetworkAge NetworkAgeBound(const Topology& topology, const Gains& gains, const D
   double worst = 0;
   for (const NetworkChannel& link : loop.channels) {
     if (link.self() || std::isfinite(link_age(link))) continue;
-    const LinkOverride* own = network.Override(link.from, link.drone);
-    const LossSpec& loss = own && own->loss ? *own->loss : network.loss;
-    if (loss.kind != LossSpec::Kind::kBernoulli) return age;
-    const JitterSpec& jitter = own && own->jitter ? *own->jitter : network.jitter;
-    const double latency_max =
-        (own && own->latency ? own->latency->peak() : latency.peak()) + jitter.UpperBound();
+    const LinkLaws laws = network.Laws(link.from, link.drone);
+    if (laws.loss->kind != LossSpec::Kind::kBernoulli) return age;
     worst = std::max(
-        worst, AgeExceedanceBound(loss.p, age.certified_t_s, latency_max, network.broadcast_rate_hz,
-                                  3600.0 * network.broadcast_rate_hz));
+        worst, AgeExceedanceBound(laws.loss->p, age.certified_t_s, laws.LatencyMax(latency.peak()),
+                                  network.broadcast_rate_hz, 3600.0 * network.broadcast_rate_hz));
   }
   age.exceedance_per_link_hour = worst;
   return age;
