@@ -191,16 +191,13 @@ void SmallGain(const std::vector<std::string>& fleets) {
         wall < sg_target ? "met" : "MISSED", sg_target,
         margin_wall < margin_target ? "met" : "MISSED", margin_target);
     bool below_ok = false, above_ok = false;
-    const std::complex<double> s0(0.0, margin.omega_rad_s);
-    const auto below =
-        RefineConsensusRoot(fleet.topology, fleet.gains, 0.999 * margin.tau_s, s0, &below_ok);
-    const auto above =
-        RefineConsensusRoot(fleet.topology, fleet.gains, 1.001 * margin.tau_s, s0, &above_ok);
+    const auto below = FollowConsensusRoot(fleet.topology, fleet.gains, margin, -1, &below_ok);
+    const auto above = FollowConsensusRoot(fleet.topology, fleet.gains, margin, 1, &above_ok);
     // The two phase trackings cost as much as the check (minutes at 500 drones): up to 100.
     const bool counts = fleet.size() <= 100;
     std::printf(
-        "%-28s check parts: direction %.4g; root at 0.999 tau* %.3g%+.6gj (%s), at 1.001 tau* "
-        "%.3g%+.6gj (%s); right-half-plane roots %d below, %d above%s\n",
+        "%-28s check parts: direction %.4g; root followed to 0.999 tau* %.3g%+.6gj (%s), to 1.001 "
+        "tau* %.3g%+.6gj (%s); right-half-plane roots %d below, %d above%s\n",
         "", margin.direction, below.real(), below.imag(), below_ok ? "converged" : "not converged",
         above.real(), above.imag(), above_ok ? "converged" : "not converged",
         counts ? ConsensusRightHalfPlaneRoots(fleet.topology, fleet.gains, 0.999 * margin.tau_s)

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "delay_systems.h"
+#include "demand.h"
 
 namespace formation {
 namespace {
@@ -143,6 +144,24 @@ TEST(ConsensusMarginTest, CheckRefusesAWrongMargin) {
   DelayMarginResult high = margin;
   high.tau_s *= 1.1;
   EXPECT_FALSE(VerifyConsensusMargin(Pentagon(), gains, high));
+}
+
+// The crossing root followed from tau* crosses the axis there; on the pentagon (roots far apart)
+// it is the root that Newton from j omega* finds at the end point directly.
+TEST(ConsensusMarginTest, FollowedRootCrossesTheAxisAtTheMargin) {
+  const Gains gains{1, 3, 4, 4};
+  const DelayMarginResult margin = ExactConsensusMargin(Pentagon(), gains);
+  bool below_ok = false, above_ok = false, direct_ok = false;
+  const auto below = FollowConsensusRoot(Pentagon(), gains, margin, -1, &below_ok);
+  const auto above = FollowConsensusRoot(Pentagon(), gains, margin, 1, &above_ok);
+  ASSERT_TRUE(below_ok && above_ok);
+  EXPECT_LT(below.real(), 0.0);
+  EXPECT_GT(above.real(), 0.0);
+  const auto direct = RefineConsensusRoot(Pentagon(), gains, 1.001 * margin.tau_s,
+                                          {0.0, margin.omega_rad_s}, &direct_ok);
+  ASSERT_TRUE(direct_ok);
+  EXPECT_NEAR(std::abs(above - direct), 0.0, 1e-8);
+  EXPECT_THROW(FollowConsensusRoot(Pentagon(), gains, margin, 0, &direct_ok), DemandError);
 }
 
 TEST(ConsensusMarginTest, UnstableWithoutDelay) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/dense_eigen.h"
+#include "demand.h"
 
 namespace formation {
 namespace {
@@ -125,8 +126,8 @@ class Sweeper {
       for (const auto& [p, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
         for (const Complex& mu : ClosestToCircle(p->mu, take)) {
           const Complex match = Nearest(other->mu, mu);
-          const double change = std::abs(std::remainder(std::arg(match) - std::arg(mu),
-                                                        2.0 * std::numbers::pi));
+          const double change =
+              std::abs(std::remainder(std::arg(match) - std::arg(mu), 2.0 * std::numbers::pi));
           const double angle = std::min(Angle(mu), Angle(match)) - 3.0 * change - 0.02;
           estimate = std::min(estimate, std::max(0.0, angle) / b.omega);
         }
@@ -445,9 +446,10 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
     dq.diagonal().array() += 2.0 * gains.k3 * s;
     Eigen::MatrixXcd dt = delay * (dq - tau * q);
     dt.diagonal().array() += 3.0 * s * s;
-    const Complex trace = (t.rows() >= kLapackMinSize ? DenseSolve(t, dt)
-                                                      : Eigen::MatrixXcd(t.partialPivLu().solve(dt)))
-                              .trace();
+    const Complex trace =
+        (t.rows() >= kLapackMinSize ? DenseSolve(t, dt)
+                                    : Eigen::MatrixXcd(t.partialPivLu().solve(dt)))
+            .trace();
     if (!std::isfinite(trace.real()) || !std::isfinite(trace.imag()) || std::abs(trace) == 0.0) {
       done = true;
       break;
@@ -552,31 +554,29 @@ int ConsensusRightHalfPlaneRoots(const Topology& topology, const Gains& gains, d
   return static_cast<int>(std::lround(-winding));
 }
 
+std::complex<double> FollowConsensusRoot(const Topology& topology, const Gains& gains,
+                                         const DelayMarginResult& margin, int direction,
+                                         bool* converged) {
+  FORMATION_DEMAND(direction == 1 || direction == -1, direction);
+  const double tau = margin.tau_s;
+  Complex s =
+      RefineConsensusRoot(topology, gains, tau, Complex(0.0, margin.omega_rad_s), converged);
+  for (int i = 1; i <= 4 && *converged; ++i) {
+    s = RefineConsensusRoot(topology, gains, (1.0 + direction * 2.5e-4 * i) * tau, s, converged);
+  }
+  return s;
+}
+
 bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
                            const DelayMarginResult& margin) {
   if (margin.status != DelayMarginStatus::kFound) return false;
-  const double tau = margin.tau_s;
-  // The crossing root followed from tau* in four steps of 2.5e-4 tau* each way: at 500 drones the
-  // roots lie about 0.02 rad/s apart near the axis, and Newton started from j omega* at
-  // (1 -+ 1e-3) tau* converged to a neighbour instead (swarm500).
-  bool ok_tau = false;
-  const Complex s0 = RefineConsensusRoot(topology, gains, tau, Complex(0.0, margin.omega_rad_s),
-                                         &ok_tau);
-  auto follow = [&](double sign, bool* ok) {
-    Complex s = s0;
-    *ok = ok_tau;
-    for (int i = 1; i <= 4 && *ok; ++i) {
-      s = RefineConsensusRoot(topology, gains, (1.0 + sign * 2.5e-4 * i) * tau, s, ok);
-    }
-    return s;
-  };
   bool ok_below = false, ok_above = false;
-  const Complex below = follow(-1.0, &ok_below);
-  const Complex above = follow(1.0, &ok_above);
+  const Complex below = FollowConsensusRoot(topology, gains, margin, -1, &ok_below);
+  const Complex above = FollowConsensusRoot(topology, gains, margin, 1, &ok_above);
   if (!ok_below || !ok_above || !(below.real() < 0.0) || !(above.real() > 0.0)) return false;
   // Above tau* the converged root right of the axis already is a right-half-plane root; the
   // count (one phase tracking, minutes at 500 drones) is needed only below.
-  return ConsensusRightHalfPlaneRoots(topology, gains, (1.0 - 1e-3) * tau) == 0;
+  return ConsensusRightHalfPlaneRoots(topology, gains, (1.0 - 1e-3) * margin.tau_s) == 0;
 }
 
 }  // namespace formation

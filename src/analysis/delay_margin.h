@@ -108,6 +108,14 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
                                          std::complex<double> s0, bool* converged = nullptr,
                                          int max_iterations = 50);
 
+// The crossing root of a kFound margin followed from tau* to tau* (1 + 1e-3 direction), direction
+// -1 or +1, by Newton in four steps of 2.5e-4 tau*: near the axis the roots of a 500-drone fleet
+// lie about 0.02 rad/s apart, and Newton started from j omega* at the end point converges to a
+// neighbour. *converged is false when a step did not converge.
+std::complex<double> FollowConsensusRoot(const Topology& topology, const Gains& gains,
+                                         const DelayMarginResult& margin, int direction,
+                                         bool* converged);
+
 // Roots of det(s^3 I + e^{-s tau} Q(s)) in Re s > 0, by the argument principle (see above);
 // -1 when the phase could not be tracked (a root on the axis or too many steps).
 int ConsensusRightHalfPlaneRoots(const Topology& topology, const Gains& gains, double tau);
