@@ -15,7 +15,7 @@ FIGURES below is the one place that says which command fills which block. Run
 from anywhere; commands run in the repository root with build/formation (or --build DIR).
 Both skip the parts marked slow (the large fleets' rows, the stability map), keeping their
 committed text, unless --all is given; --figures NAMES limits either to some blocks
-(`--all --figures fleet-table` recomputes every fleet's row, swarm500's included: about 18 CPU-minutes).
+(`--all --figures fleet-table` recomputes every fleet's row, swarm500's included: about 13 CPU-minutes).
 To quote a new figure: add a block to the doc and one Figure(...) line here; `ctest -R
 docs_figures` then keeps it true.
 """
@@ -106,7 +106,7 @@ class FleetRow:
 
 
 # analyze skips the LMIs past 20 states (ring20, swarm100, swarm500: "not computed"); swarm100's
-# exact margin and small-gain certificate take a CPU-minute and swarm500's about 18, so their rows
+# exact margin and small-gain certificate take a CPU-minute and swarm500's about 13, so their rows
 # are kept unless --all.
 FLEETS = [FleetRow("pentagon5.xml"), FleetRow("hexagon6.xml"), FleetRow("ring20.xml"),
           FleetRow("swarm100.xml", slow=True), FleetRow("swarm500.xml", slow=True),

@@ -272,7 +272,9 @@ double TopSingular(const Eigen::MatrixXcd& m, Eigen::VectorXcd* u, Eigen::Vector
 }
 
 // Diagonal X = diag(e^{2d}): BFGS on the soft-max of log sigma_max(e^D G_k e^-D), smoothing
-// mu = 0.02 -> 0.005 -> 0.001.
+// mu = 0.02 -> 0.005 -> 0.001. A level stops once ten iterations together lowered its objective
+// by less than 1e-4 (0.01 % of the gain, so of T): at 500 drones the search crept on for 120
+// iterations (six minutes) to gain 0.011 %.
 Eigen::MatrixXd DiagonalScaling(const std::vector<Eigen::MatrixXcd>& g, int iterations) {
   const int m = static_cast<int>(g.front().rows());
   const int count = static_cast<int>(g.size());
@@ -303,6 +305,7 @@ Eigen::MatrixXd DiagonalScaling(const std::vector<Eigen::MatrixXcd>& g, int iter
     Eigen::MatrixXd h = Eigen::MatrixXd::Identity(m, m);  // inverse Hessian estimate
     Eigen::VectorXd grad;
     double f = evaluate(d, mu, &grad);
+    std::vector<double> history = {f};  // f after each iteration of this level
     for (int it = 0; it < iterations && grad.norm() > 1e-9; ++it) {
       Eigen::VectorXd step = -h * grad;
       if (step.dot(grad) >= 0.0) {
@@ -338,6 +341,8 @@ Eigen::MatrixXd DiagonalScaling(const std::vector<Eigen::MatrixXcd>& g, int iter
         break;
       }
       f = next;
+      history.push_back(f);
+      if (history.size() > 10 && history[history.size() - 11] - f < 1e-4) break;
     }
   }
   d.array() -= d.mean();

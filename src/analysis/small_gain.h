@@ -63,8 +63,9 @@
 //    Hermitian block), X >= t I, tr X = 1);
 //  - diagonal X = diag(e^{2 d}) otherwise: log sigma_max(e^D G e^-D) is convex in d; the
 //    soft-max over the grid of it is minimised by BFGS, with the gradient of each term
-//    |u_i|^2 - |v_i|^2 (u, v the top singular vectors, from power iteration), on the active
-//    frequencies (those within 20 % of the peak), re-checked on the whole grid;
+//    |u_i|^2 - |v_i|^2 (u, v the top singular vectors, from power iteration), on the grid
+//    frequencies where the unscaled gain is at least 30 % of its peak (the 60 highest at most);
+//    each smoothing level stops when ten iterations gain less than 0.01 %;
 //  - none: X = I.
 // The grid optimum is only a candidate: the bound reported is the guaranteed norm of the scaled
 // system, and the unscaled (X = I) bound is certified too; the larger certified T is reported.
