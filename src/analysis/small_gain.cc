@@ -21,18 +21,18 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// From this size on, complex solves and singular values go to LAPACK (dense_eigen.h): OpenBLAS's
-// kernels are several times faster than Eigen's at 500 x 500; below, Eigen (the small fleets'
-// figures unchanged to the last digit).
+// From this size on, complex solves go to LAPACK (dense_eigen.h): OpenBLAS's kernels are several
+// times faster than Eigen's at 500 x 500; below, Eigen (the small fleets' figures unchanged to the
+// last digit).
 constexpr int kLapackMinSize = 64;
 
 double MaxSingularValue(const Eigen::MatrixXcd& m) {
   if (m.size() == 0) return 0.0;
   if (m.rows() <= 16) return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(0);
-  if (m.rows() >= kLapackMinSize) {
-    const double sigma = LargestSingularValue(m);
-    if (std::isfinite(sigma)) return sigma;
-  }
+  // LAPACK's zgesdd from 17 x 17 on: at ring20's 20 x 20 Eigen's BDCSVD took a third of a
+  // small-gain design (120.9 s -> 79.4 s), with the same figures.
+  const double sigma = LargestSingularValue(m);
+  if (std::isfinite(sigma)) return sigma;
   return Eigen::BDCSVD<Eigen::MatrixXcd>(m).singularValues()(0);
 }
 
@@ -670,9 +670,8 @@ SmallGainResult Certify(const StateSpace& g, const GainResponse& response,
       // improve on it: its Hamiltonian tests are skipped (kAbove).
       HinfNormOptions norm = options.norm;
       norm.stop_above = result.gain_upper;
-      const HinfNormResult scaled =
-          HinfNorm(ScaledLoop(g, x), norm, scaled_response,
-                   PoleGrid(poles, options.norm.points_per_decade));
+      const HinfNormResult scaled = HinfNorm(ScaledLoop(g, x), norm, scaled_response,
+                                             PoleGrid(poles, options.norm.points_per_decade));
       result.hamiltonian_tests += scaled.hamiltonian_tests;
       if (scaled.status == HinfNormStatus::kConverged && scaled.upper < result.gain_upper) {
         result.gain_upper = scaled.upper;
