@@ -11,6 +11,17 @@ add_library(formation_core
   demand.cc
   drone_colours.cc
   fleet_generator.cc
+  flight/actuate.cc
+  flight/communicate.cc
+  flight/continuous_reading.cc
+  flight/flight_loop.cc
+  flight/health_monitors.cc
+  flight/metric_monitors.cc
+  flight/packet_network.cc
+  flight/physics.cc
+  flight/protocol_stage.cc
+  flight/record.cc
+  flight/sense.cc
   gains.cc
   graph.cc
   link.cc

@@ -1,5 +1,6 @@
 // Golden telemetry: short runs of every shipped fleet (and a generated 50-drone one) hash to the
-// values recorded from the loop as it was before its speed work (tests/golden/telemetry.txt), so
+// values recorded from the loop as it was before its speed work (tests/golden/telemetry.txt; the
+// two packet runs recorded at 477ccae, before the loop became stages), so
 // "bit-for-bit identical" is checked, not assumed. The hash covers every double of every
 // telemetry sample (bit patterns, not printed digits) and the summary JSON.
 //
@@ -59,9 +60,13 @@ std::string RunHash(const Fleet& fleet, const SimulationOptions& options) {
         hash.Add(v);
       }
     }
+    for (const DroneNetworkSample& n : s.network) {  // packets only: empty, the hash is unchanged
+      hash.Add(n.aoi);
+      hash.Add(&n.lost, sizeof n.lost);
+    }
   }
   nlohmann::json json = SummaryJson(fleet, options, result);
-  json.erase("model");  // the fleet file's path depends on where the checkout is
+  json.erase("model");    // the fleet file's path depends on where the checkout is
   json.erase("colours");  // the model's drone colours: presentation, recorded after the goldens
   const std::string summary = json.dump();
   hash.Add(summary.data(), summary.size());
@@ -107,6 +112,12 @@ std::map<std::string, std::string> Runs() {
   runs["line4"] = RunHash(LoadFleet(kModels + "line4.xml"), Options(5, 100));
   runs["ring20"] = RunHash(LoadFleet(kModels + "ring20.xml"), Options(3, 100));
   runs["polygon50_knn4"] = RunHash(Generated50(), Options(1, 100));
+  // Packets: the lossy pentagon's own network, and one link with its own laws.
+  const Fleet lossy = LoadFleet(kModels + "pentagon5_lossy.xml");
+  runs["pentagon5_lossy"] = RunHash(lossy, Options(10, 100));
+  SimulationOptions links = Options(5, 100);
+  links.links = "d5->d2 latency=const:0.1 loss=bernoulli:0.5:2";
+  runs["pentagon5_lossy_link_laws"] = RunHash(lossy, links);
   return runs;
 }
 

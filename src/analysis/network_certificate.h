@@ -2,8 +2,8 @@
 //
 // Channels. Under packets drone i evaluates each link term with the neighbour's state and its own
 // state both at the packet's stamp s_ij, and (self terms `delayed`) its self terms at its newest
-// stamp (simulation.h). Per axis, write each delayed term as c(t - a) = c(t) - Delta_a(c')(t),
-// Delta_a(v)(t) = integral_{t - a(t)}^{t} v(s) ds, with the term's own age a(t):
+// stamp (flight/packet_network.h). Per axis, write each delayed term as c(t - a) = c(t) -
+// Delta_a(c')(t), Delta_a(v)(t) = integral_{t - a(t)}^{t} v(s) ds, with the term's own age a(t):
 //   link j -> i   c_ij = k1 (xt_j - xt_i) + k2 (xt'_j - xt'_i)     age a_ij(t)
 //   self i        c_i  = -k3 xt''_i - k4 h_i xt'_i                 age min_j a_ij(t) (delayed only)
 // Every channel vanishes on a common translation, so it is a row of C on the disagreement state z

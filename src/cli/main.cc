@@ -11,8 +11,8 @@
 #include "errors.h"
 
 int main(int argc, char** argv) {
-  // A MuJoCo warning ends the run it happens in (simulation.h); say it on stderr rather than
-  // MuJoCo's default stdout and MUJOCO_LOG.TXT in the working directory.
+  // A MuJoCo warning ends the run it happens in (flight/health_monitors.h); say it on stderr rather
+  // than MuJoCo's default stdout and MUJOCO_LOG.TXT in the working directory.
   mju_user_warning = [](const char* message) {
     std::fprintf(stderr, "formation: MuJoCo warning: %s\n", message);
   };

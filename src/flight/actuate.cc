@@ -1,0 +1,19 @@
+#include "flight/actuate.h"
+
+#include "actuation.h"
+
+namespace formation {
+
+void Actuate(const Fleet& fleet, FlightFrame& frame, mjData* d) {
+  for (int i = 0; i < fleet.size(); ++i) {
+    const Drone& drone = fleet.drones[i];
+    const Measured& s = frame.measured[i];
+    const ActuatorCommand command = MapToActuators(frame.u[i], s.body, s.heading, drone.mass,
+                                                   drone.yaw_inertia, fleet.min_speed);
+    frame.commands[i] = command;
+    d->ctrl[drone.torque_actuator] = command.torque;
+    d->ctrl[drone.thrust_actuator] = command.thrust_rate;
+  }
+}
+
+}  // namespace formation

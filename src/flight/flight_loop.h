@@ -1,0 +1,33 @@
+// The flight: a fixed loop of stages over the drones, one pass per physics step k (t_k = k dt,
+// dt = the model's timestep), which is also a control step:
+//   1. sense        flight/sense.h           measure every drone's state at t_k from MuJoCo;
+//   2. communicate  flight/communicate.h     what each drone knows of itself and its neighbours
+//                                            (continuous reading at t_k - tau, or packets);
+//   3. protocol     flight/protocol_stage.h  u_i, the paper's jerk command;
+//   4. safety       flight/safety.h          may change u_i (a pass-through today);
+//   5. actuate      flight/actuate.h         u_i -> (torque, thrust rate) into mjData::ctrl;
+//   6. monitors     flight/monitor.h         judge the state at t_k (finite, errors, divergence,
+//                                            side slip, settling); may end the flight;
+//   7. physics      flight/physics.h         mj_step to t_{k+1} (not after the last step);
+//   8. record       flight/record.h          the telemetry row at t_k, every 1/rate seconds.
+// The flight ends after `duration` seconds or when a monitor ends it; every monitor then
+// finishes the summary. A new stage is one file and one line here; a new monitor one file and
+// one line in the monitors' list (flight_loop.cc).
+#ifndef FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
+#define FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
+
+#include "flight/run_summary.h"
+#include "model.h"
+#include "simulation.h"
+#include "telemetry.h"
+
+namespace formation {
+
+// Flies `fleet` with `options` (already validated: ValidateSimulationOptions), handing each
+// telemetry row to `sink` and filling `summary` (whose gains and delay the caller set).
+void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink,
+               RunSummary& summary);
+
+}  // namespace formation
+
+#endif  // FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_

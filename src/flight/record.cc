@@ -1,0 +1,40 @@
+#include "flight/record.h"
+
+#include <string>
+#include <vector>
+
+namespace formation {
+
+void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
+  sample.t = frame.t;
+  sample.tau = frame.tau;
+  sample.drones.resize(frame.measured.size());
+  for (size_t i = 0; i < frame.measured.size(); ++i) {
+    const Measured& s = frame.measured[i];
+    sample.drones[i] = {s.published.position.x(),
+                        s.published.position.y(),
+                        s.body.theta,
+                        s.body.v,
+                        s.body.omega,
+                        s.body.thrust,
+                        frame.commands[i].torque,
+                        frame.commands[i].thrust_rate};
+  }
+  sample.network = frame.network;
+}
+
+Recorder::Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink)
+    : stride_(stride), sink_(sink) {
+  std::vector<std::string> names;
+  names.reserve(fleet.size());
+  for (const Drone& drone : fleet.drones) names.push_back(drone.name);
+  sink_.Begin({names, packets});
+}
+
+void Recorder::Step(const FlightFrame& frame) {
+  if ((frame.step % stride_ != 0 && !frame.last) || !frame.finite) return;
+  FillSample(frame, sample_);
+  sink_.Add(sample_);
+}
+
+}  // namespace formation

@@ -1,0 +1,33 @@
+// Record stage: the telemetry rows (telemetry.h), handed to the flight's sink as they are made.
+//
+// Reads: frame.measured, frame.commands, frame.tau and (packets) frame.network, after physics:
+// the row at t_k is the state measured at t_k and the commands computed for it.
+// Writes: one TelemetrySample to the sink every `stride` steps and at the last step, except for
+// a frame that is not finite (a non-finite row would poison every reader; the summary says why
+// the run stopped).
+#ifndef FORMATION_SRC_FLIGHT_RECORD_H_
+#define FORMATION_SRC_FLIGHT_RECORD_H_
+
+#include "flight/frame.h"
+#include "model.h"
+#include "telemetry.h"
+
+namespace formation {
+
+// The frame as a telemetry row; sample's vectors are resized to the frame's.
+void FillSample(const FlightFrame& frame, TelemetrySample& sample);
+
+class Recorder {
+ public:
+  Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink);
+  void Step(const FlightFrame& frame);
+
+ private:
+  long stride_;
+  TelemetrySink& sink_;
+  TelemetrySample sample_;
+};
+
+}  // namespace formation
+
+#endif  // FORMATION_SRC_FLIGHT_RECORD_H_
