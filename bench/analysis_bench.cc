@@ -28,8 +28,8 @@
 #include "analysis/lmi.h"
 #include "analysis/small_gain.h"
 #include "analysis/tmax.h"
-#include "delay_systems.h"
-#include "model.h"
+#include "fleet/model.h"
+#include "support/delay_systems.h"
 
 namespace formation {
 namespace {

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "analysis/blas_threads.h"
+#include "base/parse.h"
 #include "design/gain_design.h"
 #include "design/model_gains.h"
 #include "design/random_search.h"
-#include "model.h"
-#include "parse.h"
+#include "fleet/model.h"
 
 namespace {
 

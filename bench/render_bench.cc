@@ -22,13 +22,13 @@
 #include <thread>
 #include <vector>
 
-#include "errors.h"
+#include "base/errors.h"
+#include "fleet/model.h"
 #include "fleet_renderer.h"
+#include "flight/simulation.h"
 #include "frame_plan.h"
-#include "model.h"
 #include "osmesa_context.h"
 #include "render_video.h"
-#include "simulation.h"
 #include "synthetic_telemetry.h"
 
 namespace formation {

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "fleet_generator.h"
-#include "model.h"
-#include "parse.h"
-#include "simulation.h"
-#include "telemetry.h"
+#include "base/parse.h"
+#include "fleet/fleet_generator.h"
+#include "fleet/model.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 namespace {

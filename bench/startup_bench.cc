@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "fleet_generator.h"
-#include "model.h"
+#include "fleet/fleet_generator.h"
+#include "fleet/model.h"
 
 namespace formation {
 namespace {
@@ -51,10 +51,11 @@ void Measure(const std::string& label, const std::string& path, int repeats) {
     drones = loaded.size();
     geoms = loaded.model->ngeom;
   }
-  std::printf("%-12s %5d drones %6d geoms  compile %8.1f ms  FleetFromModel %7.1f ms  "
-              "mj_makeData %6.1f ms  total %8.1f ms\n",
-              label.c_str(), drones, geoms, Median(compile), Median(fleet), Median(data),
-              Median(compile) + Median(fleet) + Median(data));
+  std::printf(
+      "%-12s %5d drones %6d geoms  compile %8.1f ms  FleetFromModel %7.1f ms  "
+      "mj_makeData %6.1f ms  total %8.1f ms\n",
+      label.c_str(), drones, geoms, Median(compile), Median(fleet), Median(data),
+      Median(compile) + Median(fleet) + Median(data));
   std::fflush(stdout);
 }
 
@@ -72,9 +73,8 @@ int Main(int argc, char** argv) {
   for (const std::string& model : models) {
     Measure(std::filesystem::path(model).stem().string(), model, repeats);
   }
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("startup_bench_" + std::to_string(std::random_device{}()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("startup_bench_" + std::to_string(std::random_device{}()));
   std::filesystem::create_directories(dir);
   for (int n : sizes) {
     GeneratorOptions options;

@@ -23,18 +23,18 @@
 
 #include "analysis/analysis_report.h"
 #include "analysis/analyze_request.h"
+#include "base/errors.h"
+#include "base/output_paths.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
 #include "design/design_report.h"
 #include "design/design_request.h"
-#include "errors.h"
-#include "model.h"
-#include "output_paths.h"
+#include "fleet/model.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 #include "plot.h"
 #include "reports/run_report.h"
-#include "simulation.h"
-#include "sweep.h"
-#include "telemetry.h"
+#include "sweep/sweep.h"
 
 namespace py = pybind11;
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "errors.h"
+#include "base/errors.h"
 
 namespace formation {
 namespace {
@@ -225,8 +225,8 @@ void FleetRenderer::ScaleDrones(double distance) {
   const double tan_half = std::tan(0.5 * model_->vis.global.fovy * std::numbers::pi / 180.0);
   double largest_px = 0;
   for (int i = 0; i < fleet_.size(); ++i) {
-    largest_px = std::max(largest_px, DroneScale(i, distance) * extents_[i] /
-                                          (distance * tan_half) * 0.5 * height_);
+    largest_px = std::max(
+        largest_px, DroneScale(i, distance) * extents_[i] / (distance * tan_half) * 0.5 * height_);
   }
   detailed_ = !(largest_px < quality_.min_detail_px);
   int kept = 0;
@@ -256,9 +256,9 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
   const double trail_half_width = std::min(std::max(0.35, 0.0045 * distance), 0.15 * slot_spacing_);
   const double ghost_radius = std::min(std::max(2.8, 0.03 * distance), 0.4 * slot_spacing_);
   const int n = fleet_.size();
-  const int line_every =
-      quality_.max_error_lines > 0 ? (n + quality_.max_error_lines - 1) / quality_.max_error_lines
-                                   : 0;
+  const int line_every = quality_.max_error_lines > 0
+                             ? (n + quality_.max_error_lines - 1) / quality_.max_error_lines
+                             : 0;
   for (int i = 0; i < n && i < static_cast<int>(state.sample.drones.size()); ++i) {
     const double scale = DroneScale(i, distance);
     const double marker_radius = 1.1 * scale * extents_[i];

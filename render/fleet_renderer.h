@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "drone_colours.h"
+#include "fleet/drone_colours.h"
+#include "fleet/model.h"
 #include "frame_plan.h"
-#include "model.h"
 
 namespace formation {
 

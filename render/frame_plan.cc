@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "demand.h"
+#include "base/demand.h"
 
 namespace formation {
 namespace {

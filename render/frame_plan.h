@@ -9,8 +9,8 @@
 #include <functional>
 #include <vector>
 
-#include "metrics.h"
-#include "telemetry.h"
+#include "flight/metrics.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

@@ -20,10 +20,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "errors.h"
-#include "link.h"
-#include "metrics.h"
-#include "network.h"
+#include "base/errors.h"
+#include "flight/metrics.h"
+#include "network/link.h"
+#include "network/network.h"
 #include "plstream.h"
 
 namespace formation {
@@ -127,11 +127,13 @@ std::optional<double> WorstCaseAgeOf(const json& network, const json& summary,
     const auto links = network.find("links");
     if (drones == summary.end() || !drones->is_array() || links == network.end() ||
         !links->is_array()) {
-      throw InputError(where + ": 'link_laws' needs the summary's 'drones' and the network's "
-                               "'links'");
+      throw InputError(where +
+                       ": 'link_laws' needs the summary's 'drones' and the network's "
+                       "'links'");
     }
     std::vector<std::string> names;
-    for (const json& name : *drones) names.push_back(name.is_string() ? name.get<std::string>() : "");
+    for (const json& name : *drones)
+      names.push_back(name.is_string() ? name.get<std::string>() : "");
     std::vector<std::vector<int>> heard(names.size());
     auto index = [&](const json& link, const char* key) {
       const auto it = std::find(names.begin(), names.end(), text(link, key, where + ".links"));
@@ -139,8 +141,8 @@ std::optional<double> WorstCaseAgeOf(const json& network, const json& summary,
       return static_cast<int>(it - names.begin());
     };
     for (const json& link : *links) heard[index(link, "to")].push_back(index(link, "from"));
-    spec.links = ParseLinkOverrides(text(network, "link_laws", where), names, heard,
-                                    where + ".link_laws");
+    spec.links =
+        ParseLinkOverrides(text(network, "link_laws", where), names, heard, where + ".link_laws");
   }
   const DelayLaw delay = ParseDelayLaw(text(summary, "delay", file), file + ": key 'delay'");
   return WorstCaseAge(spec, delay.peak());

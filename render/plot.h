@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "telemetry.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
-#include <climits>
 #include <exception>
 #include <functional>
 #include <map>
@@ -22,8 +22,8 @@
 #include <thread>
 #include <vector>
 
-#include "demand.h"
-#include "errors.h"
+#include "base/demand.h"
+#include "base/errors.h"
 #include "osmesa_context.h"
 #include "video_encoder.h"
 
@@ -282,8 +282,8 @@ ReplayPlan PlanReplay(const Fleet& fleet, const OpenTelemetry& open, const Rende
       const double span = window.last_time() - plan.t0;
       if (k >= FrameCount(VideoDuration(span, options), options.fps)) break;
     }
-    targets.push_back(
-        CameraTargetAt(window.telemetry(), fleet.offsets, t, plan.t0, window.last_time(), settings));
+    targets.push_back(CameraTargetAt(window.telemetry(), fleet.offsets, t, plan.t0,
+                                     window.last_time(), settings));
     window.DropBefore(t - h);
   }
   window.ReadAll();  // the rest is checked too, before anything is written

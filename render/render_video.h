@@ -15,11 +15,11 @@
 
 #include <string>
 
+#include "fleet/model.h"
 #include "fleet_renderer.h"
+#include "flight/telemetry.h"
 #include "frame_plan.h"
-#include "model.h"
 #include "progress.h"
-#include "telemetry.h"
 
 namespace formation {
 

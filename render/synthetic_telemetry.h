@@ -4,8 +4,8 @@
 #ifndef FORMATION_RENDER_SYNTHETIC_TELEMETRY_H_
 #define FORMATION_RENDER_SYNTHETIC_TELEMETRY_H_
 
-#include "model.h"
-#include "telemetry.h"
+#include "fleet/model.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

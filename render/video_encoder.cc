@@ -16,7 +16,7 @@ extern "C" {
 #include <stdexcept>
 #include <system_error>
 
-#include "errors.h"
+#include "base/errors.h"
 
 namespace formation {
 namespace {

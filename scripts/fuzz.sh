@@ -17,17 +17,18 @@ FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undef
        -fno-sanitize-recover=all -Isrc -Itests -isystem /usr/include/eigen3
        -DFORMATION_SOURCE_DIR=\"$PWD\")
 mkdir -p "$BUILD/obj" "$BUILD/corpus" "$BUILD/artifacts"
-# The standard drone compiled in, generated as CMake does (src/standard_drone.cmake).
+# The standard drone compiled in, generated as CMake does (src/fleet/standard_drone.cmake).
 drone_cc="$BUILD/standard_drone.cc"
-if [[ ! -f $drone_cc || models/drone.xml -nt $drone_cc || src/standard_drone.cc.in -nt $drone_cc ]]; then
-  cmake -DFORMATION_STANDARD_DRONE_CC="$PWD/$drone_cc" -P src/standard_drone.cmake
+if [[ ! -f $drone_cc || models/drone.xml -nt $drone_cc || src/fleet/standard_drone.cc.in -nt $drone_cc ]]; then
+  cmake -DFORMATION_STANDARD_DRONE_CC="$PWD/$drone_cc" -P src/fleet/standard_drone.cmake
 fi
-SOURCES=(src/parse.cc src/gains.cc src/link.cc src/network.cc src/graph.cc src/model.cc src/demand.cc
-         src/atomic_file.cc src/fleet_generator.cc "$drone_cc" tests/fuzz/parsers_fuzzer.cc)
+SOURCES=(src/base/parse.cc src/fleet/gains.cc src/network/link.cc src/network/network.cc
+         src/fleet/graph.cc src/fleet/model.cc src/base/demand.cc src/base/atomic_file.cc
+         src/fleet/fleet_generator.cc "$drone_cc" tests/fuzz/parsers_fuzzer.cc)
 
 # Incremental build: recompile a source when it or any header under src/ is newer.
 objects=()
-newest_header=$(ls -t src/*.h | head -1)
+newest_header=$(ls -t src/*/*.h | head -1)
 for source in "${SOURCES[@]}"; do
   object="$BUILD/obj/$(echo "$source" | tr / _).o"
   objects+=("$object")

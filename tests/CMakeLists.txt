@@ -2,60 +2,78 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Linked into every test: a MuJoCo warning or error fails the test (mujoco_guard.h).
-add_library(formation_mujoco_guard OBJECT mujoco_guard.cc)
-target_link_libraries(formation_mujoco_guard PUBLIC mujoco::mujoco GTest::gtest)
+add_library(formation_mujoco_guard OBJECT support/mujoco_guard.cc)
+target_link_libraries(formation_mujoco_guard PUBLIC mujoco::mujoco GTest::gtest Eigen3::Eigen
+                      nlohmann_json::nlohmann_json)
+# The shared helpers: #include "support/....h".
+target_include_directories(formation_mujoco_guard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The heavy headers nearly every test includes, parsed once for all of them (REUSE_FROM below;
+# the definitions match the tests' so that GCC accepts the header).
+target_compile_definitions(formation_mujoco_guard PRIVATE
+  FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FORMATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_precompile_headers(formation_mujoco_guard PRIVATE
+  <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp> <mujoco/mujoco.h>
+  <cmath> <filesystem> <fstream> <map> <sstream> <string> <vector>)
 
-# formation_add_test(NAME source.cc LIBS lib...): one test binary per module, run by CTest.
-function(formation_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${name}.cc)
+# formation_add_test(FOLDER/NAME LIBS lib... [COST c]): the test binary NAME of FOLDER/NAME.cc, one
+# per module, in the folder of the module it tests (src/FOLDER); run by CTest. COST: ctest -j2
+# starts the costliest first, so that no long test runs alone at the end.
+function(formation_add_test path)
+  cmake_parse_arguments(ARG "" "COST" "LIBS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 1)
+  endif()
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cc)
+  target_precompile_headers(${name} REUSE_FROM formation_mujoco_guard)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} formation_mujoco_guard GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORMATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 COST ${ARG_COST})
 endfunction()
 
-formation_add_test(demand_test LIBS formation_core)
-formation_add_test(graph_test LIBS formation_core)
-formation_add_test(plot_test LIBS formation_plot)
-formation_add_test(network_test LIBS formation_core)
-formation_add_test(link_test LIBS formation_core)
-formation_add_test(protocol_test LIBS formation_core)
-formation_add_test(actuation_test LIBS formation_core)
-formation_add_test(model_test LIBS formation_core)
-formation_add_test(simulation_test LIBS formation_core)
-formation_add_test(flight_stages_test LIBS formation_core)
-formation_add_test(run_report_test LIBS formation_core)
-formation_add_test(telemetry_test LIBS formation_core)
-formation_add_test(cli_test LIBS nlohmann_json::nlohmann_json)
+formation_add_test(base/demand_test LIBS formation_core)
+formation_add_test(fleet/graph_test LIBS formation_core)
+formation_add_test(render/plot_test LIBS formation_plot)
+formation_add_test(network/network_test LIBS formation_core)
+formation_add_test(network/link_test LIBS formation_core)
+formation_add_test(flight/protocol_test LIBS formation_core)
+formation_add_test(flight/actuation_test LIBS formation_core)
+formation_add_test(fleet/model_test LIBS formation_core)
+formation_add_test(flight/simulation_test LIBS formation_core)
+formation_add_test(flight/flight_stages_test LIBS formation_core)
+formation_add_test(reports/run_report_test LIBS formation_core)
+formation_add_test(flight/telemetry_test LIBS formation_core)
+formation_add_test(cli/cli_test LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test formation)
-formation_add_test(frame_plan_test LIBS formation_render)
-formation_add_test(video_encoder_test LIBS formation_render)
-formation_add_test(render_test LIBS formation_render)
-formation_add_test(models_test)
-formation_add_test(closed_loop_test LIBS formation_analysis)
-formation_add_test(sdp_test LIBS formation_analysis)
-formation_add_test(blas_threads_test LIBS formation_analysis)
-formation_add_test(lmi_test LIBS formation_analysis)
-formation_add_test(delay_margin_test LIBS formation_analysis)
-formation_add_test(analyze_test LIBS formation_analysis)
-formation_add_test(delay_verdict_test LIBS formation_analysis)
-formation_add_test(network_certificate_test LIBS formation_analysis)
-formation_add_test(small_gain_test LIBS formation_analysis)
+formation_add_test(render/frame_plan_test LIBS formation_render)
+formation_add_test(render/video_encoder_test LIBS formation_render)
+formation_add_test(render/render_test LIBS formation_render)
+formation_add_test(fleet/models_test)
+formation_add_test(analysis/closed_loop_test LIBS formation_analysis)
+formation_add_test(analysis/sdp_test LIBS formation_analysis)
+formation_add_test(analysis/blas_threads_test LIBS formation_analysis)
+formation_add_test(analysis/lmi_test LIBS formation_analysis)
+formation_add_test(analysis/delay_margin_test LIBS formation_analysis)
+formation_add_test(analysis/analyze_test LIBS formation_analysis)
+formation_add_test(analysis/delay_verdict_test LIBS formation_analysis)
+formation_add_test(analysis/network_certificate_test LIBS formation_analysis)
+formation_add_test(analysis/small_gain_test LIBS formation_analysis)
 # Issue 5, swappable fleets: shipped fleets fly, the generator, fleet and flag validation.
-formation_add_test(fleets_test LIBS formation_analysis nlohmann_json::nlohmann_json)
+formation_add_test(fleet/fleets_test LIBS formation_analysis nlohmann_json::nlohmann_json COST 50)
 add_dependencies(fleets_test formation)
-formation_add_test(generate_test LIBS formation_core nlohmann_json::nlohmann_json)
+formation_add_test(fleet/generate_test LIBS formation_core nlohmann_json::nlohmann_json)
 add_dependencies(generate_test formation)
-formation_add_test(physics_theory_test LIBS formation_analysis)
+formation_add_test(flight/physics_theory_test LIBS formation_analysis COST 100)
 # Issue 4, gain design: NLP derivatives, start point, statuses, model surgery, the command.
-formation_add_test(gain_design_test LIBS formation_design)
+formation_add_test(design/gain_design_test LIBS formation_design)
 add_dependencies(gain_design_test formation)
 # Issue 14: the loop's telemetry, bit for bit, against goldens recorded before its speed work.
-formation_add_test(golden_telemetry_test LIBS formation_core)
+formation_add_test(flight/golden_telemetry_test LIBS formation_core)
 # Issue 13: sweeps (cases, ids, journal, thread pool) and `formation sweep`.
-formation_add_test(sweep_test LIBS formation_sweep nlohmann_json::nlohmann_json)
+formation_add_test(sweep/sweep_test LIBS formation_sweep nlohmann_json::nlohmann_json)
 add_dependencies(sweep_test formation)
 
 # Docs that cannot drift: every figure README.md, models/README.md and docs/ quote from the tool
@@ -70,6 +88,11 @@ add_test(NAME docs_figures_catches_a_changed_figure
          COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py --self-test
                  --build ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_figures docs_figures_catches_a_changed_figure PROPERTIES TIMEOUT 600)
+set_tests_properties(docs_figures PROPERTIES COST 200)
+# Every path the docs name exists (scripts/docs_paths.py); its twin shows a missing one fails.
+add_test(NAME docs_paths COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_paths.py)
+add_test(NAME docs_paths_catches_a_missing_path
+         COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_paths.py --self-test)
 
 # MuJoCo's own loader opens every shipped fleet with its <include file="drone.xml"/>
 # (mujoco-testxml of libmujoco-samples: load, save, reload, compare). It exits 0 even when the
@@ -111,7 +134,7 @@ if(TARGET formation_python)
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python_${file} PROPERTIES
-      TIMEOUT 240
+      TIMEOUT 240 COST 30
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FORMATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORMATION_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endforeach()
 endif()

@@ -50,6 +50,8 @@ add_library(formation_analysis STATIC
   tmax.cc
 )
 target_include_directories(formation_analysis PRIVATE ${CSDP_INCLUDE_DIR})
+target_precompile_headers(formation_analysis PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string>
+                          <vector>)
 target_link_libraries(formation_analysis
   PUBLIC formation_core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE formation_csdp LAPACK::LAPACK ${CMAKE_DL_LIBS})

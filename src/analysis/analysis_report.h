@@ -9,7 +9,7 @@
 
 #include "analysis/analyze.h"
 #include "analysis/delay_verdict.h"
-#include "gains.h"
+#include "fleet/gains.h"
 
 namespace formation {
 

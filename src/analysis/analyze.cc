@@ -4,7 +4,7 @@
 #include <functional>
 #include <sstream>
 
-#include "errors.h"
+#include "base/errors.h"
 
 namespace formation {
 

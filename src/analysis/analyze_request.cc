@@ -4,10 +4,10 @@
 
 #include "analysis/delay_system.h"
 #include "analysis/delay_verdict.h"
-#include "errors.h"
-#include "gains.h"
-#include "model.h"
-#include "network.h"
+#include "base/errors.h"
+#include "fleet/gains.h"
+#include "fleet/model.h"
+#include "network/network.h"
 
 namespace formation {
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analysis/dense_eigen.h"
-#include "demand.h"
+#include "base/demand.h"
 
 namespace formation {
 namespace {

@@ -33,8 +33,8 @@
 #include <string>
 
 #include "analysis/delay_system.h"
-#include "gains.h"
-#include "graph.h"
+#include "fleet/gains.h"
+#include "fleet/graph.h"
 
 namespace formation {
 

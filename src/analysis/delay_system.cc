@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/dense_eigen.h"
-#include "errors.h"
+#include "base/errors.h"
 
 namespace formation {
 namespace {

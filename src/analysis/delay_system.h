@@ -35,8 +35,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "gains.h"
-#include "graph.h"
+#include "fleet/gains.h"
+#include "fleet/graph.h"
 
 namespace formation {
 

@@ -27,8 +27,8 @@
 
 #include "analysis/analyze.h"
 #include "analysis/network_certificate.h"
-#include "link.h"
-#include "network.h"
+#include "network/link.h"
+#include "network/network.h"
 
 namespace formation {
 

@@ -36,9 +36,9 @@
 #include <vector>
 
 #include "analysis/small_gain.h"
-#include "gains.h"
-#include "graph.h"
-#include "link.h"
+#include "fleet/gains.h"
+#include "fleet/graph.h"
+#include "network/link.h"
 
 namespace formation {
 

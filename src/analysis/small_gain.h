@@ -80,8 +80,8 @@
 #include <vector>
 
 #include "analysis/delay_system.h"
-#include "gains.h"
-#include "graph.h"
+#include "fleet/gains.h"
+#include "fleet/graph.h"
 
 namespace formation {
 

@@ -6,11 +6,11 @@
 #include <system_error>
 #include <vector>
 
-#include "atomic_file.h"
+#include "base/atomic_file.h"
+#include "base/errors.h"
 #include "cli/commands.h"
-#include "errors.h"
-#include "gains.h"
-#include "network.h"
+#include "fleet/gains.h"
+#include "network/network.h"
 
 namespace formation::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "model.h"
-#include "simulation.h"
-#include "telemetry.h"
+#include "fleet/model.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 
 namespace formation::cli {
 

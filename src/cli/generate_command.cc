@@ -5,13 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/errors.h"
+#include "base/output_paths.h"
+#include "base/parse.h"
 #include "cli/commands.h"
-#include "errors.h"
-#include "fleet_generator.h"
-#include "gains.h"
-#include "model.h"
-#include "output_paths.h"
-#include "parse.h"
+#include "fleet/fleet_generator.h"
+#include "fleet/gains.h"
+#include "fleet/model.h"
 #include "reports/command_reports.h"
 
 namespace formation::cli {

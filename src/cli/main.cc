@@ -7,8 +7,8 @@
 #include <exception>
 #include <iostream>
 
+#include "base/errors.h"
 #include "cli/commands.h"
-#include "errors.h"
 
 int main(int argc, char** argv) {
   // A MuJoCo warning ends the run it happens in (flight/health_monitors.h); say it on stderr rather

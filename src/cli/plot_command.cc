@@ -2,9 +2,9 @@
 #include <iostream>
 #include <memory>
 
+#include "base/output_paths.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
-#include "output_paths.h"
 #include "plot.h"
 #include "reports/command_reports.h"
 

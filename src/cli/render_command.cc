@@ -4,12 +4,12 @@
 #include <iostream>
 #include <memory>
 
+#include "base/errors.h"
+#include "base/output_paths.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
-#include "errors.h"
-#include "output_paths.h"
-#include "reports/run_report.h"
 #include "render_video.h"
+#include "reports/run_report.h"
 
 namespace formation::cli {
 namespace {

@@ -2,14 +2,14 @@
 #include <iostream>
 #include <memory>
 
-#include "atomic_file.h"
+#include "base/atomic_file.h"
+#include "base/output_paths.h"
 #include "cli/commands.h"
 #include "cli/flight_flags.h"
-#include "model.h"
-#include "output_paths.h"
+#include "fleet/model.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 #include "reports/run_report.h"
-#include "simulation.h"
-#include "telemetry.h"
 
 namespace formation::cli {
 

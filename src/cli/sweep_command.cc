@@ -10,12 +10,12 @@
 #include <sstream>
 #include <string>
 
-#include "atomic_file.h"
+#include "base/atomic_file.h"
+#include "base/errors.h"
+#include "base/output_paths.h"
 #include "cli/commands.h"
-#include "errors.h"
-#include "output_paths.h"
 #include "reports/command_reports.h"
-#include "sweep.h"
+#include "sweep/sweep.h"
 
 namespace formation::cli {
 namespace {

@@ -11,3 +11,4 @@ add_library(formation_design STATIC
   random_search.cc
 )
 target_link_libraries(formation_design PUBLIC formation_analysis formation_core PkgConfig::IPOPT)
+target_precompile_headers(formation_design REUSE_FROM formation_analysis)

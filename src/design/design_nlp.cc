@@ -1,15 +1,14 @@
 #include "design/design_nlp.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-
 #include "analysis/delay_system.h"
-#include "gains.h"
+#include "fleet/gains.h"
 
 namespace formation {
 
@@ -26,14 +25,16 @@ GainLinearSystem ReducedGainLinearSystem(const Topology& topology) {
   for (int i = 0; i < 4; ++i) {
     std::array<double, 4> unit = {0.0, 0.0, 0.0, 0.0};
     unit[i] = 1.0;
-    const DelaySystem s = ReducedConsensusSystem(topology, Gains{unit[0], unit[1], unit[2], unit[3]});
+    const DelaySystem s =
+        ReducedConsensusSystem(topology, Gains{unit[0], unit[1], unit[2], unit[3]});
     if ((s.A - out.A).norm() != 0.0) throw std::logic_error("reduced system: A depends on gains");
     out.B[i] = s.B - zero.B;
   }
   if (zero.B.norm() != 0.0) throw std::logic_error("reduced system: B(0) != 0");
   // Linearity check at a generic gain set.
   const std::array<double, 4> probe = {0.7, 1.3, 2.9, 0.4};
-  const DelaySystem s = ReducedConsensusSystem(topology, Gains{probe[0], probe[1], probe[2], probe[3]});
+  const DelaySystem s =
+      ReducedConsensusSystem(topology, Gains{probe[0], probe[1], probe[2], probe[3]});
   if ((s.B - out.DelayedMatrix(probe)).norm() > 1e-12 * (1.0 + s.B.norm())) {
     throw std::logic_error("reduced system: B is not linear in the gains");
   }
@@ -238,7 +239,9 @@ void DesignNlp::Column(const Point& p, int v, Eigen::VectorXd* column) const {
   const int m = m_;
   const int m2 = 2 * m;
   column->setZero(num_constraints_);
-  auto in = [v](const TriangleLayout& l) { return l.count() > 0 && v >= l.offset && v < l.offset + l.count(); };
+  auto in = [v](const TriangleLayout& l) {
+    return l.count() > 0 && v >= l.offset && v < l.offset + l.count();
+  };
   // (row, col) of variable v in factor l.
   auto locate = [v](const TriangleLayout& l, int* row, int* col) {
     int rest = v - l.offset;
@@ -475,10 +478,9 @@ void DesignNlp::HessianValues(const double* x, double obj_factor, const double* 
   WalkFactorColumn(lr_, kTIndex, 4.0 * p.t * flf * p.lr, add);
 }
 
-bool DesignNlp::InitialPoint(const std::array<double, 4>& k, double t,
-                             const Eigen::MatrixXd& p_in, const Eigen::MatrixXd& q_in,
-                             const Eigen::MatrixXd& rt_in, const Eigen::MatrixXd& x_in,
-                             std::vector<double>* point) const {
+bool DesignNlp::InitialPoint(const std::array<double, 4>& k, double t, const Eigen::MatrixXd& p_in,
+                             const Eigen::MatrixXd& q_in, const Eigen::MatrixXd& rt_in,
+                             const Eigen::MatrixXd& x_in, std::vector<double>* point) const {
   const double eps = config_.epsilon;
   const int m = m_;
   const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(m, m);

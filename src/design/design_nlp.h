@@ -33,12 +33,11 @@
 #ifndef FORMATION_SRC_DESIGN_DESIGN_NLP_H_
 #define FORMATION_SRC_DESIGN_DESIGN_NLP_H_
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "graph.h"
+#include "fleet/graph.h"
 
 namespace formation {
 
@@ -68,11 +67,11 @@ struct TriangleLayout {
 };
 
 struct DesignNlpConfig {
-  double d = 0.5;        // tau' bound of Theorem 1
-  double gamma = 0.15;   // required decay rate (shift of the Lyapunov block)
+  double d = 0.5;       // tau' bound of Theorem 1
+  double gamma = 0.15;  // required decay rate (shift of the Lyapunov block)
   double gain_lo = 0.05, gain_hi = 20.0;
-  double t_cap = 100.0;    // upper bound of T
-  double epsilon = 1e-6;   // strictness margin of every factorised inequality
+  double t_cap = 100.0;   // upper bound of T
+  double epsilon = 1e-6;  // strictness margin of every factorised inequality
 };
 
 class DesignNlp {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include "base/errors.h"
+#include "base/output_paths.h"
+#include "base/parse.h"
 #include "design/model_gains.h"
-#include "errors.h"
-#include "gains.h"
-#include "output_paths.h"
-#include "parse.h"
+#include "fleet/gains.h"
 
 namespace formation {
 namespace {

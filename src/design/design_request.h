@@ -10,7 +10,7 @@
 
 #include "design/design_report.h"
 #include "design/gain_design.h"
-#include "model.h"
+#include "fleet/model.h"
 
 namespace formation {
 

@@ -12,12 +12,12 @@
 
 #include "analysis/delay_system.h"
 #include "analysis/lmi.h"
+#include "base/errors.h"
+#include "base/parse.h"
 #include "design/decay_search.h"
 #include "design/design_nlp.h"
 #include "design/ipopt_design.h"
 #include "design/nelder_mead.h"
-#include "errors.h"
-#include "parse.h"
 
 namespace formation {
 namespace {

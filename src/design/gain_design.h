@@ -55,8 +55,8 @@
 #include "analysis/delay_margin.h"
 #include "analysis/small_gain.h"
 #include "analysis/tmax.h"
-#include "gains.h"
-#include "graph.h"
+#include "fleet/gains.h"
+#include "fleet/graph.h"
 
 namespace formation {
 

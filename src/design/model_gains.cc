@@ -8,8 +8,8 @@
 #include <sstream>
 #include <vector>
 
-#include "atomic_file.h"
-#include "errors.h"
+#include "base/atomic_file.h"
+#include "base/errors.h"
 
 namespace formation {
 namespace {
@@ -142,8 +142,8 @@ std::string ReplaceGainsInMjcf(const std::string& mjcf, const Gains& gains,
     const size_t at = tag.self_closing ? tag.end - 1 : tag.end;
     return mjcf.substr(0, at) + " data=\"" + data + "\"" + mjcf.substr(at);
   }
-  const std::string element = "<numeric name=\"formation/gains\" size=\"4\" data=\"" + data +
-                              "\"/>";
+  const std::string element =
+      "<numeric name=\"formation/gains\" size=\"4\" data=\"" + data + "\"/>";
   for (const Tag& tag : tags) {
     if (tag.name == "custom" && tag.self_closing) {
       return mjcf.substr(0, tag.begin) + "<custom>" + element + "</custom>" +
@@ -152,13 +152,11 @@ std::string ReplaceGainsInMjcf(const std::string& mjcf, const Gains& gains,
     if (tag.name != "/custom") continue;
     // Insert on its own line, indented one step deeper than </custom>, when </custom> starts
     // its line; otherwise right before it.
-    const size_t line_begin = mjcf.rfind('\n', tag.begin) == std::string::npos
-                                  ? 0
-                                  : mjcf.rfind('\n', tag.begin) + 1;
+    const size_t line_begin =
+        mjcf.rfind('\n', tag.begin) == std::string::npos ? 0 : mjcf.rfind('\n', tag.begin) + 1;
     const std::string indent = mjcf.substr(line_begin, tag.begin - line_begin);
     if (indent.find_first_not_of(" \t") == std::string::npos) {
-      return mjcf.substr(0, line_begin) + indent + "  " + element + "\n" +
-             mjcf.substr(line_begin);
+      return mjcf.substr(0, line_begin) + indent + "  " + element + "\n" + mjcf.substr(line_begin);
     }
     return mjcf.substr(0, tag.begin) + element + mjcf.substr(tag.begin);
   }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gains.h"
+#include "fleet/gains.h"
 
 namespace formation {
 

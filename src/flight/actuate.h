@@ -9,8 +9,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "fleet/model.h"
 #include "flight/frame.h"
-#include "model.h"
 
 namespace formation {
 

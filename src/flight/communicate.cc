@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "errors.h"
+#include "base/errors.h"
 #include "flight/continuous_reading.h"
 #include "flight/packet_network.h"
 

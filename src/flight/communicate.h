@@ -18,11 +18,11 @@
 #include <memory>
 #include <string>
 
+#include "fleet/model.h"
 #include "flight/frame.h"
 #include "flight/run_summary.h"
-#include "link.h"
-#include "model.h"
-#include "network.h"
+#include "network/link.h"
+#include "network/network.h"
 
 namespace formation {
 

@@ -16,10 +16,10 @@
 #ifndef FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
 #define FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
 
+#include "fleet/model.h"
 #include "flight/run_summary.h"
-#include "model.h"
-#include "simulation.h"
-#include "telemetry.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

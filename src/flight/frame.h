@@ -9,10 +9,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "actuation.h"
-#include "network.h"
-#include "protocol.h"
-#include "telemetry.h"
+#include "flight/actuation.h"
+#include "flight/protocol.h"
+#include "flight/telemetry.h"
+#include "network/network.h"
 
 namespace formation {
 

@@ -8,8 +8,8 @@
 #ifndef FORMATION_SRC_FLIGHT_HEALTH_MONITORS_H_
 #define FORMATION_SRC_FLIGHT_HEALTH_MONITORS_H_
 
+#include "fleet/model.h"
 #include "flight/monitor.h"
-#include "model.h"
 
 namespace formation {
 

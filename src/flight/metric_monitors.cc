@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flight/metrics.h"
 #include "flight/record.h"
-#include "metrics.h"
 
 namespace formation {
 

@@ -3,8 +3,8 @@
 #ifndef FORMATION_SRC_FLIGHT_METRIC_MONITORS_H_
 #define FORMATION_SRC_FLIGHT_METRIC_MONITORS_H_
 
+#include "fleet/model.h"
 #include "flight/monitor.h"
-#include "model.h"
 
 namespace formation {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "split_mix64.h"
+#include "base/split_mix64.h"
 
 namespace formation {
 

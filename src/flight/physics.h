@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "fleet/model.h"
 #include "flight/frame.h"
-#include "model.h"
 
 namespace formation {
 

@@ -1,6 +1,6 @@
 #include "flight/protocol_stage.h"
 
-#include "protocol.h"
+#include "flight/protocol.h"
 
 namespace formation {
 

@@ -6,9 +6,9 @@
 #ifndef FORMATION_SRC_FLIGHT_PROTOCOL_STAGE_H_
 #define FORMATION_SRC_FLIGHT_PROTOCOL_STAGE_H_
 
+#include "fleet/gains.h"
+#include "fleet/model.h"
 #include "flight/frame.h"
-#include "gains.h"
-#include "model.h"
 
 namespace formation {
 

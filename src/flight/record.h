@@ -8,9 +8,9 @@
 #ifndef FORMATION_SRC_FLIGHT_RECORD_H_
 #define FORMATION_SRC_FLIGHT_RECORD_H_
 
+#include "fleet/model.h"
 #include "flight/frame.h"
-#include "model.h"
-#include "telemetry.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "gains.h"
-#include "metrics.h"
+#include "fleet/gains.h"
+#include "flight/metrics.h"
 
 namespace formation {
 

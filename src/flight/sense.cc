@@ -1,6 +1,6 @@
 #include "flight/sense.h"
 
-#include "actuation.h"
+#include "flight/actuation.h"
 
 namespace formation {
 

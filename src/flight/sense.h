@@ -11,8 +11,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "fleet/model.h"
 #include "flight/frame.h"
-#include "model.h"
 
 namespace formation {
 

@@ -1,6 +1,6 @@
 #include "reports/command_reports.h"
 
-#include "standard_drone.h"
+#include "fleet/standard_drone.h"
 
 namespace formation {
 

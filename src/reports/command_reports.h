@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fleet_generator.h"
-#include "model.h"
+#include "fleet/fleet_generator.h"
+#include "fleet/model.h"
 
 namespace formation {
 

@@ -8,10 +8,10 @@
 #include <system_error>
 #include <vector>
 
-#include "atomic_file.h"
-#include "drone_colours.h"
-#include "link.h"
-#include "output_paths.h"
+#include "base/atomic_file.h"
+#include "base/output_paths.h"
+#include "fleet/drone_colours.h"
+#include "network/link.h"
 
 namespace formation {
 

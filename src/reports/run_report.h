@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "model.h"
-#include "simulation.h"
-#include "telemetry.h"
+#include "fleet/model.h"
+#include "flight/simulation.h"
+#include "flight/telemetry.h"
 
 namespace formation {
 

@@ -24,14 +24,14 @@
 #include <string>
 #include <vector>
 
-#include "errors.h"
-#include "fleet_generator.h"
-#include "fleet_xml.h"
-#include "gains.h"
-#include "link.h"
-#include "model.h"
-#include "network.h"
-#include "parse.h"
+#include "base/errors.h"
+#include "fleet/fleet_generator.h"
+#include "support/fleet_xml.h"
+#include "fleet/gains.h"
+#include "network/link.h"
+#include "fleet/model.h"
+#include "network/network.h"
+#include "base/parse.h"
 
 namespace {
 

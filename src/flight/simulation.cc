@@ -1,0 +1,124 @@
+#include "flight/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/errors.h"
+#include "fleet/gains.h"
+#include "flight/flight_loop.h"
+#include "network/link.h"
+#include "network/network.h"
+
+namespace formation {
+namespace {
+
+constexpr double kMaxDurationS = 24 * 3600.0;
+
+std::string FormatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
+  if (!(options.duration_s > 0) || !(options.duration_s <= kMaxDurationS)) {
+    throw InputError("--duration: expected seconds in (0, 86400], got " +
+                     std::to_string(options.duration_s));
+  }
+  const double dt = fleet.model->opt.timestep;
+  const double stride = 1.0 / (options.telemetry_rate_hz * dt);
+  if (!(options.telemetry_rate_hz > 0) || !std::isfinite(stride) || stride < 1.0 - 1e-9 ||
+      std::abs(stride - std::round(stride)) > 1e-6) {
+    throw InputError("--telemetry-rate: expected a rate in Hz that divides the model's step rate " +
+                     std::to_string(1.0 / dt) + " Hz (e.g. 100), got " +
+                     std::to_string(options.telemetry_rate_hz));
+  }
+  const NetworkSpec network = EffectiveNetwork(fleet, options);
+  if (network.sampled()) {
+    const double steps = 1.0 / (network.broadcast_rate_hz * dt);
+    if (!(steps >= 1.0 - 1e-9) || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      throw InputError((options.broadcast_rate_hz ? "--broadcast-rate"
+                                                  : fleet.source + ": formation/broadcast_rate") +
+                       std::string(": expected a rate whose period is a whole number of the "
+                                   "model's timesteps (") +
+                       FormatNumber(dt) + " s, e.g. 20, 50 or 100 Hz), got " +
+                       FormatNumber(network.broadcast_rate_hz));
+    }
+  } else if (options.loss || options.jitter || options.links) {
+    throw InputError(std::string(options.loss     ? "--loss"
+                                 : options.jitter ? "--jitter"
+                                                  : "--links") +
+                     ": needs packets: a --broadcast-rate > 0 or a model with "
+                     "formation/broadcast_rate");
+  }
+}
+
+}  // namespace
+
+SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rate_hz,
+                                         const std::string& gains, const std::string& delay) {
+  SimulationOptions options;
+  options.duration_s = duration_s;
+  options.telemetry_rate_hz = telemetry_rate_hz;
+  if (!gains.empty()) options.gains = ParseGains(gains, "--gains");
+  if (!delay.empty()) options.delay = ParseDelayLaw(delay, "--delay");
+  return options;
+}
+
+std::optional<double> RunWorstCaseAge(const Fleet& fleet, const SimulationOptions& options) {
+  return WorstCaseAge(EffectiveNetwork(fleet, options), options.delay.value_or(fleet.delay).peak());
+}
+
+void ValidateSimulationOptions(const Fleet& fleet, const SimulationOptions& options) {
+  ValidateOptions(fleet, options);
+}
+
+NetworkSpec EffectiveNetwork(const Fleet& fleet, const SimulationOptions& options) {
+  NetworkSpec network = fleet.network;
+  if (options.broadcast_rate_hz) network.broadcast_rate_hz = *options.broadcast_rate_hz;
+  if (options.loss) network.loss = *options.loss;
+  if (options.jitter) network.jitter = *options.jitter;
+  if (options.links) {
+    std::vector<std::string> names;
+    for (const Drone& drone : fleet.drones) names.push_back(drone.name);
+    network.links = ParseLinkOverrides(*options.links, names, fleet.topology.neighbours, "--links");
+    network.links_spec = *options.links;
+  }
+  return network;
+}
+
+void ParseNetworkOptions(double broadcast_rate_hz, const std::string& loss,
+                         const std::string& jitter, SimulationOptions& options) {
+  if (broadcast_rate_hz >= 0) {
+    if (!std::isfinite(broadcast_rate_hz)) {
+      throw InputError("--broadcast-rate: expected a finite rate >= 0 Hz (0: continuous reading)");
+    }
+    options.broadcast_rate_hz = broadcast_rate_hz;
+  }
+  if (!loss.empty()) options.loss = ParseLossSpec(loss, "--loss");
+  if (!jitter.empty()) options.jitter = ParseJitterSpec(jitter, "--jitter");
+}
+
+RunSummary Simulate(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink) {
+  ValidateOptions(fleet, options);
+  RunSummary summary;
+  summary.gains = options.gains.value_or(fleet.gains);
+  summary.delay = options.delay.value_or(fleet.delay).spec();
+  FlyStages(fleet, options, sink, summary);
+  return summary;
+}
+
+RunResult Simulate(const Fleet& fleet, const SimulationOptions& options) {
+  TelemetryRecorder recorder;
+  RunResult result;
+  result.summary = Simulate(fleet, options, recorder);
+  result.telemetry = std::move(recorder.telemetry);
+  return result;
+}
+
+}  // namespace formation

@@ -1,0 +1,170 @@
+#include "flight/telemetry.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "base/errors.h"
+#include "support/temp_dir.h"
+
+namespace formation {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TelemetryTest : public ::testing::Test {
+ protected:
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+  }
+  formation::testing::TempDir tmp_{"telemetry_test"};  // removed after each test
+  const fs::path& dir_ = tmp_.path();
+};
+
+Telemetry Sample() {
+  Telemetry t;
+  t.drone_names = {"d1", "d2"};
+  for (int k = 0; k < 3; ++k) {
+    TelemetrySample s{k * 0.01, 0.1 * k, {}, {}};
+    s.drones.push_back({1.0 * k, 2, 0.5, 50, 0.01, -3, 0.25, 100.5});
+    s.drones.push_back({-1.0 * k, 4, 0.7, 49, -0.02, 3, -0.25, -1e-7});
+    t.samples.push_back(s);
+  }
+  return t;
+}
+
+TEST_F(TelemetryTest, HeaderNamesEveryDroneColumn) {
+  WriteTelemetryCsv(Sample(), Path("run.csv"));
+  std::ifstream in(Path("run.csv"));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
+            "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate");
+}
+
+TEST_F(TelemetryTest, RoundTrips) {
+  WriteTelemetryCsv(Sample(), Path("run.csv"));
+  const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
+  EXPECT_EQ(back.drone_names, Sample().drone_names);
+  ASSERT_EQ(back.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.samples[2].drones[1].x, -2.0);
+  EXPECT_DOUBLE_EQ(back.samples[2].drones[1].thrust_rate, -1e-7);
+  EXPECT_DOUBLE_EQ(back.samples[1].tau, 0.1);
+}
+
+// A fleet over packets: the same samples with each drone's age of information and losses.
+Telemetry PacketSample() {
+  Telemetry t = Sample();
+  t.packets = true;
+  for (int k = 0; k < 3; ++k) {
+    t.samples[k].network = {{0.01 + 0.05 * k, k}, {0.125, 2 * k + 1}};
+  }
+  return t;
+}
+
+std::string FirstLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+TEST_F(TelemetryTest, PacketsAddTheAgeColumnsAfterEveryDrone) {
+  WriteTelemetryCsv(PacketSample(), Path("run.csv"));
+  EXPECT_EQ(FirstLine(Path("run.csv")),
+            "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
+            "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate,"
+            "d1_aoi,d1_lost,d2_aoi,d2_lost");
+  const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
+  EXPECT_TRUE(back.packets);
+  ASSERT_EQ(back.samples.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(back.samples[k].network.size(), 2u);
+    EXPECT_DOUBLE_EQ(back.samples[k].network[0].aoi, 0.01 + 0.05 * k);
+    EXPECT_EQ(back.samples[k].network[0].lost, k);
+    EXPECT_DOUBLE_EQ(back.samples[k].network[1].aoi, 0.125);
+    EXPECT_EQ(back.samples[k].network[1].lost, 2 * k + 1);
+  }
+  EXPECT_DOUBLE_EQ(back.samples[2].drones[1].thrust_rate, -1e-7);
+}
+
+TEST_F(TelemetryTest, ContinuousReadingHasNoAgeColumns) {
+  // The twin: without packets the file is today's, and reads back without network samples.
+  WriteTelemetryCsv(Sample(), Path("run.csv"));
+  EXPECT_EQ(FirstLine(Path("run.csv")).find("aoi"), std::string::npos);
+  const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
+  EXPECT_FALSE(back.packets);
+  for (const TelemetrySample& s : back.samples) EXPECT_TRUE(s.network.empty());
+}
+
+// The header of PacketSample with its age columns replaced by `tail`.
+std::string PacketHeader(const std::string& tail) {
+  return "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
+         "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate" +
+         tail + "\n";
+}
+
+std::string ErrorOf(const std::string& path) {
+  try {
+    ReadTelemetryCsv(path);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST_F(TelemetryTest, MalformedAgeColumnsAreRefusedNamingTheColumn) {
+  const std::string row = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+  Write("renamed.csv", PacketHeader(",d1_aoi,d1_lost,d2_age,d2_lost") + row + ",0,0,0,0\n");
+  EXPECT_NE(ErrorOf(Path("renamed.csv")).find("line 1: expected column 'd2_aoi', got 'd2_age'"),
+            std::string::npos)
+      << ErrorOf(Path("renamed.csv"));
+  Write("half.csv", PacketHeader(",d1_aoi,d1_lost") + row + ",0,0\n");
+  EXPECT_NE(ErrorOf(Path("half.csv")).find("N_aoi,N_lost for each drone"), std::string::npos)
+      << ErrorOf(Path("half.csv"));
+  const std::string header = PacketHeader(",d1_aoi,d1_lost,d2_aoi,d2_lost");
+  Write("negative.csv", header + row + ",0.01,0,-0.5,0\n");
+  EXPECT_NE(ErrorOf(Path("negative.csv")).find("line 2: column d2_aoi: expected an age"),
+            std::string::npos)
+      << ErrorOf(Path("negative.csv"));
+  Write("fraction.csv", header + row + ",0.01,1.5,0.01,0\n");
+  EXPECT_NE(ErrorOf(Path("fraction.csv")).find("line 2: column d1_lost: expected a whole number"),
+            std::string::npos)
+      << ErrorOf(Path("fraction.csv"));
+  // The twin: the same header and a well-formed row read.
+  Write("good.csv", header + row + ",0.01,1,0.01,0\n");
+  EXPECT_EQ(ErrorOf(Path("good.csv")), "");
+}
+
+TEST_F(TelemetryTest, WritesIntoAMissingFolder) {
+  WriteTelemetryCsv(Sample(), Path("new/deeper/run.csv"));
+  EXPECT_TRUE(fs::exists(Path("new/deeper/run.csv")));
+}
+
+TEST_F(TelemetryTest, UnwritablePathLeavesNoFile) {
+  Write("file", "x");
+  EXPECT_THROW(WriteTelemetryCsv(Sample(), Path("file/run.csv")), InputError);
+  EXPECT_FALSE(fs::exists(Path("file/run.csv")));
+}
+
+TEST_F(TelemetryTest, MalformedFilesNameTheLine) {
+  Write("bad_header.csv", "time,tau\n0,0\n");
+  EXPECT_THROW(ReadTelemetryCsv(Path("bad_header.csv")), InputError);
+  WriteTelemetryCsv(Sample(), Path("run.csv"));
+  std::ifstream in(Path("run.csv"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  Write("short.csv", text + "0.03,0,1\n");
+  try {
+    ReadTelemetryCsv(Path("short.csv"));
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("line 5"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(ReadTelemetryCsv(Path("missing.csv")), InputError);
+}
+
+}  // namespace
+}  // namespace formation
