@@ -554,25 +554,38 @@ int ConsensusRightHalfPlaneRoots(const Topology& topology, const Gains& gains, d
   return static_cast<int>(std::lround(-winding));
 }
 
-std::complex<double> FollowConsensusRoot(const Topology& topology, const Gains& gains,
-                                         const DelayMarginResult& margin, int direction,
-                                         bool* converged) {
+std::complex<double> FollowConsensusRootFrom(const Topology& topology, const Gains& gains,
+                                             double tau, std::complex<double> root, int direction,
+                                             bool* converged) {
   FORMATION_DEMAND(direction == 1 || direction == -1, direction);
-  const double tau = margin.tau_s;
-  Complex s =
-      RefineConsensusRoot(topology, gains, tau, Complex(0.0, margin.omega_rad_s), converged);
+  Complex s = root;
+  *converged = true;
   for (int i = 1; i <= 4 && *converged; ++i) {
     s = RefineConsensusRoot(topology, gains, (1.0 + direction * 2.5e-4 * i) * tau, s, converged);
   }
   return s;
 }
 
+std::complex<double> FollowConsensusRoot(const Topology& topology, const Gains& gains,
+                                         const DelayMarginResult& margin, int direction,
+                                         bool* converged) {
+  FORMATION_DEMAND(direction == 1 || direction == -1, direction);
+  const Complex root = RefineConsensusRoot(topology, gains, margin.tau_s,
+                                           Complex(0.0, margin.omega_rad_s), converged);
+  if (!*converged) return root;
+  return FollowConsensusRootFrom(topology, gains, margin.tau_s, root, direction, converged);
+}
+
 bool VerifyConsensusMargin(const Topology& topology, const Gains& gains,
                            const DelayMarginResult& margin) {
   if (margin.status != DelayMarginStatus::kFound) return false;
-  bool ok_below = false, ok_above = false;
-  const Complex below = FollowConsensusRoot(topology, gains, margin, -1, &ok_below);
-  const Complex above = FollowConsensusRoot(topology, gains, margin, 1, &ok_above);
+  // The root at tau* is refined once, the start of both directions.
+  bool ok_root = false, ok_below = false, ok_above = false;
+  const Complex root = RefineConsensusRoot(topology, gains, margin.tau_s,
+                                           Complex(0.0, margin.omega_rad_s), &ok_root);
+  if (!ok_root) return false;
+  const Complex below = FollowConsensusRootFrom(topology, gains, margin.tau_s, root, -1, &ok_below);
+  const Complex above = FollowConsensusRootFrom(topology, gains, margin.tau_s, root, 1, &ok_above);
   if (!ok_below || !ok_above || !(below.real() < 0.0) || !(above.real() > 0.0)) return false;
   // Above tau* the converged root right of the axis already is a right-half-plane root; the
   // count (one phase tracking, minutes at 500 drones) is needed only below.

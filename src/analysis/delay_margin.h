@@ -115,6 +115,11 @@ std::complex<double> RefineConsensusRoot(const Topology& topology, const Gains& 
 std::complex<double> FollowConsensusRoot(const Topology& topology, const Gains& gains,
                                          const DelayMarginResult& margin, int direction,
                                          bool* converged);
+// The same from `root`, the crossing root already refined at `tau` = tau* (so that both
+// directions can start from one refinement).
+std::complex<double> FollowConsensusRootFrom(const Topology& topology, const Gains& gains,
+                                             double tau, std::complex<double> root, int direction,
+                                             bool* converged);
 
 // Roots of det(s^3 I + e^{-s tau} Q(s)) in Re s > 0, by the argument principle (see above);
 // -1 when the phase could not be tracked (a root on the axis or too many steps).
