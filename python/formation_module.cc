@@ -1,8 +1,8 @@
 // formation._formation: the C++ library as a Python extension (pybind11). Thin on purpose: every
-// call maps onto a library function the CLI also calls (simulation.h, analyze_request.h,
-// design_request.h, plot.h, sweep.h, the CLI's own commands), so the numbers and the error messages
-// are the CLI's. The Python package (python/formation/__init__.py) adds numpy/pandas views, the
-// keyword-argument front ends and the Dask path of sweeps.
+// call maps onto a library function the CLI also calls (scenario.h, simulation.h,
+// analyze_request.h, design_request.h, plot.h, sweep.h, the CLI's own commands), so the numbers and
+// the error messages are the CLI's. The Python package (python/formation/__init__.py) adds
+// numpy/pandas views, the keyword-argument front ends and the Dask path of sweeps.
 //
 // JSON crosses the boundary as text (nlohmann::json::dump, Python's json.loads): doubles are
 // written shortest-round-trip, so no number changes on the way. Every long C++ call releases the
@@ -32,6 +32,7 @@
 #include "output_paths.h"
 #include "plot.h"
 #include "reports/run_report.h"
+#include "scenario.h"
 #include "simulation.h"
 #include "sweep.h"
 #include "telemetry.h"
@@ -44,9 +45,6 @@ namespace {
 py::object ToPython(const nlohmann::json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
 }
-
-// A fleet shared by the Python object and the flights running on other threads.
-using FleetPtr = std::shared_ptr<const Fleet>;
 
 struct PyRunResult {
   nlohmann::json summary;
@@ -92,15 +90,12 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
   return out;
 }
 
-PyRunResult SimulateFleet(const FleetPtr& fleet, double duration, const std::string& gains,
-                          const std::string& delay, double telemetry_rate, double broadcast_rate,
-                          const std::string& loss, const std::string& jitter,
-                          const std::string& links) {
+// The fleet is shared by the Python object and the flights running on other threads.
+PyRunResult SimulateFleet(const std::shared_ptr<Fleet>& fleet, const Scenario& scenario,
+                          double duration, double telemetry_rate) {
   PyRunResult out;
   py::gil_scoped_release release;
-  SimulationOptions options = ParseSimulationOptions(duration, telemetry_rate, gains, delay);
-  ParseNetworkOptions(broadcast_rate, loss, jitter, options);
-  if (!links.empty()) options.links = links;
+  const SimulationOptions options = ScenarioOptions(scenario, duration, telemetry_rate);
   RunResult result = Simulate(*fleet, options);
   out.summary = SummaryJson(*fleet, options, result);
   out.telemetry = std::move(result.telemetry);
@@ -137,22 +132,28 @@ int RunCli(const std::vector<std::string>& args) {
   return status;
 }
 
-py::object PyAnalyze(const std::string& model, const std::string& gains, std::optional<double> d,
-                     const std::string& system, std::optional<std::string> bounds) {
+// `fleet` None: the scenario's model is loaded (a shipped name found as --model finds it).
+py::object PyAnalyze(const Scenario& scenario, const std::shared_ptr<Fleet>& fleet,
+                     std::optional<double> d, const std::string& system,
+                     std::optional<std::string> bounds) {
   AnalyzeRequest request;
-  request.model = model;
-  request.gains = gains;
+  request.scenario = scenario;
   request.d = d;
   request.system = system;
   request.bounds = bounds;
   nlohmann::json json;
   {
     py::gil_scoped_release release;
-    if (request.system.empty()) {
-      if (request.bounds) ParseBounds(*request.bounds);  // a bad name before any work, as the CLI
-      request.model = cli::ResolveModelPath(request.model);
+    AnalyzeOutcome out;
+    if (request.system.empty() && fleet) {
+      out = RunAnalyze(request, *fleet);
+    } else {
+      if (request.system.empty()) {
+        if (request.bounds) ParseBounds(*request.bounds);  // a bad name before any work
+        request.scenario.model = cli::ResolveModelPath(request.scenario.model);
+      }
+      out = RunAnalyze(request);
     }
-    const AnalyzeOutcome out = RunAnalyze(request);
     json = ToJson(out.report, out.subject);
     if (!out.note.empty() && !json.contains("note")) json["note"] = out.note;
   }
@@ -335,20 +336,19 @@ PYBIND11_MODULE(_formation, m) {
       .def_property_readonly("columns",
                              [](const PyRunResult& r) { return TelemetryColumns(r.telemetry); })
       .def("array", [](const PyRunResult& r) { return TelemetryArray(r.telemetry); });
-  m.def(
-      "_simulate",
-      [](const std::shared_ptr<Fleet>& fleet, double duration, const std::string& gains,
-         const std::string& delay, double telemetry_rate, double broadcast_rate,
-         const std::string& loss, const std::string& jitter, const std::string& links) {
-        return SimulateFleet(fleet, duration, gains, delay, telemetry_rate, broadcast_rate, loss,
-                             jitter, links);
-      },
-      py::arg("fleet"), py::arg("duration"), py::arg("gains"), py::arg("delay"),
-      py::arg("telemetry_rate"), py::arg("broadcast_rate"), py::arg("loss"), py::arg("jitter"),
-      py::arg("links"));
-
-  m.def("_analyze", &PyAnalyze, py::arg("model"), py::arg("gains"), py::arg("d"), py::arg("system"),
-        py::arg("bounds"));
+  py::class_<Scenario>(m, "_Scenario", "A flight's scenario (src/scenario.h), as text.")
+      .def(py::init<>())
+      .def_readwrite("model", &Scenario::model)
+      .def_readwrite("gains", &Scenario::gains)
+      .def_readwrite("delay", &Scenario::delay)
+      .def_readwrite("broadcast_rate", &Scenario::broadcast_rate_hz)
+      .def_readwrite("loss", &Scenario::loss)
+      .def_readwrite("jitter", &Scenario::jitter)
+      .def_readwrite("links", &Scenario::links);
+  m.def("_simulate", &SimulateFleet, py::arg("fleet"), py::arg("scenario"), py::arg("duration"),
+        py::arg("telemetry_rate"));
+  m.def("_analyze", &PyAnalyze, py::arg("scenario"), py::arg("fleet"), py::arg("d"),
+        py::arg("system"), py::arg("bounds"));
 
   py::class_<DesignRequest>(m, "_DesignRequest")
       .def(py::init<>())

@@ -22,6 +22,7 @@ add_library(formation_core
   protocol.cc
   reports/command_reports.cc
   reports/run_report.cc
+  scenario.cc
   simulation.cc
   telemetry.cc
   ${FORMATION_STANDARD_DRONE_CC}

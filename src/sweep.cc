@@ -25,6 +25,7 @@
 #include "network.h"
 #include "parse.h"
 #include "reports/run_report.h"
+#include "scenario.h"
 #include "simulation.h"
 
 namespace formation {
@@ -114,26 +115,37 @@ nlohmann::json CaseNetwork(const nlohmann::json& network, const std::string& wha
   return out;
 }
 
-// What a resolved case flies with this fleet.
+// A resolved case's scenario (scenario.h): its model, delay law (seeded) and network keys.
+Scenario CaseScenario(const nlohmann::json& c, const Fleet& fleet, const std::string& what) {
+  Scenario scenario;
+  scenario.model = c["model"].get<std::string>();
+  scenario.delay = c["delay"].is_null() ? fleet.delay.spec() : c["delay"].get<std::string>();
+  if (!c["seed"].is_null()) {
+    scenario.delay = SeededDelay(scenario.delay, c["seed"].get<std::uint64_t>(), what);
+  }
+  ParseDelayLaw(scenario.delay, what + ": delay");  // named by the case's key, not --delay
+  if (c.contains("network")) {
+    const nlohmann::json& network = c["network"];
+    scenario.broadcast_rate_hz = network.value("broadcast_rate", -1.0);
+    scenario.loss = network.value("loss", "");
+    scenario.jitter = network.value("jitter", "");
+    scenario.links = network.value("links", "");
+  }
+  return scenario;
+}
+
+// What a resolved case flies with this fleet: its scenario, with the gains (array or text, then
+// times gain_scale) that only a sweep has.
 SimulationOptions CaseOptions(const nlohmann::json& c, const Fleet& fleet,
                               const std::string& what) {
-  SimulationOptions options;
-  options.duration_s = c["duration"].get<double>();
+  SimulationOptions options =
+      ScenarioOptions(CaseScenario(c, fleet, what), c["duration"].get<double>());
   Gains gains = c["gains"].is_null() ? fleet.gains : CaseGains(c["gains"], what + ": gains");
   if (!c["gain_scale"].is_null()) {
     const double s = c["gain_scale"].get<double>();
     gains = Gains{gains.k1 * s, gains.k2 * s, gains.k3 * s, gains.k4 * s};
   }
   options.gains = gains;
-  std::string delay = c["delay"].is_null() ? fleet.delay.spec() : c["delay"].get<std::string>();
-  if (!c["seed"].is_null()) delay = SeededDelay(delay, c["seed"].get<std::uint64_t>(), what);
-  options.delay = ParseDelayLaw(delay, what + ": delay");
-  if (c.contains("network")) {
-    const nlohmann::json& network = c["network"];
-    ParseNetworkOptions(network.value("broadcast_rate", -1.0), network.value("loss", ""),
-                        network.value("jitter", ""), options);
-    if (network.contains("links")) options.links = network["links"].get<std::string>();
-  }
   return options;
 }
 

@@ -312,4 +312,112 @@ TEST_F(CliTest, OrdinaryGripExitsZero) {
   EXPECT_EQ(outcome.output.find("MuJoCo"), std::string::npos) << outcome.output;
 }
 
+// The pentagon with `fields` in place of its formation/delay, in the test's folder (beside a copy
+// of drone.xml, which it includes).
+std::string PentagonWith(const fs::path& dir, const std::string& name, const std::string& fields) {
+  std::ifstream in(FORMATION_SOURCE_DIR "/models/pentagon5.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), {});
+  const std::string delay = R"(<text name="formation/delay" data="sin2:0.15"/>)";
+  const size_t at = xml.find(delay);
+  EXPECT_NE(at, std::string::npos);
+  xml.replace(at, delay.size(), fields);
+  fs::copy_file(FORMATION_SOURCE_DIR "/models/drone.xml", dir / "drone.xml",
+                fs::copy_options::skip_existing);
+  std::ofstream(dir / name) << xml;
+  return (dir / name).string();
+}
+
+nlohmann::json AnalyzeJson(const std::string& args) {
+  const Outcome outcome = Formation("analyze --json --bounds smallgain,exact " + args, false);
+  EXPECT_EQ(outcome.status, 0) << args << ": " << outcome.output;
+  return nlohmann::json::parse(outcome.output, nullptr, false);
+}
+
+// What a verdict rests on: the verdict, the law, and for a network its ages and certificate.
+void ExpectSameVerdict(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* key : {"verdict", "delay", "gains", "status"}) EXPECT_EQ(a[key], b[key]) << key;
+  for (const char* key : {"exact_margin_s", "smallgain_tmax_s"}) {
+    EXPECT_NEAR(a[key].get<double>(), b[key].get<double>(), 1e-9 * b[key].get<double>()) << key;
+  }
+  ASSERT_EQ(a.contains("network"), b.contains("network"));
+  if (!b.contains("network")) return;
+  const nlohmann::json &x = a["network"], &y = b["network"];
+  for (const char* key : {"certificate", "channels", "self_terms", "broadcast_rate_hz", "loss",
+                          "jitter", "link_laws", "exceedance_per_link_hour"}) {
+    EXPECT_EQ(x.value(key, nlohmann::json()), y.value(key, nlohmann::json())) << key;
+  }
+  for (const char* key : {"worst_case_age_s", "certified_per_link_s", "age_margin"}) {
+    EXPECT_NEAR(x[key].get<double>(), y[key].get<double>(), 1e-9 * y[key].get<double>()) << key;
+  }
+}
+
+// Issue 22: analyze takes the scenario's flags and judges that scenario: a network (and a delay
+// law) given by flags gets the verdict of the same network written in the fleet file.
+TEST_F(CliTest, AnalyzeJudgesTheNetworkOfTheFlagsAsTheSameNetworkInTheFile) {
+  const std::string in_file = PentagonWith(dir_, "net.xml", R"(
+    <text name="formation/delay" data="const:0.01"/>
+    <numeric name="formation/broadcast_rate" size="1" data="50"/>
+    <text name="formation/loss" data="bernoulli:0.2:1"/>
+    <text name="formation/jitter" data="uniform:0:0.01"/>
+    <text name="formation/links" data="d5->d2 latency=const:0.05 loss=none"/>)");
+  const std::string network =
+      "--delay const:0.01 --broadcast-rate 50 --loss bernoulli:0.2:1 --jitter uniform:0:0.01 "
+      "--links 'd5->d2 latency=const:0.05 loss=none'";
+  const nlohmann::json file = AnalyzeJson("--model " + in_file);
+  const nlohmann::json flags = AnalyzeJson("--model models/pentagon5.xml " + network);
+  ASSERT_TRUE(file.contains("network")) << file.dump(2);
+  EXPECT_EQ(file["verdict"], "certified_network") << file.dump(2);
+  // d5 -> d2, the slowest link: 0.05 s latency + 0.01 s jitter + (0 + 1) / 50 s without loss.
+  EXPECT_NEAR(file["network"]["worst_case_age_s"].get<double>(), 0.08, 1e-12);
+  ExpectSameVerdict(flags, file);
+  // The twin: a slower broadcast by flags is a different network, with a larger age and another
+  // verdict (the other links' 0.01 + 0.01 + 2 / 10 s is past the per-link certificate).
+  const nlohmann::json slow = AnalyzeJson("--model " + in_file + " --broadcast-rate 10");
+  EXPECT_NEAR(slow["network"]["worst_case_age_s"].get<double>(), 0.22, 1e-12);
+  EXPECT_EQ(slow["verdict"], "not_certified") << slow.dump(2);
+  // And --broadcast-rate 0 reads continuously: the verdict is the delay law's again.
+  const nlohmann::json continuous = AnalyzeJson("--model " + in_file + " --broadcast-rate 0");
+  EXPECT_FALSE(continuous.contains("network"));
+  EXPECT_EQ(continuous["verdict"], "certified_smallgain") << continuous.dump(2);
+}
+
+// The same for a delay law given by --delay, and its twin: a delay past the exact margin.
+TEST_F(CliTest, AnalyzeJudgesTheDelayOfTheFlagsAsTheSameDelayInTheFile) {
+  const std::string in_file =
+      PentagonWith(dir_, "const.xml", R"(<text name="formation/delay" data="const:0.3"/>)");
+  const nlohmann::json file = AnalyzeJson("--model " + in_file);
+  const nlohmann::json flags = AnalyzeJson("--model models/pentagon5.xml --delay const:0.3");
+  EXPECT_EQ(file["verdict"], "certified_smallgain") << file.dump(2);
+  ExpectSameVerdict(flags, file);
+  const nlohmann::json late = AnalyzeJson("--model models/pentagon5.xml --delay const:0.5");
+  EXPECT_EQ(late["delay"], "const:0.5");
+  EXPECT_EQ(late["verdict"], "not_certified") << late.dump(2);
+  // The table says which law it judged.
+  const Outcome table = Formation("analyze --bounds smallgain --delay const:0.3");
+  EXPECT_NE(table.output.find("verdict for the delay const:0.3: certified_smallgain"),
+            std::string::npos)
+      << table.output;
+}
+
+// Bad scenario flags exit 2 naming the flag, as in run; analyze has no duration.
+TEST_F(CliTest, AnalyzeRefusesBadScenarioFlagsByName) {
+  const std::array<std::pair<std::string, std::string>, 6> cases{{
+      {"--loss bernoulli:0.1", "--loss: needs packets"},
+      {"--broadcast-rate 20 --loss bernoulli:1.5", "--loss: P must be in [0, 1]"},
+      {"--broadcast-rate 300", "--broadcast-rate: expected a rate whose period"},
+      {"--broadcast-rate 20 --links 'd4->d2 loss=none'", "--links: entry 'd4->d2 loss=none'"},
+      {"--delay sin2:x", "--delay"},
+      {"--duration 10", "--duration"},
+  }};
+  for (const auto& [args, named] : cases) {
+    const Outcome outcome = Formation("analyze --bounds smallgain " + args);
+    EXPECT_EQ(outcome.status, 2) << args << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(named), std::string::npos) << args << ": " << outcome.output;
+  }
+  const Outcome system = Formation("analyze --system x.json --delay const:0.1");
+  EXPECT_EQ(system.status, 2) << system.output;
+  EXPECT_NE(system.output.find("--delay: does not apply with --system"), std::string::npos)
+      << system.output;
+}
+
 }  // namespace

@@ -10,14 +10,18 @@ flights, numbers and error messages as the CLI.
     formation.analyze(model="models/pentagon5.xml", bounds="exact")  # dict, as analyze --json
     formation.sweep({"duration": 5}, {"gain_scale": [0.5, 1, 2]})  # DataFrame, one row per case
 
-Import it with PYTHONPATH=build/python (after the README's build). Bad input raises
-formation.InputError with the CLI's message (what exits 2 there); a diverged flight is a result
+Import it with PYTHONPATH=build/python (after the README's build). Wherever a fleet is expected,
+a Fleet from load_fleet or a path to its file will do. Bad input raises formation.InputError with
+the CLI's message (what exits 2 there), naming the keyword you wrote instead of the CLI's flag
+("duration: ..." where the CLI says "--duration: ..."); a diverged flight is a result
 (summary["diverged"]), not an exception. The C++ work runs with the GIL released, so Python threads
 fly in parallel.
 """
 
 import math as _math
 import numbers as _numbers
+import os as _os
+import re as _re
 
 from formation import _formation
 from formation._formation import Fleet, InputError
@@ -47,7 +51,7 @@ def _number_text(value):
     return str(value)
 
 
-def _gains_text(gains, flag="--gains"):
+def _gains_text(gains, keyword="gains"):
     """None -> "" (the model's); "k1,k2,k3,k4" as is; a sequence of four numbers joined."""
     if gains is None:
         return ""
@@ -56,7 +60,92 @@ def _gains_text(gains, flag="--gains"):
     try:
         return ",".join(_number_text(k) for k in gains)
     except TypeError:
-        raise InputError(f"{flag}: expected 'k1,k2,k3,k4' or four numbers, got {gains!r}") from None
+        raise InputError(f"{keyword}: expected 'k1,k2,k3,k4' or four numbers, got {gains!r}") from None
+
+
+def _float(value, keyword):
+    """float(value), or an InputError naming the keyword."""
+    try:
+        if isinstance(value, bool):
+            raise TypeError
+        return float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{keyword}: expected a number, got {value!r}") from None
+
+
+_NETWORK_KEYS = ("broadcast_rate", "loss", "jitter", "links")
+_FLAG = _re.compile(r"(?<![\w-])--[a-z][a-z0-9-]*")
+
+
+class _Keywords:
+    """Errors raised from Python name the keyword the caller wrote, not the CLI's flag.
+
+    The library's InputError messages name flags ("--duration: expected ..."); in a `with
+    _Keywords("formation.render", "duration", ...)` block each keyword's flag (dashes for
+    underscores) becomes the keyword ("duration: expected ..."), network's --loss becomes
+    network['loss'], and --help becomes help(formation.render). `flags` adds other renames.
+    """
+
+    def __init__(self, function, *keywords, flags=None):
+        self._names = {"--" + k.replace("_", "-"): k for k in keywords}
+        if "network" in keywords:
+            self._names.update({"--" + k.replace("_", "-"): f"network[{k!r}]" for k in _NETWORK_KEYS})
+        self._names.update(flags or {})
+        self._names["--help"] = f"help({function})"
+
+    def rename(self, message):
+        return _FLAG.sub(lambda flag: self._names.get(flag.group(0), flag.group(0)), message)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, error, traceback):
+        if kind is None or not issubclass(kind, InputError):
+            return False
+        renamed = self.rename(str(error))
+        if renamed == str(error):
+            return False
+        raise InputError(renamed) from None
+
+
+def _model_path(model, keyword="model"):
+    """A fleet file's path: a Fleet stands for the file it was loaded from (Fleet.source)."""
+    if isinstance(model, Fleet):
+        return model.source
+    try:
+        return _os.fspath(model)
+    except TypeError:
+        raise InputError(f"{keyword}: expected a fleet file's path or a formation.Fleet, got "
+                         f"{model!r}") from None
+
+
+def _network_fields(network):
+    """The network keyword's dict, checked: {key: value} of broadcast_rate, loss, jitter, links."""
+    if network is None:
+        return {}
+    if not isinstance(network, dict):
+        raise InputError(f"network: expected a dict with any of {', '.join(_NETWORK_KEYS)}, got "
+                         f"{network!r}")
+    unknown = sorted(set(network) - set(_NETWORK_KEYS))
+    if unknown:
+        raise InputError(f"network: unknown key '{unknown[0]}'; expected broadcast_rate, loss, "
+                         "jitter, links")
+    return dict(network)
+
+
+def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None):
+    """The keywords as the C++ Scenario (src/scenario.h) that the CLI's flags fill."""
+    scenario = _formation._Scenario()
+    scenario.model = _model_path(model)
+    scenario.gains = _gains_text(gains)
+    scenario.delay = "" if delay is None else str(delay)
+    fields = _network_fields(network)
+    if "broadcast_rate" in fields:
+        scenario.broadcast_rate = _float(fields["broadcast_rate"], "network['broadcast_rate']")
+    for key in ("loss", "jitter", "links"):
+        if key in fields:
+            setattr(scenario, key, str(fields[key]))
+    return scenario
 
 
 def _flag_args(command, **flags):
@@ -88,7 +177,8 @@ def load_fleet(path="models/pentagon5.xml"):
     min_speed [m/s], divergence_error [m], divergence_velocity_error [m/s]. The network fields
     (formation/broadcast_rate, loss, jitter) are overridden per flight by simulate(network=...).
     """
-    return _formation._load_fleet(str(path))
+    with _Keywords("formation.load_fleet", flags={"--model": "path"}):
+        return _formation._load_fleet(_os.fspath(path))
 
 
 class SimulationResult:
@@ -163,24 +253,14 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
     telemetry_rate:  telemetry rows per second (--telemetry-rate)
 
     The same flags give the same numbers as `formation run`. Raises InputError with the CLI's
-    message (e.g. "--gains: ..."). The GIL is released while MuJoCo runs.
+    message, naming the keyword (e.g. "gains: ...", "network['loss']: ..."). The GIL is released
+    while MuJoCo runs.
     """
-    network = dict(network or {})
-    unknown = sorted(set(network) - {"broadcast_rate", "loss", "jitter", "links"})
-    if unknown:
-        raise InputError(f"network: unknown key '{unknown[0]}'; expected broadcast_rate, loss, "
-                         "jitter, links")
-    raw = _formation._simulate(
-        self,
-        float(duration),
-        _gains_text(gains),
-        "" if delay is None else str(delay),
-        float(telemetry_rate),
-        float(network.get("broadcast_rate", -1.0)),
-        str(network.get("loss", "")),
-        str(network.get("jitter", "")),
-        str(network.get("links", "")),
-    )
+    with _Keywords("formation.Fleet.simulate", "duration", "gains", "delay", "network",
+                   "telemetry_rate"):
+        scenario = _scenario(self.source, gains, delay, network)
+        raw = _formation._simulate(self, scenario, _float(duration, "duration"),
+                                   _float(telemetry_rate, "telemetry_rate"))
     return SimulationResult(raw)
 
 
@@ -189,25 +269,34 @@ simulate.__qualname__ = "Fleet.simulate"
 del simulate
 
 
-def analyze(model="models/pentagon5.xml", gains=None, d=None, system=None, bounds=None):
+def analyze(model="models/pentagon5.xml", gains=None, d=None, system=None, bounds=None, delay=None,
+            network=None):
     """Delay margins of a fleet's closed loop (formation analyze --json) -> dict.
 
-    model:   fleet file (--model); gains: "k1,k2,k3,k4" or four numbers (--gains);
+    model:   a Fleet or a fleet file (--model); gains: "k1,k2,k3,k4" or four numbers (--gains);
     d:       bound on the delay's rate, 0 <= d < 1 (--d; default the model's);
     system:  a JSON file {"A", "B"} to analyse instead of a fleet (--system);
     bounds:  "theorem1,theorem2,wirtinger,smallgain,exact" or a list of them (--bounds; default
-             all, the LMIs only up to 20 states).
-    The dict is what `analyze --json` prints (T_max in s, the verdict). Raises InputError.
+             all, the LMIs only up to 20 states);
+    delay, network: the scenario judged, as simulate takes them (--delay; network's keys
+             broadcast_rate, loss, jitter, links are --broadcast-rate, --loss, --jitter, --links):
+             the verdict is for this delay law and this network (the fleet's with these
+             overrides).
+    The dict is what `analyze --json` prints (T_max in s, the verdict). Raises InputError naming
+    the keyword.
     """
     if isinstance(bounds, (list, tuple)):
         bounds = ",".join(bounds)
-    return _formation._analyze(
-        str(model),
-        _gains_text(gains),
-        None if d is None else float(d),
-        "" if system is None else str(system),
-        bounds,
-    )
+    with _Keywords("formation.analyze", "model", "gains", "d", "system", "bounds", "delay",
+                   "network"):
+        scenario = _scenario(model, gains, delay, network)
+        return _formation._analyze(
+            scenario,
+            model if isinstance(model, Fleet) else None,
+            None if d is None else _float(d, "d"),
+            "" if system is None else _os.fspath(system),
+            bounds,
+        )
 
 
 def design(
@@ -231,10 +320,19 @@ def design(
     Keywords are design's flags (dashes as underscores): d, min_decay [1/s], gain_bounds
     ("LO:HI" or (LO, HI)), starts, seed, start_gains, max_iterations, time_limit [s], bound
     (theorem1 | smallgain | auto), limited_memory, verbose, write_model (a path). Raises
-    InputError naming the flag.
+    InputError naming the keyword. model: a Fleet or a fleet file.
     """
+    with _Keywords("formation.design", "model", "d", "min_decay", "gain_bounds", "starts", "seed",
+                   "start_gains", "max_iterations", "time_limit", "bound", "limited_memory",
+                   "verbose", "write_model"):
+        return _design(model, d, min_decay, gain_bounds, starts, seed, start_gains,
+                       max_iterations, time_limit, bound, limited_memory, verbose, write_model)
+
+
+def _design(model, d, min_decay, gain_bounds, starts, seed, start_gains, max_iterations,
+            time_limit, bound, limited_memory, verbose, write_model):
     request = _formation._DesignRequest()
-    request.model = str(model)
+    request.model = _model_path(model)
     request.d = "" if d is None else _number_text(d)
     request.min_decay = _number_text(min_decay)
     if isinstance(gain_bounds, (list, tuple)):
@@ -242,7 +340,7 @@ def design(
     request.gain_bounds = str(gain_bounds)
     request.starts = _number_text(starts)
     request.seed = _number_text(seed)
-    request.start_gains = _gains_text(start_gains, "--start-gains")
+    request.start_gains = _gains_text(start_gains, "start_gains")
     request.max_iterations = _number_text(max_iterations)
     request.time_limit = _number_text(time_limit)
     request.bound = str(bound)
@@ -263,12 +361,13 @@ def generate(n, out, **flags):
     n, out: --n and --out. Other keywords are generate's flags, dashes as underscores: shape,
     radius, topology, chords, informed (e.g. [1, 3]), seed, start ((x, y)), spread,
     target_speed, target_heading, gains, delay, delay_rate_bound, name. Raises InputError
-    naming the flag.
+    naming the keyword.
     """
-    if "gains" in flags and not isinstance(flags["gains"], str) and flags["gains"] is not None:
-        flags["gains"] = _gains_text(flags["gains"])
-    status = _run_cli(_flag_args("generate", n=n, out=out, **flags))
-    fleet = load_fleet(out)
+    with _Keywords("formation.generate", "n", "out", *flags):
+        if "gains" in flags and not isinstance(flags["gains"], str) and flags["gains"] is not None:
+            flags["gains"] = _gains_text(flags["gains"])
+        status = _run_cli(_flag_args("generate", n=n, out=out, **flags))
+        fleet = load_fleet(out)
     return {"out": str(out), "name": fleet.name, "drones": fleet.drones, "status": status}
 
 
@@ -283,33 +382,37 @@ def render(
     height=720,
     telemetry=None,
     summary=None,
+    network=None,
 ):
     """Flies a fleet and renders an H.264 MP4 (formation render) -> dict {"out", "telemetry",
     "summary" (the summary.json as a dict), "diverged", "status" (the CLI's: 0, or 3 when the
-    flight diverged: the video shows what was flown)}. Keywords are render's flags; telemetry and
-    summary default to run.csv and summary.json beside out. Raises InputError.
+    flight diverged: the video shows what was flown)}. Keywords are render's flags; model is a
+    Fleet or a fleet file; network overrides the fleet's network as in simulate; telemetry and
+    summary default to run.csv and summary.json beside out. Raises InputError naming the keyword.
     """
     import json
-    import os
 
-    folder = os.path.dirname(str(out))
-    telemetry = telemetry or os.path.join(folder, "run.csv")
-    summary = summary or os.path.join(folder, "summary.json")
-    status = _run_cli(
-        _flag_args(
-            "render",
-            model=model,
-            duration=duration,
-            gains=_gains_text(gains) or None,
-            delay=delay,
-            out=out,
-            fps=fps,
-            width=width,
-            height=height,
-            telemetry=telemetry,
-            summary=summary,
+    with _Keywords("formation.render", "model", "duration", "gains", "delay", "out", "fps",
+                   "width", "height", "telemetry", "summary", "network"):
+        folder = _os.path.dirname(_os.fspath(out))
+        telemetry = telemetry or _os.path.join(folder, "run.csv")
+        summary = summary or _os.path.join(folder, "summary.json")
+        status = _run_cli(
+            _flag_args(
+                "render",
+                model=_model_path(model),
+                duration=duration,
+                gains=_gains_text(gains) or None,
+                delay=delay,
+                out=out,
+                fps=fps,
+                width=width,
+                height=height,
+                telemetry=telemetry,
+                summary=summary,
+                **_network_fields(network),
+            )
         )
-    )
     with open(summary) as f:
         summary_dict = json.load(f)
     return {
@@ -328,7 +431,9 @@ def plot(telemetry="out/run.csv", summary=None, out_dir="out/figures"):
     out_dir: folder for trajectories, speed, heading, formation_error and delay .png, and
     age_of_information.png when the telemetry is of a fleet over packets.
     """
-    return {"figures": _formation._plot(str(telemetry), "" if summary is None else str(summary), str(out_dir))}
+    with _Keywords("formation.plot", "telemetry", "summary", "out_dir"):
+        return {"figures": _formation._plot(str(telemetry), "" if summary is None else str(summary),
+                                            str(out_dir))}
 
 
 from formation._sweep import sweep  # noqa: E402  (uses the names above)

@@ -7,6 +7,7 @@ The cases, their ids, the rows and the journal are the C++ library's (src/sweep.
 import json
 
 from formation import _formation
+from formation import InputError, _Keywords, _model_path
 
 
 def _fly_case_json(case_json):
@@ -14,21 +15,49 @@ def _fly_case_json(case_json):
     return _formation._run_sweep_case(case_json)
 
 
+def _overrides(overrides, keyword):
+    """A dict of overrides with a Fleet (or os.PathLike) as its model replaced by the path."""
+    if not isinstance(overrides, dict):
+        return overrides  # the C++ check names the case and what it expected
+    out = dict(overrides)
+    if "model" in out and out["model"] is not None and not isinstance(out["model"], str):
+        out["model"] = _model_path(out["model"], f"{keyword}: model")
+    return out
+
+
+def _base(base):
+    """The base overrides: None, a fleet (a Fleet or a path: {"model": its file}) or a dict."""
+    if base is None:
+        return {}
+    if isinstance(base, dict):
+        return _overrides(base, "base")
+    try:
+        return {"model": _model_path(base)}
+    except InputError:
+        raise InputError("base: expected a dict of overrides, a fleet file's path or a "
+                         f"formation.Fleet, got {base!r}") from None
+
+
 def expand_sweep(base, grid_or_cases):
     """The resolved cases (dicts with their "id") of a sweep, in order; InputError on a bad one."""
-    sweep = {"base": dict(base or {})}
-    if isinstance(grid_or_cases, dict):
-        sweep["grid"] = grid_or_cases
-    else:
-        sweep["cases"] = list(grid_or_cases)
-    return json.loads(_formation._expand_sweep(json.dumps(sweep), "sweep"))
+    with _Keywords("formation.sweep", "base", "grid_or_cases", "network"):
+        sweep = {"base": _base(base)}
+        if isinstance(grid_or_cases, dict):
+            grid = dict(grid_or_cases)
+            if isinstance(grid.get("model"), (list, tuple)):
+                grid["model"] = [_overrides({"model": m}, "grid")["model"] for m in grid["model"]]
+            sweep["grid"] = grid
+        else:
+            sweep["cases"] = [_overrides(c, f"case {i}") for i, c in enumerate(grid_or_cases)]
+        return json.loads(_formation._expand_sweep(json.dumps(sweep), "sweep"))
 
 
 def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=True):
     """Flies every case of a sweep -> pandas DataFrame, one row per case, in case order.
 
-    base:           overrides applied to every case: model (fleet file, default
-                    models/pentagon5.xml), gains ("k1,k2,k3,k4" or 4 numbers), gain_scale,
+    base:           a fleet (a Fleet or its file's path: every case flies it), or a dict of
+                    overrides applied to every case: model (a Fleet or a fleet file, default
+                    models/pentagon5.xml; so may a case's model be), gains ("k1,k2,k3,k4" or 4 numbers), gain_scale,
                     delay (a law), seed (of a random: delay law), network (a dict with any of
                     broadcast_rate, loss, jitter, links: the flags --broadcast-rate, --loss,
                     --jitter, --links), duration [s] (default 60), bounds (True: also the
@@ -53,7 +82,8 @@ def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=Tru
     diverged, divergence_reason, max_age_s, packets_lost (the network's columns null for a flight
     that reads continuously; and d,
     spectral_abscissa, exact_margin_s, theorem1_tmax_s, theorem2_tmax_s, smallgain_tmax_s,
-    analysis_status with bounds). Bad cases raise InputError before any flight.
+    analysis_status with bounds). Bad cases raise InputError before any flight, naming the case
+    and its key (a network key as network['loss']).
     """
     import pandas
 

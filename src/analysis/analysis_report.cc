@@ -61,6 +61,13 @@ nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subje
           {"seconds", c.seconds},
           {"exceedance_per_link_hour",
            age.exceedance_per_link_hour ? nlohmann::json(*age.exceedance_per_link_hour) : nullptr}};
+      if (fleet.network_spec) {  // which network was judged, named as in the run's summary
+        const NetworkSpec& spec = *fleet.network_spec;
+        json["network"]["broadcast_rate_hz"] = spec.broadcast_rate_hz;
+        json["network"]["loss"] = spec.loss.spec;
+        json["network"]["jitter"] = spec.jitter.spec;
+        if (!spec.links_spec.empty()) json["network"]["link_laws"] = spec.links_spec;
+      }
     }
   } else {
     json["system"] = subject.system_file;
@@ -150,12 +157,14 @@ void PrintReport(const AnalysisReport& report, const AnalysisSubject& subject, s
     out << "\n";
   }
   if (subject.fleet.has_value()) {
-    if (subject.fleet->network) {
-      out << "verdict for the model's network (latency " << subject.fleet->delay
-          << "): " << ToString(subject.fleet->verdict) << "\n";
+    const AnalyzedFleet& fleet = *subject.fleet;
+    const bool own = !fleet.delay_overridden && !fleet.network_overridden;
+    if (fleet.network) {
+      out << (own ? "verdict for the model's network" : "verdict for the network as overridden")
+          << " (latency " << fleet.delay << "): " << ToString(fleet.verdict) << "\n";
     } else {
-      out << "verdict for the model's delay " << subject.fleet->delay << ": "
-          << ToString(subject.fleet->verdict) << "\n";
+      out << (own ? "verdict for the model's delay " : "verdict for the delay ") << fleet.delay
+          << ": " << ToString(fleet.verdict) << "\n";
     }
   }
 }

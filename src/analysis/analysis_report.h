@@ -13,14 +13,17 @@
 
 namespace formation {
 
-// A fleet analysed with its own delay law.
+// A fleet analysed with the delay law and network of its scenario (its own, or overridden).
 struct AnalyzedFleet {
   std::string model;  // the MJCF file
   Gains gains;
   std::string delay;  // the delay law's spec
   DelayVerdict verdict = DelayVerdict::kNotCertified;
-  std::string note;                   // e.g. which bounds were skipped by default, and why
-  std::optional<NetworkAge> network;  // a fleet flying over packets
+  std::string note;                         // e.g. which bounds were skipped by default, and why
+  std::optional<NetworkAge> network;        // a fleet flying over packets
+  std::optional<NetworkSpec> network_spec;  // the network judged then (the effective one)
+  bool delay_overridden = false;            // the delay law is not the model's
+  bool network_overridden = false;          // the network fields are not all the model's
 };
 
 // What was analysed: a fleet, or the {"A", "B"} system of a JSON file.
@@ -38,8 +41,8 @@ struct AnalysisSubject {
 nlohmann::json ToJson(const AnalysisReport& report);
 
 // ToJson(report) with the subject: {"model", "gains", "delay", "verdict"} (and "note" when
-// set) for a fleet,
-// {"system"} for a system file.
+// set, and "network" over packets: the network judged and its ages) for a fleet, {"system"} for
+// a system file.
 nlohmann::json ToJson(const AnalysisReport& report, const AnalysisSubject& subject);
 
 // A small human-readable table of the same figures.

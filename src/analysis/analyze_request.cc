@@ -1,6 +1,8 @@
 #include "analysis/analyze_request.h"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 
 #include "analysis/delay_system.h"
 #include "analysis/delay_verdict.h"
@@ -8,6 +10,7 @@
 #include "gains.h"
 #include "model.h"
 #include "network.h"
+#include "simulation.h"
 
 namespace formation {
 namespace {
@@ -56,34 +59,71 @@ AnalysisOptions ParseBounds(const std::string& list) {
   return options;
 }
 
-AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request) {
+namespace {
+
+// The first scenario flag given (none applies to a system file); empty if none.
+std::string ScenarioFlagGiven(const Scenario& scenario) {
+  if (!scenario.gains.empty()) return "--gains";
+  if (!scenario.delay.empty()) return "--delay";
+  if (scenario.broadcast_rate_hz >= 0) return "--broadcast-rate";
+  if (!scenario.loss.empty()) return "--loss";
+  if (!scenario.jitter.empty()) return "--jitter";
+  if (!scenario.links.empty()) return "--links";
+  return "";
+}
+
+// `fleet` null: loaded from the scenario's model once every flag that needs none has passed.
+AnalyzeOutcome Run(const AnalyzeRequest& request, const Fleet* fleet) {
   if (request.d && !(*request.d >= 0 && *request.d < 1)) {
     throw InputError("--d: expected 0 <= d < 1 (Theorem 1), got " + std::to_string(*request.d));
   }
   if (request.bounds) ParseBounds(*request.bounds);  // a bad name fails before any work
   AnalyzeOutcome out;
   if (!request.system.empty()) {
-    if (!request.gains.empty()) throw InputError("--gains: does not apply with --system");
+    if (const std::string flag = ScenarioFlagGiven(request.scenario); !flag.empty()) {
+      throw InputError(flag + ": does not apply with --system");
+    }
     const DelaySystem system = LoadDelaySystemJson(request.system);
     out.report = Analyze(system, request.d.value_or(kDefaultDelayRateBound),
                          BoundsFor(request, system.size(), &out.note));
     out.subject.system_file = request.system;
-  } else {
-    const Fleet fleet = LoadFleet(request.model);
-    const Gains gains = request.gains.empty() ? fleet.gains : ParseGains(request.gains, "--gains");
-    const double d = request.d.value_or(fleet.delay_rate_bound);
-    out.report =
-        AnalyzeFleet(fleet.topology, gains, d, BoundsFor(request, 3 * fleet.size() - 1, &out.note));
-    const DelayLaw& law = fleet.delay;
-    out.subject.fleet =
-        AnalyzedFleet{fleet.source, gains, law.spec(), Verdict(out.report, law), out.note, {}};
-    if (fleet.network.sampled()) {
-      const NetworkAge age = NetworkAgeBound(fleet.topology, gains, law, fleet.network);
-      out.subject.fleet->network = age;
-      out.subject.fleet->verdict = Verdict(out.report, age);
-    }
+    return out;
   }
+  const SimulationOptions options = ScenarioOptions(request.scenario);
+  std::optional<Fleet> loaded;
+  if (!fleet) fleet = &loaded.emplace(LoadFleet(request.scenario.model));
+  ValidateScenario(*fleet, options);  // the network against the graph, as a flight checks it
+  const Gains gains = options.gains.value_or(fleet->gains);
+  const double d = request.d.value_or(fleet->delay_rate_bound);
+  out.report =
+      AnalyzeFleet(fleet->topology, gains, d, BoundsFor(request, 3 * fleet->size() - 1, &out.note));
+  // The scenario's delay law and network: the fleet's with the overrides, as it would fly.
+  const DelayLaw& law = ScenarioDelay(*fleet, options);
+  AnalyzedFleet subject;
+  subject.model = fleet->source;
+  subject.gains = gains;
+  subject.delay = law.spec();
+  subject.verdict = Verdict(out.report, law);
+  subject.note = out.note;
+  subject.delay_overridden = options.delay.has_value();
+  subject.network_overridden =
+      options.broadcast_rate_hz || options.loss || options.jitter || options.links;
+  if (const NetworkSpec network = EffectiveNetwork(*fleet, options); network.sampled()) {
+    const NetworkAge age = NetworkAgeBound(fleet->topology, gains, law, network);
+    subject.network = age;
+    subject.network_spec = network;
+    subject.verdict = Verdict(out.report, age);
+  }
+  out.subject.fleet = std::move(subject);
   return out;
+}
+
+}  // namespace
+
+AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request) { return Run(request, nullptr); }
+
+AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request, const Fleet& fleet) {
+  return Run(request, &fleet);
 }
 
 }  // namespace formation

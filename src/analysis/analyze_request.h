@@ -8,6 +8,8 @@
 
 #include "analysis/analysis_report.h"
 #include "analysis/analyze.h"
+#include "model.h"
+#include "scenario.h"
 
 namespace formation {
 
@@ -15,11 +17,11 @@ namespace formation {
 // seconds; ring20, 59 states: 10 to 30 CPU-minutes), so by default they are skipped.
 inline constexpr int kLmiDefaultMaxStates = 20;
 
-// A fleet file (its reduced loop at `gains`, default the model's) or a system file {"A", "B"};
-// d defaults to the model's formation/delay_rate_bound (0.5 for a system).
+// A scenario (scenario.h: its fleet's reduced loop at its gains, judged against its delay law and
+// its effective network) or a system file {"A", "B"}; d defaults to the model's
+// formation/delay_rate_bound (0.5 for a system).
 struct AnalyzeRequest {
-  std::string model;  // a fleet file's path (the CLI resolves shipped names first)
-  std::string gains;  // "k1,k2,k3,k4"; empty: the model's
+  Scenario scenario;  // its model: a fleet file's path (the CLI resolves shipped names first)
   std::optional<double> d;
   std::string system;  // non-empty: analyse this file instead of the fleet
   // --bounds theorem1,theorem2,wirtinger,smallgain,exact; none: every bound, the LMIs only up
@@ -36,8 +38,10 @@ struct AnalyzeOutcome {
 // --bounds's list as options; InputError naming --bounds on an unknown name.
 AnalysisOptions ParseBounds(const std::string& list);
 
-// Checks every flag before any work, then analyses.
+// Checks every flag before any work, then analyses (the fleet loaded from the scenario's model).
 AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request);
+// The same for a fleet already loaded (Python's Fleet); the scenario's model is not read.
+AnalyzeOutcome RunAnalyze(const AnalyzeRequest& request, const Fleet& fleet);
 
 }  // namespace formation
 

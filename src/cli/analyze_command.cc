@@ -1,5 +1,5 @@
 // formation analyze: the delay margins of a fleet's closed loop (or of any linear delay system),
-// with a verdict against the fleet's own delay law.
+// with a verdict against the scenario's delay law and network (the fleet's own, or the flags').
 #include <iostream>
 #include <memory>
 
@@ -12,7 +12,6 @@ namespace formation::cli {
 namespace {
 
 struct AnalyzeFlags {
-  AnalyzeFlags() { request.model = kDefaultModel; }
   AnalyzeRequest request;
   bool json = false;
 };
@@ -23,11 +22,12 @@ void AddAnalyzeCommand(CLI::App& app, Commands& commands) {
   auto* sub = app.add_subcommand(
       "analyze",
       "Delay margins: LMI certificates (CSDP), the small-gain certificate and the exact "
-      "constant-delay margin");
+      "constant-delay margin; the verdict for the scenario's delay and network (the model's, "
+      "or the flags')");
   auto flags = std::make_shared<AnalyzeFlags>();
   AnalyzeRequest& r = flags->request;
-  sub->add_option("--model", r.model, "Fleet MJCF file")->capture_default_str();
-  sub->add_option("--gains", r.gains, "k1,k2,k3,k4 (default: the model's)");
+  // The scenario's flags as run takes them; no --duration: a verdict holds for any duration.
+  AddScenarioFlags(*sub, r.scenario);
   sub->add_option("--d", r.d,
                   "Bound on the delay's rate for Theorem 1, 0 <= d < 1 (default: the model's "
                   "formation/delay_rate_bound)");
@@ -43,7 +43,7 @@ void AddAnalyzeCommand(CLI::App& app, Commands& commands) {
     AnalyzeRequest request = flags->request;
     if (request.system.empty()) {
       if (request.bounds) ParseBounds(*request.bounds);  // a bad name exits 2 before any work
-      request.model = ResolveModelPath(request.model);
+      request.scenario.model = ResolveModelPath(request.scenario.model);
     }
     const AnalyzeOutcome out = RunAnalyze(request);
     if (!request.system.empty() && !out.note.empty()) std::cerr << out.note << "\n";

@@ -9,8 +9,6 @@
 #include "atomic_file.h"
 #include "cli/commands.h"
 #include "errors.h"
-#include "gains.h"
-#include "network.h"
 
 namespace formation::cli {
 namespace {
@@ -55,33 +53,37 @@ std::string ResolveModelPath(const std::string& path, const std::string& flag) {
   throw InputError(flag + " '" + path + "': no such fleet file (looked in " + looked + ")");
 }
 
-void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
-  app.add_option("--model", flags.model, "Fleet MJCF file")->capture_default_str();
-  app.add_option("--duration", flags.duration_s, "Simulated seconds")->capture_default_str();
-  app.add_option("--gains", flags.gains, "k1,k2,k3,k4 (default: the model's formation/gains)");
-  app.add_option("--delay", flags.delay,
+void AddScenarioFlags(CLI::App& app, Scenario& scenario) {
+  app.add_option("--model", scenario.model, "Fleet MJCF file")->capture_default_str();
+  app.add_option("--gains", scenario.gains, "k1,k2,k3,k4 (default: the model's formation/gains)");
+  app.add_option("--delay", scenario.delay,
                  "none | const:T | sin2:PEAK[:RATE] | random:PEAK:RATE:SEED "
                  "(default: the model's formation/delay)");
-  app.add_option("--broadcast-rate", flags.broadcast_rate_hz,
+  app.add_option("--broadcast-rate", scenario.broadcast_rate_hz,
                  "Packets: each drone broadcasts at this rate [Hz], 0 reads continuously "
                  "(default: the model's formation/broadcast_rate)");
-  app.add_option("--loss", flags.loss,
+  app.add_option("--loss", scenario.loss,
                  "none | bernoulli:P[:K] | gilbert:PGB:PBG:LG:LB[:K], per link (default: the "
                  "model's formation/loss)");
-  app.add_option("--jitter", flags.jitter,
+  app.add_option("--jitter", scenario.jitter,
                  "none | uniform:LO:HI | shexp:SHIFT:MEAN:CAP seconds, per packet (default: the "
                  "model's formation/jitter)");
-  app.add_option("--links", flags.links,
+  app.add_option("--links", scenario.links,
                  "Per-link laws replacing the model's formation/links: \"FROM->TO latency=LAW "
                  "loss=LAW jitter=LAW; ...\" (each key optional)");
 }
 
+Fleet LoadScenarioFleet(const Scenario& scenario) {
+  return LoadFleet(ResolveModelPath(scenario.model));
+}
+
+void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
+  AddScenarioFlags(app, flags.scenario);
+  app.add_option("--duration", flags.duration_s, "Simulated seconds")->capture_default_str();
+}
+
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
-  SimulationOptions options =
-      ParseSimulationOptions(flags.duration_s, flags.telemetry_rate_hz, flags.gains, flags.delay);
-  ParseNetworkOptions(flags.broadcast_rate_hz, flags.loss, flags.jitter, options);
-  if (!flags.links.empty()) options.links = flags.links;
-  return options;
+  return ScenarioOptions(flags.scenario, flags.duration_s, flags.telemetry_rate_hz);
 }
 
 }  // namespace formation::cli

@@ -1,4 +1,5 @@
-// Flags shared by every command that flies a fleet (run, render), and the outputs of a run.
+// The scenario's flags (scenario.h), shared by every command that flies or judges a fleet (run,
+// render, analyze), the flight's own flags (run, render), and the outputs of a run.
 #ifndef FORMATION_SRC_CLI_FLIGHT_FLAGS_H_
 #define FORMATION_SRC_CLI_FLIGHT_FLAGS_H_
 
@@ -6,12 +7,13 @@
 #include <string>
 
 #include "model.h"
+#include "scenario.h"
 #include "simulation.h"
 #include "telemetry.h"
 
 namespace formation::cli {
 
-inline constexpr const char* kDefaultModel = "models/pentagon5.xml";
+inline constexpr const char* kDefaultModel = kDefaultScenarioModel;
 // Where `run` writes and `plot` reads a run by default.
 inline constexpr const char* kDefaultTelemetry = "out/run.csv";
 inline constexpr const char* kDefaultSummary = "out/summary.json";
@@ -24,19 +26,20 @@ inline constexpr const char* kDefaultSummary = "out/summary.json";
 // `flag`, the path and every place it looked.
 std::string ResolveModelPath(const std::string& path, const std::string& flag = "--model");
 
+// --model, --gains, --delay, --broadcast-rate, --loss, --jitter and --links into `scenario`.
+void AddScenarioFlags(CLI::App& app, Scenario& scenario);
+// The scenario's fleet: its --model resolved (ResolveModelPath) and loaded.
+Fleet LoadScenarioFleet(const Scenario& scenario);
+
 struct FlightFlags {
-  std::string model = kDefaultModel;
+  Scenario scenario;
   double duration_s = SimulationOptions{}.duration_s;
   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
-  std::string gains;              // empty: the model's
-  std::string delay;              // empty: the model's
-  double broadcast_rate_hz = -1;  // < 0: the model's
-  std::string loss, jitter;       // empty: the model's
-  std::string links;              // empty: the model's formation/links
 };
 
+// The scenario's flags and --duration (each command adds --telemetry-rate if it has one).
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
-// Parses --gains, --delay and the network flags (InputError naming the flag).
+// Parses the scenario's flags (InputError naming the flag) into a flight's options.
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);
 }  // namespace formation::cli
 

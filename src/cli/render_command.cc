@@ -8,8 +8,8 @@
 #include "cli/flight_flags.h"
 #include "errors.h"
 #include "output_paths.h"
-#include "reports/run_report.h"
 #include "render_video.h"
+#include "reports/run_report.h"
 
 namespace formation::cli {
 namespace {
@@ -42,7 +42,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--telemetry", flags->telemetry, "Telemetry CSV (default: run.csv beside --out)");
   sub->add_option("--summary", flags->summary, "Summary JSON (default: summary.json beside --out)");
   commands.Add(sub, [flags] {
-    const Fleet fleet = LoadFleet(ResolveModelPath(flags->flight.model));
+    const Fleet fleet = LoadScenarioFleet(flags->flight.scenario);
     const SimulationOptions options = ToSimulationOptions(flags->flight);
     RenderOptions render;
     render.out_path = flags->out;

@@ -24,7 +24,7 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   sub->add_option("--summary", *summary, "Summary JSON path")->capture_default_str();
   commands.Add(sub, [flags, telemetry, summary] {
-    const Fleet fleet = LoadFleet(ResolveModelPath(flags->model));
+    const Fleet fleet = LoadScenarioFleet(flags->scenario);
     const SimulationOptions options = ToSimulationOptions(*flags);
     CheckOutputPaths({{*telemetry, "--telemetry"}, {*summary, "--summary"}});
     // The telemetry streams into a temporary CSV as the fleet flies (constant memory).

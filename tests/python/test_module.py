@@ -83,7 +83,8 @@ def test_a_bad_gain_is_an_input_error_with_the_clis_message(gains, pentagon, for
 
     with pytest.raises(formation.InputError) as error:
         formation.load_fleet(pentagon).simulate(duration=1, gains=gains)
-    assert str(error.value) == cli_message
+    # The CLI's message, naming the keyword the caller wrote.
+    assert str(error.value) == "gains" + cli_message.removeprefix("--gains")
 
 
 def test_a_good_gain_passes(pentagon):
@@ -129,11 +130,12 @@ def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
 
 def test_bad_network_raises_with_the_cli_message(pentagon):
     fleet = formation.load_fleet(pentagon)
-    with pytest.raises(formation.InputError, match=r"--loss: P must be in \[0, 1\]"):
+    with pytest.raises(formation.InputError, match=r"^network\['loss'\]: P must be in \[0, 1\]"):
         fleet.simulate(duration=1, network={"broadcast_rate": 20, "loss": "bernoulli:2"})
     with pytest.raises(formation.InputError, match="unknown key 'rate'"):
         fleet.simulate(duration=1, network={"rate": 20})
-    with pytest.raises(formation.InputError, match="--links: entry 'd4->d2 loss=none': d2 does not"):
+    with pytest.raises(formation.InputError,
+                       match=r"^network\['links'\]: entry 'd4->d2 loss=none': d2 does not"):
         fleet.simulate(duration=1, network={"broadcast_rate": 20, "links": "d4->d2 loss=none"})
 
 
@@ -162,11 +164,13 @@ def test_analyze_names_a_bad_bound_like_the_cli(pentagon, formation_cli, tmp_pat
     assert completed.returncode == 2
     with pytest.raises(formation.InputError) as error:
         formation.analyze(model=pentagon, bounds="nope")
-    assert str(error.value) == completed.stderr.strip().removeprefix("formation: ")
+    cli_message = completed.stderr.strip().removeprefix("formation: ")
+    assert cli_message.startswith("--bounds: ")
+    assert str(error.value) == "bounds" + cli_message.removeprefix("--bounds")
 
 
 def test_design_refuses_a_bad_flag_by_name(pentagon):
-    with pytest.raises(formation.InputError, match="--min-decay"):
+    with pytest.raises(formation.InputError, match="^min_decay: "):
         formation.design(model=pentagon, min_decay=-1)
 
 
@@ -175,7 +179,7 @@ def test_generate_writes_a_fleet_that_flies(tmp_path):
     made = formation.generate(n=3, out=str(out), seed=4, target_speed=40)
     assert made["drones"] == ["d1", "d2", "d3"]
     assert formation.load_fleet(str(out)).simulate(duration=1).summary["drones"] == made["drones"]
-    with pytest.raises(formation.InputError, match="--n"):
+    with pytest.raises(formation.InputError, match="^n: "):
         formation.generate(n=1, out=str(tmp_path / "one.xml"))
 
 
@@ -204,6 +208,90 @@ def test_render_writes_the_video_beside_its_summary(pentagon, tmp_path):
     assert made["summary"]["drones"] == ["d1", "d2", "d3", "d4", "d5"]
     assert made["telemetry"] == str(tmp_path / "video" / "run.csv")
     # Its twin: an odd width is refused by name, before any flight or file.
-    with pytest.raises(formation.InputError, match="--width"):
+    with pytest.raises(formation.InputError, match="^width/height: "):
         formation.render(model=pentagon, duration=1, width=161, out=str(tmp_path / "odd" / "f.mp4"))
     assert not (tmp_path / "odd").exists()
+
+
+def test_render_takes_a_fleet_and_its_network(pentagon, tmp_path):
+    fleet = formation.load_fleet(pentagon)
+    network = {"broadcast_rate": 20, "loss": "bernoulli:0.2:2"}
+    made = formation.render(model=fleet, duration=1, width=160, height=96, fps=10,
+                            out=str(tmp_path / "f.mp4"), network=network)
+    assert made["status"] == 0
+    assert made["summary"]["model"] == fleet.source
+    assert made["summary"]["network"]["loss"] == "bernoulli:0.2:2"
+    assert made["summary"] == fleet.simulate(duration=1, network=network).summary
+    # Its twin: a bad network law is refused by its keyword, before any file.
+    with pytest.raises(formation.InputError, match=r"^network\['loss'\]: "):
+        formation.render(model=fleet, duration=1, width=160, height=96, fps=10,
+                         out=str(tmp_path / "bad" / "f.mp4"), network={"broadcast_rate": 20,
+                                                                     "loss": "bernoulli:2"})
+    assert not (tmp_path / "bad").exists()
+
+
+def test_analyze_takes_a_fleet(pentagon):
+    # The case: a Fleet from load_fleet where a model is expected.
+    fleet = formation.load_fleet(pentagon)
+    ours = formation.analyze(fleet, bounds="smallgain")
+    assert ours == {**formation.analyze(pentagon, bounds="smallgain"), "seconds": ours["seconds"]}
+    assert ours["model"] == fleet.source and ours["verdict"] == "certified_smallgain"
+    # Its twin: something that is neither a Fleet nor a path is refused by its keyword.
+    with pytest.raises(formation.InputError, match="^model: expected a fleet file's path or a "):
+        formation.analyze(5)
+
+
+def test_analyze_takes_the_scenario_keywords_of_simulate(pentagon, formation_cli, tmp_path):
+    network = {"broadcast_rate": 50, "loss": "bernoulli:0.2:1", "jitter": "uniform:0:0.01",
+               "links": "d5->d2 latency=const:0.05 loss=none"}
+    completed = run_cli(formation_cli, "analyze", "--model", pentagon, "--bounds", "smallgain",
+                        "--delay", "const:0.01", "--broadcast-rate", "50", "--loss",
+                        "bernoulli:0.2:1", "--jitter", "uniform:0:0.01", "--links",
+                        "d5->d2 latency=const:0.05 loss=none", "--json", cwd=tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    cli = json.loads(completed.stdout)
+    ours = formation.analyze(pentagon, bounds="smallgain", delay="const:0.01", network=network)
+    for key in ("verdict", "delay", "gains", "smallgain_tmax_s"):
+        assert ours[key] == cli[key]
+    for key in ("worst_case_age_s", "certified_per_link_s", "certificate", "loss", "link_laws"):
+        assert ours["network"][key] == cli["network"][key]
+    assert ours["verdict"] == "certified_network"
+    # The twin: a slower broadcast is another network, judged as such.
+    slow = formation.analyze(pentagon, bounds="smallgain", delay="const:0.01",
+                             network={**network, "broadcast_rate": 10})
+    assert slow["network"]["worst_case_age_s"] > ours["network"]["worst_case_age_s"]
+    assert slow["verdict"] == "not_certified"
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda fleet: fleet.simulate(duration=-1), "duration: expected seconds in (0, 86400]"),
+    (lambda fleet: fleet.simulate(duration=1, telemetry_rate=7), "telemetry_rate: expected a rate"),
+    (lambda fleet: fleet.simulate(duration="long"), "duration: expected a number, got 'long'"),
+    (lambda fleet: fleet.simulate(duration=1, delay="sin2:x"), "delay 'sin2:x': expected a"),
+    (lambda fleet: fleet.simulate(duration=1, network={"loss": "bernoulli:0.1"}),
+     "network['loss']: needs packets: a network['broadcast_rate'] > 0"),
+    (lambda fleet: formation.analyze(fleet, d=2), "d: expected 0 <= d < 1"),
+    (lambda fleet: formation.analyze(fleet, network={"broadcast_rate": 300}),
+     "network['broadcast_rate']: expected a rate whose period"),
+    (lambda fleet: formation.analyze(system="x.json", delay="const:0.1"),
+     "delay: does not apply with system"),
+    (lambda fleet: formation.analyze("nowhere.xml"), "model 'nowhere.xml': no such fleet file"),
+    (lambda fleet: formation.render(fleet, duration=0, out="x.mp4"), "duration: "),
+    (lambda fleet: formation.render(fleet, fps="fast", out="x.mp4"), "Could not convert: fps = fast"),
+    (lambda fleet: formation.load_fleet("nowhere.xml"), "path 'nowhere.xml': no such fleet file"),
+])
+def test_errors_name_the_python_keyword(call, message, pentagon):
+    with pytest.raises(formation.InputError) as error:
+        call(formation.load_fleet(pentagon))
+    assert str(error.value).startswith(message), str(error.value)
+    assert "--" not in str(error.value), str(error.value)
+
+
+def test_the_same_keywords_with_good_values_pass(pentagon, tmp_path):
+    # The twin of the renaming: the keywords above, each with a value that is right.
+    fleet = formation.load_fleet(pentagon)
+    assert not fleet.simulate(duration=1, telemetry_rate=10, delay="sin2:0.1",
+                              network={"broadcast_rate": 20, "loss": "bernoulli:0.1"}).diverged
+    assert formation.analyze(fleet, d=0.5, bounds="smallgain")["d"] == 0.5
+    assert formation.render(fleet, duration=1, fps=10, width=160, height=96,
+                            out=str(tmp_path / "x.mp4"))["status"] == 0

@@ -101,3 +101,33 @@ def test_a_progress_callback_returning_false_stops_the_sweep(pentagon, tmp_path)
     base, cases = grid(pentagon)
     table = formation.sweep(base, cases, threads=1, progress=lambda row, done, total: done < 4)
     assert len(table) == 4
+
+
+def test_a_sweep_takes_a_path_or_a_fleet_as_its_base(pentagon):
+    # The case: sweep("models/pentagon5.xml", cases), and the same with a Fleet.
+    cases = [{"duration": 1}, {"duration": 1, "delay": "const:0.1"}]
+    by_dict = formation.sweep({"model": pentagon}, cases, threads=1, progress=False)
+    by_path = formation.sweep(pentagon, cases, threads=1, progress=False)
+    fleet = formation.load_fleet(pentagon)
+    by_fleet = formation.sweep(fleet, cases, threads=1, progress=False)
+    assert list(by_path["model"]) == [pentagon] * 2
+    assert by_path.equals(by_dict) and by_fleet.equals(by_dict)
+    # A case's model may be a Fleet too.
+    one = formation.sweep({}, [{"model": fleet, "duration": 1}], threads=1, progress=False)
+    assert one.loc[0, "id"] == by_dict.loc[0, "id"]
+    # The twin: a base that is none of these is refused by its keyword.
+    with pytest.raises(formation.InputError, match="^base: expected a dict of overrides, a fleet"):
+        formation.sweep(5, cases, progress=False)
+
+
+def test_sweep_errors_name_the_keys_not_the_flags(pentagon):
+    with pytest.raises(formation.InputError) as error:
+        formation.sweep(pentagon, [{"duration": 1, "network": {"loss": "bernoulli:0.1"}}],
+                        progress=False)
+    assert str(error.value).startswith("sweep: case 0: network['loss']: needs packets: a "
+                                       "network['broadcast_rate'] > 0"), str(error.value)
+    # Its twin: with packets the same case flies.
+    table = formation.sweep(pentagon, [{"duration": 1, "network": {"loss": "bernoulli:0.1",
+                                                                   "broadcast_rate": 20}}],
+                            progress=False)
+    assert table.loc[0, "loss"] == "bernoulli:0.1"
