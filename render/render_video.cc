@@ -355,6 +355,11 @@ RenderStats RenderVideoFromCsv(const Fleet& fleet, const std::string& telemetry_
   return RenderReplay(fleet, FromCsv(telemetry_csv), options);
 }
 
+void ValidateRenderCsv(const Fleet& fleet, const std::string& telemetry_csv,
+                       const RenderOptions& options) {
+  PlanReplay(fleet, FromCsv(telemetry_csv), options);
+}
+
 namespace {
 
 RenderStats RenderReplay(const Fleet& fleet, const OpenTelemetry& open,

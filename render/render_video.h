@@ -77,6 +77,10 @@ RenderStats RenderVideo(const Fleet& fleet, const Telemetry& telemetry,
 // the frame being made need. The frames are those RenderVideo makes of ReadTelemetryCsv(path).
 RenderStats RenderVideoFromCsv(const Fleet& fleet, const std::string& telemetry_csv,
                                const RenderOptions& options);
+// The checks of RenderVideoFromCsv's first pass alone (InputError as it throws them), with no
+// file made: render runs them on the flight's telemetry before it writes any output.
+void ValidateRenderCsv(const Fleet& fleet, const std::string& telemetry_csv,
+                       const RenderOptions& options);
 
 // The checks of RenderVideo that need no telemetry (size, fps, the fleet, its offscreen
 // buffer): a command can make them before it flies or creates any folder.

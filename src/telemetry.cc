@@ -114,6 +114,16 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
   Write();
 }
 
+const std::string& TelemetryCsvWriter::Flush() {
+  if (!file_) throw InputError(what_ + " '" + path_ + "': cannot write it");
+  if (std::fflush(file_) != 0) {
+    const std::string reason = std::strerror(errno);
+    Discard();
+    throw InputError(what_ + " '" + path_ + "': cannot write it: " + reason);
+  }
+  return temporary_;
+}
+
 void TelemetryCsvWriter::Commit() {
   if (!file_) throw InputError(what_ + " '" + path_ + "': cannot write it");
   const bool flushed = std::fflush(file_) == 0 && !std::ferror(file_);

@@ -96,6 +96,9 @@ class TelemetryCsvWriter final : public TelemetrySink {
   TelemetryCsvWriter& operator=(const TelemetryCsvWriter&) = delete;
   void Begin(const TelemetryLayout& layout) override;
   void Add(const TelemetrySample& sample) override;
+  // Flushes the rows so far and returns the temporary file they are in, readable before Commit
+  // (render checks the telemetry before it writes any output).
+  const std::string& Flush();
   // Flushes, closes and renames; the CSV appears whole or not at all.
   void Commit();
   const std::string& path() const { return path_; }

@@ -312,6 +312,26 @@ TEST_F(CliTest, OrdinaryGripExitsZero) {
   EXPECT_EQ(outcome.output.find("MuJoCo"), std::string::npos) << outcome.output;
 }
 
+// A pair that starts 5 m from its slots with a divergence threshold of 1 m: its flight stops at
+// once, before render has two telemetry rows to film.
+TEST_F(CliTest, RenderOfAFlightTooShortToFilmExitsTwoAndLeavesNoOutputs) {
+  formation::testing::FleetXmlParts parts;
+  parts.custom += R"(<numeric name="formation/divergence_error" size="1" data="1"/>)";
+  std::ofstream(Path("short.xml")) << formation::testing::FleetXml(parts);
+  const std::vector<std::string> before = Contents();
+  const Outcome outcome = Formation("render --model " + Path("short.xml") +
+                                    " --fps 10 --width 160 --height 120 --out " +
+                                    Path("video/v.mp4"));
+  EXPECT_EQ(outcome.status, 2) << outcome.output;
+  EXPECT_NE(outcome.output.find("telemetry: "), std::string::npos) << outcome.output;
+  // Neither run.csv nor summary.json nor the video, nor their folder.
+  EXPECT_EQ(Contents(), before) << outcome.output;
+  // The twin: `run` flies the same fleet and writes both (exit 3, diverged).
+  const Outcome run = Formation("run --model " + Path("short.xml") + Outputs("short"));
+  EXPECT_EQ(run.status, 3) << run.output;
+  EXPECT_TRUE(fs::exists(Path("short.csv")) && fs::exists(Path("short.json")));
+}
+
 // The pentagon with `fields` in place of its formation/delay, in the test's folder (beside a copy
 // of drone.xml, which it includes).
 std::string PentagonWith(const fs::path& dir, const std::string& name, const std::string& fields) {
