@@ -46,12 +46,6 @@ const char* const kBoundColumns[] = {"d",
 
 std::atomic<std::int64_t> flights_flown{0};
 
-std::string KeyList() {
-  std::string list;
-  for (const char* key : kKeys) list += (list.empty() ? "" : ", ") + std::string(key);
-  return list;
-}
-
 double Number(const nlohmann::json& value, const std::string& what) {
   if (!value.is_number()) throw InputError(what + ": expected a number, got " + value.dump());
   return value.get<double>();
@@ -162,6 +156,12 @@ std::string CsvField(const nlohmann::json& value) {
 
 }  // namespace
 
+std::string SweepKeys() {
+  std::string list;
+  for (const char* key : kKeys) list += (list.empty() ? "" : ", ") + std::string(key);
+  return list;
+}
+
 std::string CaseId(const nlohmann::json& resolved) {
   nlohmann::json keys = resolved;
   keys.erase("id");
@@ -179,7 +179,7 @@ nlohmann::json ResolveCase(const nlohmann::json& overrides, const std::string& w
   }
   for (const auto& [key, value] : overrides.items()) {
     if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
-      throw InputError(what + ": unknown key '" + key + "' (expected " + KeyList() + ")");
+      throw InputError(what + ": unknown key '" + key + "' (expected " + SweepKeys() + ")");
     }
   }
   auto get = [&](const char* key) { return overrides.value(key, nlohmann::json()); };

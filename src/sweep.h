@@ -46,6 +46,9 @@ namespace formation {
 inline constexpr const char* kSweepDefaultModel = "models/pentagon5.xml";
 inline constexpr double kSweepDefaultDuration = 60.0;
 
+// The keys a case may override, in order: "model, gains, ..., bounds" (for messages and --help).
+std::string SweepKeys();
+
 // Checks the sweep and lists its resolved cases (with ids), in order. Loads every model once
 // to check the case against it. Throws InputError naming `what` (the file), the case and key;
 // two cases with the same parameters are refused.

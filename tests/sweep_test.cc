@@ -263,5 +263,23 @@ TEST_F(SweepTest, CommandRefusesABadSweepBeforeAnyOutput) {
   EXPECT_FALSE(fs::exists(dir_.string() + ".jsonl"));
 }
 
+// --help lists every key a case takes (it had left out network); a key it does not take is
+// refused naming the same list.
+TEST_F(SweepTest, HelpListsEveryKeyACaseTakes) {
+  const auto help = testing::Formation("sweep --help");
+  ASSERT_EQ(help.status, 0) << help.output;
+  for (const char* key : {"model", "gains", "gain_scale", "delay", "seed", "network", "duration",
+                          "bounds", "broadcast_rate, loss, jitter, links"}) {
+    EXPECT_NE(help.output.find(key), std::string::npos) << key << ": " << help.output;
+  }
+  EXPECT_THROW(ResolveCase({{"networks", nlohmann::json::object()}}, "x"), InputError);
+  try {
+    ResolveCase({{"networks", nlohmann::json::object()}}, "x");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(expected " + SweepKeys() + ")"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace formation

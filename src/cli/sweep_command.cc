@@ -45,8 +45,8 @@ void AddSweepCommand(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<SweepFlags>();
   sub->add_option("--sweep", f->sweep,
                   "Sweep JSON: {\"base\": {overrides}, \"grid\": {key: [values]}} or "
-                  "{\"base\", \"cases\": [{overrides}]}; keys model, gains, gain_scale, delay, "
-                  "seed, duration, bounds")
+                  "{\"base\", \"cases\": [{overrides}]}; keys " +
+                      SweepKeys() + " (network: {broadcast_rate, loss, jitter, links})")
       ->required();
   sub->add_option("--out", f->out, "Table CSV, one row per case")->capture_default_str();
   sub->add_option("--journal", f->journal,
