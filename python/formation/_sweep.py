@@ -5,9 +5,10 @@ The cases, their ids, the rows and the journal are the C++ library's (src/sweep.
 """
 
 import json
+import os
 
 from formation import _formation
-from formation import InputError, _Keywords, _model_path
+from formation import Fleet, InputError, _Keywords, _model_path
 
 
 def _fly_case_json(case_json):
@@ -15,13 +16,21 @@ def _fly_case_json(case_json):
     return _formation._run_sweep_case(case_json)
 
 
+def _model(model, keyword):
+    """A case's fleet file: a Fleet's source, or a path found as --model finds it (a shipped
+    fleet's name from any folder)."""
+    if isinstance(model, Fleet):
+        return model.source
+    return _formation._resolve_model_path(_model_path(model, keyword))
+
+
 def _overrides(overrides, keyword):
-    """A dict of overrides with a Fleet (or os.PathLike) as its model replaced by the path."""
+    """A dict of overrides with its model (a Fleet or a path) as the fleet file's path."""
     if not isinstance(overrides, dict):
         return overrides  # the C++ check names the case and what it expected
     out = dict(overrides)
-    if "model" in out and out["model"] is not None and not isinstance(out["model"], str):
-        out["model"] = _model_path(out["model"], f"{keyword}: model")
+    if out.get("model") is not None:
+        out["model"] = _model(out["model"], f"{keyword}: model")
     return out
 
 
@@ -31,21 +40,21 @@ def _base(base):
         return {}
     if isinstance(base, dict):
         return _overrides(base, "base")
-    try:
-        return {"model": _model_path(base)}
-    except InputError:
+    if not isinstance(base, (Fleet, str, os.PathLike)):
         raise InputError("base: expected a dict of overrides, a fleet file's path or a "
-                         f"formation.Fleet, got {base!r}") from None
+                         f"formation.Fleet, got {base!r}")
+    return {"model": _model(base, "base")}
 
 
 def expand_sweep(base, grid_or_cases):
     """The resolved cases (dicts with their "id") of a sweep, in order; InputError on a bad one."""
-    with _Keywords("formation.sweep", "base", "grid_or_cases", "network"):
+    with _Keywords("formation.sweep", "base", "grid_or_cases", "network",
+                   flags={"--model": "model"}):
         sweep = {"base": _base(base)}
         if isinstance(grid_or_cases, dict):
             grid = dict(grid_or_cases)
             if isinstance(grid.get("model"), (list, tuple)):
-                grid["model"] = [_overrides({"model": m}, "grid")["model"] for m in grid["model"]]
+                grid["model"] = [_model(m, "grid: model") for m in grid["model"]]
             sweep["grid"] = grid
         else:
             sweep["cases"] = [_overrides(c, f"case {i}") for i, c in enumerate(grid_or_cases)]
@@ -56,8 +65,9 @@ def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=Tru
     """Flies every case of a sweep -> pandas DataFrame, one row per case, in case order.
 
     base:           a fleet (a Fleet or its file's path: every case flies it), or a dict of
-                    overrides applied to every case: model (a Fleet or a fleet file, default
-                    models/pentagon5.xml; so may a case's model be), gains ("k1,k2,k3,k4" or 4 numbers), gain_scale,
+                    overrides applied to every case: model (a Fleet or a fleet file, found as
+                    --model finds it; default models/pentagon5.xml; so may a case's model
+                    be), gains ("k1,k2,k3,k4" or 4 numbers), gain_scale,
                     delay (a law), seed (of a random: delay law), network (a dict with any of
                     broadcast_rate, loss, jitter, links: the flags --broadcast-rate, --loss,
                     --jitter, --links), duration [s] (default 60), bounds (True: also the

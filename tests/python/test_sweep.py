@@ -1,6 +1,7 @@
 """formation.sweep on local cores: rows = the C++ sweep's, threads = serial, resumption."""
 
 import json
+import os
 
 import pytest
 
@@ -103,7 +104,7 @@ def test_a_progress_callback_returning_false_stops_the_sweep(pentagon, tmp_path)
     assert len(table) == 4
 
 
-def test_a_sweep_takes_a_path_or_a_fleet_as_its_base(pentagon):
+def test_a_sweep_takes_a_path_or_a_fleet_as_its_base(pentagon, tmp_path):
     # The issue's case: sweep("models/pentagon5.xml", cases), and the same with a Fleet.
     cases = [{"duration": 1}, {"duration": 1, "delay": "const:0.1"}]
     by_dict = formation.sweep({"model": pentagon}, cases, threads=1, progress=False)
@@ -115,6 +116,17 @@ def test_a_sweep_takes_a_path_or_a_fleet_as_its_base(pentagon):
     # A case's model may be a Fleet too.
     one = formation.sweep({}, [{"model": fleet, "duration": 1}], threads=1, progress=False)
     assert one.loc[0, "id"] == by_dict.loc[0, "id"]
+    # A shipped fleet's name is found from any folder, as --model finds it.
+    cwd = os.getcwd()
+    try:
+        os.chdir(tmp_path)
+        by_name = formation.sweep("models/pentagon5.xml", cases, threads=1, progress=False)
+    finally:
+        os.chdir(cwd)
+    assert list(by_name["model"]) == [fleet.source] * 2
+    assert list(by_name["formation_error_m"]) == list(by_dict["formation_error_m"])
+    with pytest.raises(formation.InputError, match="^model 'nowhere.xml': no such fleet file"):
+        formation.sweep("nowhere.xml", cases, progress=False)
     # The twin: a base that is none of these is refused by its keyword.
     with pytest.raises(formation.InputError, match="^base: expected a dict of overrides, a fleet"):
         formation.sweep(5, cases, progress=False)
