@@ -319,9 +319,9 @@ TEST_F(CliTest, RenderOfAFlightTooShortToFilmExitsTwoAndLeavesNoOutputs) {
   parts.custom += R"(<numeric name="formation/divergence_error" size="1" data="1"/>)";
   std::ofstream(Path("short.xml")) << formation::testing::FleetXml(parts);
   const std::vector<std::string> before = Contents();
-  const Outcome outcome = Formation("render --model " + Path("short.xml") +
-                                    " --fps 10 --width 160 --height 120 --out " +
-                                    Path("video/v.mp4"));
+  const Outcome outcome =
+      Formation("render --model " + Path("short.xml") +
+                " --fps 10 --width 160 --height 120 --out " + Path("video/v.mp4"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("telemetry: "), std::string::npos) << outcome.output;
   // Neither run.csv nor summary.json nor the video, nor their folder.
