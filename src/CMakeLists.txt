@@ -29,6 +29,7 @@ add_library(formation_core
   flight/protocol.cc
   flight/protocol_stage.cc
   flight/record.cc
+  flight/scenario.cc
   flight/sense.cc
   flight/simulation.cc
   flight/telemetry.cc

@@ -42,7 +42,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--telemetry", flags->telemetry, "Telemetry CSV (default: run.csv beside --out)");
   sub->add_option("--summary", flags->summary, "Summary JSON (default: summary.json beside --out)");
   commands.Add(sub, [flags] {
-    const Fleet fleet = LoadFleet(ResolveModelPath(flags->flight.model));
+    const Fleet fleet = LoadScenarioFleet(flags->flight.scenario);
     const SimulationOptions options = ToSimulationOptions(flags->flight);
     RenderOptions render;
     render.out_path = flags->out;
@@ -68,6 +68,9 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     const RunSummary result = Simulate(fleet, options, csv);
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
     if (result.diverged) render.duration = 0;
+    // A telemetry that cannot be filmed (a flight that stopped before two samples or one frame)
+    // exits 2 before either output is written.
+    ValidateRenderCsv(fleet, csv.Flush(), render);
     WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
     RenderVideoFromCsv(fleet, telemetry, render);

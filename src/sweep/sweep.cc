@@ -22,6 +22,7 @@
 #include "base/parse.h"
 #include "fleet/gains.h"
 #include "flight/metrics.h"
+#include "flight/scenario.h"
 #include "flight/simulation.h"
 #include "network/link.h"
 #include "network/network.h"
@@ -44,12 +45,6 @@ const char* const kBoundColumns[] = {"d",
                                      "analysis_status"};
 
 std::atomic<std::int64_t> flights_flown{0};
-
-std::string KeyList() {
-  std::string list;
-  for (const char* key : kKeys) list += (list.empty() ? "" : ", ") + std::string(key);
-  return list;
-}
 
 double Number(const nlohmann::json& value, const std::string& what) {
   if (!value.is_number()) throw InputError(what + ": expected a number, got " + value.dump());
@@ -114,26 +109,37 @@ nlohmann::json CaseNetwork(const nlohmann::json& network, const std::string& wha
   return out;
 }
 
-// What a resolved case flies with this fleet.
+// A resolved case's scenario (scenario.h): its model, delay law (seeded) and network keys.
+Scenario CaseScenario(const nlohmann::json& c, const Fleet& fleet, const std::string& what) {
+  Scenario scenario;
+  scenario.model = c["model"].get<std::string>();
+  scenario.delay = c["delay"].is_null() ? fleet.delay.spec() : c["delay"].get<std::string>();
+  if (!c["seed"].is_null()) {
+    scenario.delay = SeededDelay(scenario.delay, c["seed"].get<std::uint64_t>(), what);
+  }
+  ParseDelayLaw(scenario.delay, what + ": delay");  // named by the case's key, not --delay
+  if (c.contains("network")) {
+    const nlohmann::json& network = c["network"];
+    scenario.broadcast_rate_hz = network.value("broadcast_rate", -1.0);
+    scenario.loss = network.value("loss", "");
+    scenario.jitter = network.value("jitter", "");
+    scenario.links = network.value("links", "");
+  }
+  return scenario;
+}
+
+// What a resolved case flies with this fleet: its scenario, with the gains (array or text, then
+// times gain_scale) that only a sweep has.
 SimulationOptions CaseOptions(const nlohmann::json& c, const Fleet& fleet,
                               const std::string& what) {
-  SimulationOptions options;
-  options.duration_s = c["duration"].get<double>();
+  SimulationOptions options =
+      ScenarioOptions(CaseScenario(c, fleet, what), c["duration"].get<double>());
   Gains gains = c["gains"].is_null() ? fleet.gains : CaseGains(c["gains"], what + ": gains");
   if (!c["gain_scale"].is_null()) {
     const double s = c["gain_scale"].get<double>();
     gains = Gains{gains.k1 * s, gains.k2 * s, gains.k3 * s, gains.k4 * s};
   }
   options.gains = gains;
-  std::string delay = c["delay"].is_null() ? fleet.delay.spec() : c["delay"].get<std::string>();
-  if (!c["seed"].is_null()) delay = SeededDelay(delay, c["seed"].get<std::uint64_t>(), what);
-  options.delay = ParseDelayLaw(delay, what + ": delay");
-  if (c.contains("network")) {
-    const nlohmann::json& network = c["network"];
-    ParseNetworkOptions(network.value("broadcast_rate", -1.0), network.value("loss", ""),
-                        network.value("jitter", ""), options);
-    if (network.contains("links")) options.links = network["links"].get<std::string>();
-  }
   return options;
 }
 
@@ -149,6 +155,12 @@ std::string CsvField(const nlohmann::json& value) {
 }
 
 }  // namespace
+
+std::string SweepKeys() {
+  std::string list;
+  for (const char* key : kKeys) list += (list.empty() ? "" : ", ") + std::string(key);
+  return list;
+}
 
 std::string CaseId(const nlohmann::json& resolved) {
   nlohmann::json keys = resolved;
@@ -167,7 +179,7 @@ nlohmann::json ResolveCase(const nlohmann::json& overrides, const std::string& w
   }
   for (const auto& [key, value] : overrides.items()) {
     if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
-      throw InputError(what + ": unknown key '" + key + "' (expected " + KeyList() + ")");
+      throw InputError(what + ": unknown key '" + key + "' (expected " + SweepKeys() + ")");
     }
   }
   auto get = [&](const char* key) { return overrides.value(key, nlohmann::json()); };
