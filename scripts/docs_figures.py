@@ -18,11 +18,23 @@ committed text, unless --all is given; --figures NAMES limits either to some blo
 (`--all --figures fleet-table` recomputes every fleet's row, swarm500's included: about 13 CPU-minutes).
 To quote a new figure: add a block to the doc and one Figure(...) line here; `ctest -R
 docs_figures` then keeps it true.
+
+What "the same" means: the text between numbers must match exactly, and each number must be
+within a relative tolerance of RELATIVE_TOLERANCE (1e-9) of the committed one, or within
+ABSOLUTE_FLOOR (1e-14) for values near 0 (LAPACK's zero is a few 1e-16). A number is a decimal
+standing alone, optionally signed: -0.1520, 36.76, 1e-9, 0.05108827932357228; digits inside a
+word (pentagon5, d3, k1, ring20.xml, sin2) or a dotted run (2.2.2) are text. Why: OpenBLAS picks
+its kernels by CPU (OPENBLAS_CORETYPE), so a 17-digit eigenvalue from LAPACK changes in its last
+bits from one machine to the next (issue 28); a change a reader can see, in a table's 4 digits or
+in the first 9 digits of a JSON number, still fails. The rewrite mode keeps a committed block
+that matches within the tolerance, so the docs do not churn from machine to machine.
 """
 
 import argparse
+import contextlib
 import dataclasses
 import difflib
+import io
 import json
 import os
 import re
@@ -35,6 +47,43 @@ from typing import Callable, List, Optional
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BEGIN = re.compile(r"^<!-- docs_figures: (\S+) -->\n", re.M)
 END = "<!-- /docs_figures -->"
+
+# Numbers in a block are compared within these (the docstring says why); the rest exactly.
+RELATIVE_TOLERANCE = 1e-9
+ABSOLUTE_FLOOR = 1e-14
+# A decimal not joined to a word or a dot on either side: pentagon5, d3, 2.2.2 stay text.
+NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+
+
+def split_numbers(text: str):
+    """(the text with each number replaced by a marker, the numbers as floats)."""
+    numbers = [float(m.group()) for m in NUMBER.finditer(text)]
+    return NUMBER.sub("\0", text), numbers
+
+
+def close(a: float, b: float) -> bool:
+    return abs(a - b) <= max(RELATIVE_TOLERANCE * max(abs(a), abs(b)), ABSOLUTE_FLOOR)
+
+
+def difference(committed: str, made: str) -> str:
+    """What makes two blocks different figures, in one line."""
+    committed_text, committed_numbers = split_numbers(committed)
+    made_text, made_numbers = split_numbers(made)
+    if committed_text != made_text:
+        return "the text differs (numbers aside)"
+    a, b = next((a, b) for a, b in zip(committed_numbers, made_numbers) if not close(a, b))
+    return (f"{a!r} (committed) vs {b!r} (from the tool): beyond the relative tolerance "
+            f"{RELATIVE_TOLERANCE:g}")
+
+
+def same_figure(committed: str, made: str) -> bool:
+    """Whether two blocks are the same figure: equal text, numbers within the tolerance."""
+    if committed == made:
+        return True
+    committed_text, committed_numbers = split_numbers(committed)
+    made_text, made_numbers = split_numbers(made)
+    return committed_text == made_text and all(
+        close(a, b) for a, b in zip(committed_numbers, made_numbers))
 
 
 class Tool:
@@ -359,13 +408,14 @@ def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) 
                 continue
             made = (figure.make(tool, committed, all_figures) if figure.partial
                     else figure.make(tool))
-            if made != committed:
+            if not same_figure(committed, made):
                 matched = False
                 if check:
                     sys.stdout.writelines(difflib.unified_diff(
                         committed.splitlines(True), made.splitlines(True),
                         f"{doc} ({figure.name}, committed)",
                         f"{doc} ({figure.name}, from the tool)"))
+                    print(f"docs_figures: {doc} ({figure.name}): {difference(committed, made)}")
                 replacements.append((start, end, made))
         new_text = text
         for start, end, made in sorted(replacements, reverse=True):
@@ -378,22 +428,74 @@ def update(tool: Tool, check: bool, all_figures: bool, root: str, figures=None) 
     return matched
 
 
+# Pairs of blocks the comparison must tell apart (False) or take as the same figure (True).
+COMPARISON_CASES = [
+    ("pentagon5: 0.5 s", "pentagon6: 0.5 s", False),  # digits in a word are text
+    ("gains k1 k2 on d3", "gains k1 k3 on d3", False),
+    ("models/ring20.xml sin2:0.15", "models/ring21.xml sin2:0.15", False),
+    ("MuJoCo 2.2.2", "MuJoCo 2.2.3", False),  # a dotted run is text
+    ("abscissa 0.1294810882413781,", "abscissa 0.129481088241378,", True),  # last bits
+    ("abscissa 0.1294810882413781,", "abscissa 0.1294811,", False),
+    ("617.2612345678901 s", "617.2612345678789 s", True),  # 2e-14 relative, far above the floor
+    ("-0.1520 and 0.4086 s", "-0.1520 and 0.4087 s", False),  # a table's 4th digit
+    ("+0.1195 (unstable)", "-0.1195 (unstable)", False),
+    ("root at -1e-17", "root at 2e-17", True),  # the absolute floor near 0
+    ("10 SDPs", "10 SDPs, 1 more", False),
+]
+
+
+def relative_change(block: str, relative: float) -> str:
+    """The block with its longest number scaled by (1 + relative)."""
+    m = max(NUMBER.finditer(block), key=lambda m: len(m.group()))
+    changed = repr(float(m.group()) * (1 + relative))
+    if changed == m.group():
+        sys.exit(f"docs_figures: --self-test: {relative:g} does not change {m.group()}")
+    return block[:m.start()] + changed + block[m.end():]
+
+
 def self_test(tool: Tool) -> None:
-    """The check's twin: a copy of the docs with one figure changed must fail the check."""
+    """The check's twins, on a copy of the docs: a changed figure fails the check; a 17-digit
+    number changed in its last digits (1e-14 relative, as another CPU's kernel prints it) passes
+    and is not rewritten, changed by 1e-6 relative it fails; digits in a word are text."""
+    for committed, made, same in COMPARISON_CASES:
+        if same_figure(committed, made) != same:
+            sys.exit(f"docs_figures: --self-test: {committed!r} vs {made!r} should "
+                     f"{'match' if same else 'differ'}")
     with tempfile.TemporaryDirectory() as copy:
         for figure in FIGURES:
             os.makedirs(os.path.join(copy, os.path.dirname(figure.doc)), exist_ok=True)
             text = open(os.path.join(ROOT, figure.doc)).read()
             open(os.path.join(copy, figure.doc), "w").write(text)
+
+        def edit(figure: Figure, change: Callable[[str], str]) -> str:
+            """Writes the copy's doc with the figure's committed block changed; returns it."""
+            text = open(os.path.join(ROOT, figure.doc)).read()
+            name, start, end = next(b for b in blocks(text, figure.doc) if b[0] == figure.name)
+            edited = text[:start] + change(text[start:end]) + text[end:]
+            open(os.path.join(copy, figure.doc), "w").write(edited)
+            return edited
+
+        def check(figure: Figure) -> bool:
+            with contextlib.redirect_stdout(io.StringIO()):  # the diff of an expected failure
+                return update(tool, check=True, all_figures=False, root=copy, figures=[figure])
+
         first = FIGURES[0]
-        path = os.path.join(copy, first.doc)
-        text = open(path).read()
-        name, start, end = next(b for b in blocks(text, first.doc) if b[0] == first.name)
-        stale = re.sub(r"\d", lambda m: str((int(m.group()) + 1) % 10), text[start:end], 1)
-        open(path, "w").write(text[:start] + stale + text[end:])
-        if update(tool, check=True, all_figures=False, root=copy, figures=[first]):
+        edit(first, lambda b: re.sub(r"\d", lambda m: str((int(m.group()) + 1) % 10), b, 1))
+        if check(first):
             sys.exit("docs_figures: --self-test: a changed figure passed the check")
-    print("docs_figures: --self-test: a changed figure is caught")
+        # A JSON number from LAPACK's arithmetic, quoted in full (17 digits).
+        json_figure = next(f for f in FIGURES if f.name == "paper-gains-analyze")
+        last_bits = edit(json_figure, lambda b: relative_change(b, 1e-14))
+        if not check(json_figure):
+            sys.exit("docs_figures: --self-test: a change in the last digits failed the check")
+        update(tool, check=False, all_figures=False, root=copy, figures=[json_figure])
+        if open(os.path.join(copy, json_figure.doc)).read() != last_bits:
+            sys.exit("docs_figures: --self-test: a block within the tolerance was rewritten")
+        edit(json_figure, lambda b: relative_change(b, 1e-6))
+        if check(json_figure):
+            sys.exit("docs_figures: --self-test: a change of 1e-6 passed the check")
+    print("docs_figures: --self-test: a changed figure and a number off by 1e-6 are caught; "
+          "a change in the last digits (1e-14) passes and is kept")
 
 
 def main() -> None:
