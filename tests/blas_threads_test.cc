@@ -2,7 +2,10 @@
 
 #include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <strings.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "analysis/tmax.h"
@@ -41,6 +44,22 @@ TEST(BlasThreadsTest, AnotherThreadCountIsSeenAndPinnedBack) {
   EXPECT_EQ(ThreadsAsked(2), MultiThreadedFlavour() ? 2 : 1);
   EXPECT_TRUE(PinBlasThreads());
   EXPECT_EQ(BlasThreads(), 1);
+}
+
+// The kernel variants of tests/CMakeLists.txt (label blas) set OPENBLAS_CORETYPE: OpenBLAS must
+// run that kernel, for OpenBLAS silently falls back to the CPU's own on a name it does not know
+// (the variant blas_unknown_kernel_is_seen shows this test fails then).
+TEST(BlasThreadsTest, RunsTheKernelThatOpenBlasCoreTypeForces) {
+  const std::string core = BlasCore();
+  ASSERT_FALSE(core.empty()) << "the system BLAS is not OpenBLAS: " << BlasLibrary();
+  const char* forced = std::getenv("OPENBLAS_CORETYPE");
+  if (forced == nullptr || *forced == '\0') {
+    std::printf("OpenBLAS kernel: %s (the CPU's default)\n", core.c_str());
+    return;
+  }
+  std::printf("OpenBLAS kernel: %s (OPENBLAS_CORETYPE=%s)\n", core.c_str(), forced);
+  EXPECT_EQ(strcasecmp(core.c_str(), forced), 0)
+      << "OPENBLAS_CORETYPE=" << forced << " runs " << core;
 }
 
 }  // namespace

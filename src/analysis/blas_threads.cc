@@ -35,6 +35,12 @@ std::string BlasLibrary() {
   return path;
 }
 
+std::string BlasCore() {
+  static const auto get = Lookup<const char* (*)()>("openblas_get_corename");
+  const char* core = get == nullptr ? nullptr : get();
+  return core == nullptr ? "" : core;
+}
+
 int BlasThreads() {
   static const auto get = Lookup<int (*)()>("openblas_get_num_threads");
   return get == nullptr ? 0 : get();

@@ -20,6 +20,10 @@ bool PinBlasThreads();
 // openblas_get_num_threads(), or 0 when the BLAS is not OpenBLAS.
 int BlasThreads();
 
+// openblas_get_corename(): the CPU kernel OpenBLAS picked (or OPENBLAS_CORETYPE forced), e.g.
+// "Haswell"; "" when the BLAS is not OpenBLAS.
+std::string BlasCore();
+
 // The file the process's dgemm_ comes from, symlinks resolved (benchmarks print it); "" if none.
 std::string BlasLibrary();
 
