@@ -70,6 +70,67 @@ add_test(NAME docs_figures_catches_a_changed_figure
                  --build ${PROJECT_BINARY_DIR})
 set_tests_properties(docs_figures docs_figures_catches_a_changed_figure PROPERTIES TIMEOUT 600)
 
+# Issue 28, kernel variants (label blas): OpenBLAS picks its kernels by CPU, so the last bits of
+# LAPACK, CSDP and Ipopt arithmetic change from machine to machine. The fast analysis tests and
+# the docs check's analysis figures run again with OPENBLAS_CORETYPE forced to kernels that are
+# not the development machine's default (an AMD EPYC with AVX-512: Cooperlake). Haswell prints
+# the docs' committed bits, Sandybridge others again. About 35 CPU-seconds per kernel; the long
+# analyses (fleet-table's ring20 row, swarms) and the flights are left to the plain suite. A
+# kernel whose instructions /proc/cpuinfo lacks is skipped; blas_threads_test's check fails if
+# OpenBLAS ignores the forced name, and its twin forces a name it does not know.
+set(FORMATION_BLAS_KERNELS "Haswell;Sandybridge" CACHE STRING
+    "OpenBLAS kernels (OPENBLAS_CORETYPE) that the blas-labelled test variants force")
+if(NOT FORMATION_SANITIZE AND FORMATION_BLAS_KERNELS)
+  set(formation_cpuinfo "")
+  if(EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo formation_cpuinfo)
+  endif()
+  # gtest binary and filter (a whole binary is "*"); the filters leave out the slow cases.
+  set(formation_blas_tests
+      "sdp_test|*" "analyze_test|*" "closed_loop_test|*" "delay_margin_test|*"
+      "small_gain_test|*" "delay_verdict_test|*" "blas_threads_test|*"
+      "lmi_test|-TmaxTest.ChangeOfBasisDoesNotChangeTmax"
+      "network_certificate_test|-*StructuredScalingCertifiesWhatTheUniformWorstCaseCannot"
+      "gain_design_test|DesignNlpTest.*:GainDesignTest.DesignBeatsItsStartAndReportsTheCertifiedNumber:GainDesignTest.JsonHasTheDocumentedKeys")
+  # The docs' figures from LAPACK and CSDP: 17-digit JSON eigenvalues, 4-digit T_max tables.
+  set(formation_blas_figures
+      default-analyze,lossy-analyze,paper-gains-analyze,long-rings,ring20-hand-picked)
+  foreach(kernel ${FORMATION_BLAS_KERNELS})
+    string(TOLOWER ${kernel} kernel_lower)
+    set(needs "")
+    if(kernel_lower MATCHES "^(haswell|zen)$")
+      set(needs avx2)
+    elseif(kernel_lower MATCHES "^(sandybridge)$")
+      set(needs avx)
+    elseif(kernel_lower MATCHES "^(skylakex|cooperlake)$")
+      set(needs avx512f)
+    endif()
+    if(needs AND formation_cpuinfo AND NOT formation_cpuinfo MATCHES " ${needs} ")
+      message(STATUS "OpenBLAS kernel ${kernel}: this CPU has no ${needs}, no blas_${kernel} tests")
+      continue()
+    endif()
+    set(names "")
+    foreach(entry ${formation_blas_tests})
+      string(REPLACE "|" ";" entry "${entry}")
+      list(GET entry 0 binary)
+      list(GET entry 1 filter)
+      add_test(NAME blas_${kernel}_${binary} COMMAND ${binary} --gtest_filter=${filter})
+      list(APPEND names blas_${kernel}_${binary})
+    endforeach()
+    add_test(NAME blas_${kernel}_docs_figures
+             COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_figures.py --check
+                     --figures ${formation_blas_figures} --build ${PROJECT_BINARY_DIR})
+    list(APPEND names blas_${kernel}_docs_figures)
+    set_tests_properties(${names} PROPERTIES ENVIRONMENT OPENBLAS_CORETYPE=${kernel}
+                         LABELS blas TIMEOUT 300)
+  endforeach()
+  # Twin of the forced-kernel check: OpenBLAS runs its default on an unknown name, and it fails.
+  add_test(NAME blas_unknown_kernel_is_seen COMMAND blas_threads_test
+           --gtest_filter=BlasThreadsTest.RunsTheKernelThatOpenBlasCoreTypeForces)
+  set_tests_properties(blas_unknown_kernel_is_seen PROPERTIES
+                       ENVIRONMENT OPENBLAS_CORETYPE=NoSuchKernel LABELS blas WILL_FAIL TRUE)
+endif()
+
 # MuJoCo's own loader opens every shipped fleet with its <include file="drone.xml"/>
 # (mujoco-testxml of libmujoco-samples: load, save, reload, compare). It exits 0 even when the
 # load fails, so the test passes only on its comparison line and fails on any error. Twin: a
