@@ -58,8 +58,9 @@ formation_add_test(sweep_test LIBS formation_sweep nlohmann_json::nlohmann_json)
 add_dependencies(sweep_test formation)
 
 # Docs that cannot drift: every figure README.md, models/README.md and docs/ quote from the tool
-# is what build/formation prints now (scripts/docs_figures.py lists them), and its twin shows that
-# a changed figure fails that check.
+# is what build/formation prints now (scripts/docs_figures.py lists them; numbers within 1e-9
+# relative, for LAPACK's last bits follow the CPU), and its twin shows that a changed figure, or a
+# number off by 1e-6, fails that check.
 # Debian's interpreter (the script needs only the standard library).
 find_program(FORMATION_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME docs_figures
@@ -74,7 +75,7 @@ set_tests_properties(docs_figures docs_figures_catches_a_changed_figure PROPERTI
 # LAPACK, CSDP and Ipopt arithmetic change from machine to machine. The fast analysis tests and
 # the docs check's analysis figures run again with OPENBLAS_CORETYPE forced to kernels that are
 # not the development machine's default (an AMD EPYC with AVX-512: Cooperlake). Haswell prints
-# the docs' committed bits, Sandybridge others again. About 35 CPU-seconds per kernel; the long
+# the docs' committed bits, Sandybridge others again. About 30 CPU-seconds per kernel; the long
 # analyses (fleet-table's ring20 row, swarms) and the flights are left to the plain suite. A
 # kernel whose instructions /proc/cpuinfo lacks is skipped; blas_threads_test's check fails if
 # OpenBLAS ignores the forced name, and its twin forces a name it does not know.

@@ -366,6 +366,7 @@ TEST(GainDesignTest, SmallGainDesignCertifiesAtLeastItsStart) {
   EXPECT_LE(r.certificate.small_gain.t_max_s, r.certificate.exact_margin.tau_s);
   const SmallGainResult again = SmallGainTmax(topology, r.gains);  // the reported gains
   EXPECT_EQ(again.status, SmallGainStatus::kCertified);
+  // Exact: the same computation in the same process, hence on the same OpenBLAS kernel.
   EXPECT_EQ(again.t_max_s, r.certificate.small_gain.t_max_s);
   for (double k : r.gains.AsArray()) {
     EXPECT_EQ(RoundToSignificant(k, 4, o.bounds.lo, o.bounds.hi), k);

@@ -152,6 +152,7 @@ def test_analyze_is_analyze_json(pentagon, formation_cli, tmp_path):
     assert completed.returncode == 0, completed.stderr
     cli = json.loads(completed.stdout)
     ours = formation.analyze(model=pentagon, bounds=["smallgain", "exact"])
+    # Exact: the same code on the same OpenBLAS kernel (the CLI inherits OPENBLAS_CORETYPE).
     for key in ("exact_margin_s", "smallgain_tmax_s", "spectral_abscissa", "status", "verdict"):
         assert ours[key] == cli[key]
 
