@@ -31,12 +31,12 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/build-asan/lsan.supp:print_suppressions=0}
 start=$(date +%s)
-# Left out, because the Release suite runs them and they spend their time in long flights or
-# solves whose code the small fleets exercise here too (each 3 to 5 times slower instrumented):
-# - the 20-drone ring's Theorem 1 solve (48 s in Release; past the ctest timeout with ASan);
-# - every 100-drone flight or certificate (physics_theory_test's Swarm*, fleets_test's swarm100);
-# - the hexagon's full LMI analysis and design through the CLI (the pentagon's run here);
-# - the docs checks, which compare text that the tool prints (docs_figures, docs_paths).
+# Left out: the long checks of the Release suite (scripts/long_tests.regex: the 100-drone flights
+# and certificates, the hexagon's LMIs through the CLI, the docs' figures), whose code the small
+# fleets exercise here too (each 3 to 5 times slower instrumented), the docs' paths (a text
+# check), and the 20-drone ring's Theorem 1 solve (48 s in Release; past the ctest timeout with
+# ASan).
+long=$(<scripts/long_tests.regex)
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E 'ShippedGainsAreCertifiedForTheirOwnDelayLaw/ring20|PhysicsTheoryTest.Swarm|/swarm100|FleetsCliTest.(Analyze|Design)TakesTheFileUnchanged/hexagon6|^docs_' "$@"
+  -E "$long|^docs_|ShippedGainsAreCertifiedForTheirOwnDelayLaw/ring20" "$@"
 echo "sanitize.sh: tests passed under ASan+UBSan in $(( $(date +%s) - start )) s"

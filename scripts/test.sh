@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Set up, build and run every test. This is the README's test command and what CI runs:
-#   1. the suite (build/, Release);
+#   1. the suite (build/, Release): the plain suite, then the long checks, each of whose tests
+#      takes ten seconds or more (scripts/long_tests.regex: the 100-drone flights and
+#      certificates, the hexagon's LMIs through the CLI, the docs' figures, the analysis again
+#      under forced OpenBLAS kernels);
 #   2. the same suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/), less the
 #      long flights and solves that step 1 runs (scripts/sanitize.sh says which);
 #   3. the parsers fuzzer for FORMATION_FUZZ_SECONDS (default 60) from tests/fuzz/corpus.
@@ -18,8 +21,11 @@ lap "setup"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 lap "the Release build"
-ctest --test-dir build --output-on-failure -j2
-lap "the Release suite"
+long=$(<scripts/long_tests.regex)
+ctest --test-dir build --output-on-failure -j2 -E "$long"
+lap "the plain suite"
+ctest --test-dir build --output-on-failure -j2 -R "$long"
+lap "the long checks (Release only)"
 if [[ ${FORMATION_QUICK:-0} == 1 ]]; then exit 0; fi
 bash scripts/sanitize.sh
 lap "the ASan+UBSan build and suite"

@@ -7,14 +7,6 @@ target_link_libraries(formation_mujoco_guard PUBLIC mujoco::mujoco GTest::gtest 
                       nlohmann_json::nlohmann_json)
 # The shared helpers: #include "support/....h".
 target_include_directories(formation_mujoco_guard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The heavy headers nearly every test includes, parsed once for all of them (REUSE_FROM below;
-# the definitions match the tests' so that GCC accepts the header).
-target_compile_definitions(formation_mujoco_guard PRIVATE
-  FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FORMATION_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_precompile_headers(formation_mujoco_guard PRIVATE
-  <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp> <mujoco/mujoco.h>
-  <cmath> <filesystem> <fstream> <map> <sstream> <string> <vector>)
 
 # formation_add_test(FOLDER/NAME LIBS lib... [COST c]): the test binary NAME of FOLDER/NAME.cc, one
 # per module, in the folder of the module it tests (src/FOLDER); run by CTest. COST: ctest -j2
@@ -26,7 +18,17 @@ function(formation_add_test path)
   endif()
   get_filename_component(name ${path} NAME)
   add_executable(${name} ${path}.cc)
-  target_precompile_headers(${name} REUSE_FROM formation_mujoco_guard)
+  # The heavy headers nearly every test includes, parsed once for all of them: the first test
+  # precompiles them and the others reuse its header (same flags: executables, -fPIE).
+  get_property(pch_owner GLOBAL PROPERTY FORMATION_TEST_PCH_OWNER)
+  if(pch_owner)
+    target_precompile_headers(${name} REUSE_FROM ${pch_owner})
+  else()
+    target_precompile_headers(${name} PRIVATE
+      <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp> <mujoco/mujoco.h>
+      <cmath> <filesystem> <fstream> <map> <sstream> <string> <vector>)
+    set_property(GLOBAL PROPERTY FORMATION_TEST_PCH_OWNER ${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} formation_mujoco_guard GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -37,7 +37,7 @@ TEST(DemandTest, HoldingConditionPassesAndEvaluatesNoValue) {
 TEST(DemandTest, BrokenConditionThrowsWithTheConditionAndValues) {
   const std::string message = FailureOf(-1, 5);
   EXPECT_TRUE(Contains(message, "FORMATION_DEMAND failed: k >= 0 && k < published"));
-  EXPECT_TRUE(Contains(message, "tests/demand_test.cc:"));
+  EXPECT_TRUE(Contains(message, "tests/base/demand_test.cc:"));
   EXPECT_TRUE(Contains(message, "[k, published = -1, 5]"));
   EXPECT_THROW(FORMATION_DEMAND(false), DemandError);
   EXPECT_THROW(FORMATION_DEMAND(false), std::logic_error);
@@ -56,7 +56,7 @@ TEST(DemandTest, LibraryPreconditionsAreArmedInThisBuild) {
     MapToActuators({0, 0}, BodyState{}, -1.5, 0.3, 1.0);
     ADD_FAILURE() << "a negative mass was accepted";
   } catch (const DemandError& error) {
-    EXPECT_TRUE(Contains(std::string(error.what()), "src/actuation.cc"));
+    EXPECT_TRUE(Contains(std::string(error.what()), "src/flight/actuation.cc"));
     EXPECT_TRUE(Contains(std::string(error.what()), "= -1.5, 0.3, 1]"));
   }
 }
