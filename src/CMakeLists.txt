@@ -9,6 +9,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FORMATION_DRONE
 add_library(formation_core
   base/atomic_file.cc
   base/demand.cc
+  base/format.cc
   base/output_paths.cc
   base/parse.cc
   fleet/drone_colours.cc

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/errors.h"
+#include "base/format.h"
 #include "flight/continuous_reading.h"
 #include "flight/packet_network.h"
 
@@ -14,12 +15,6 @@ namespace {
 // The delay history's memory limit: a delay law whose reach over the flight needs more is
 // refused (--delay) instead of failing in the allocator.
 constexpr double kMaxHistoryBytes = 256.0 * (1 << 20);
-
-std::string FormatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
 
 }  // namespace
 

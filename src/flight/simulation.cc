@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "base/format.h"
 #include "fleet/gains.h"
 #include "flight/flight_loop.h"
 #include "network/link.h"
@@ -18,12 +19,6 @@ namespace formation {
 namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
-
-std::string FormatNumber(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
 
 void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
   if (!(options.duration_s > 0) || !(options.duration_s <= kMaxDurationS)) {
