@@ -41,6 +41,7 @@ add_library(formation_analysis STATIC
   blas_threads.cc
   delay_margin.cc
   dense_eigen.cc
+  eigen_solvers.cc
   delay_system.cc
   delay_verdict.cc
   network_certificate.cc

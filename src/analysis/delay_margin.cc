@@ -1,7 +1,6 @@
 #include "analysis/delay_margin.h"
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "analysis/dense_eigen.h"
+#include "analysis/eigen_solvers.h"
 #include "base/demand.h"
 
 namespace formation {
@@ -47,7 +47,7 @@ Eigen::VectorXcd StateSpaceMu(const DelaySystem& system, double omega) {
     t -= system.A.cast<Complex>();
     const Eigen::MatrixXcd m = t.partialPivLu().solve(system.B.cast<Complex>());
     if (m.allFinite() || attempt == 3) {
-      return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues();
+      return EigenEigenvalues(m);
     }
     omega *= 1.0 + 1e-9;  // j omega is an eigenvalue of A: step off it
   }
@@ -315,7 +315,7 @@ Eigen::VectorXcd PseudospectralRoots(const DelaySystem& system, double tau, int 
   if (!(tau >= 0.0) || nodes < 1) throw std::invalid_argument("PseudospectralRoots: tau, nodes");
   const int n = system.size();
   if (tau == 0.0) {
-    return Eigen::EigenSolver<Eigen::MatrixXd>(system.A + system.B, false).eigenvalues();
+    return EigenEigenvalues(Eigen::MatrixXd(system.A + system.B));
   }
   Eigen::VectorXd x;
   const Eigen::MatrixXd d = ChebyshevDifferentiation(nodes, &x);  // theta_j = tau (x_j - 1) / 2
@@ -331,7 +331,7 @@ Eigen::VectorXcd PseudospectralRoots(const DelaySystem& system, double tau, int 
       if (w != 0.0) generator.block(i * n, j * n, n, n).diagonal().setConstant(w);
     }
   }
-  return Eigen::EigenSolver<Eigen::MatrixXd>(generator, false).eigenvalues();
+  return EigenEigenvalues(generator);
 }
 
 std::complex<double> RightmostRoot(const DelaySystem& system, double tau, int nodes,
@@ -365,11 +365,9 @@ DelayMarginResult ExactDelayMargin(const DelaySystem& system, const DelayMarginO
     result.tau_s = 0.0;
     return result;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd_a(system.A);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(system.B);
-  const double norm_b = svd_b.singularValues()(0);
+  const double norm_b = JacobiSingularValues(system.B)(0);
   if (norm_b == 0.0) return result;  // no delayed term
-  const double omega_max = 1.01 * (svd_a.singularValues()(0) + norm_b);
+  const double omega_max = 1.01 * (JacobiSingularValues(system.A)(0) + norm_b);
   SweepForMargin([&system](double omega) { return StateSpaceMu(system, omega); },
                  [&system](double tau, Complex s0, bool* converged) {
                    return RefineRoot(system, tau, s0, converged);
@@ -491,7 +489,7 @@ DelayMarginResult ExactConsensusMargin(const Topology& topology, const Gains& ga
         const Eigen::MatrixXcd m = -c.Q(s) / (s * s * s);
         int status = 0;
         Eigen::VectorXcd mu = DenseEigenvalues(m, &status);
-        if (status != 0) mu = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues();
+        if (status != 0) mu = EigenEigenvalues(m);
         return mu;
       },
       [&](double tau, Complex s0, bool* converged) {

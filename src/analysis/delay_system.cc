@@ -1,12 +1,12 @@
 #include "analysis/delay_system.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "analysis/dense_eigen.h"
+#include "analysis/eigen_solvers.h"
 #include "base/errors.h"
 
 namespace formation {
@@ -128,8 +128,7 @@ double SpectralAbscissa(const DelaySystem& system) {
   int info = 0;
   const Eigen::VectorXcd eig = DenseEigenvalues(Eigen::MatrixXd(system.A + system.B), &info);
   if (info == 0) return eig.real().maxCoeff();
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(system.A + system.B, /*computeEigenvectors=*/false);
-  return solver.eigenvalues().real().maxCoeff();
+  return EigenEigenvalues(Eigen::MatrixXd(system.A + system.B)).real().maxCoeff();
 }
 
 bool StableWithoutDelay(const DelaySystem& system) {

@@ -164,4 +164,28 @@ double LargestSingularValue(const Eigen::MatrixXcd& matrix) {
   return status == 0 ? s[0] : std::nan("");
 }
 
+double LargestSingularTriplet(const Eigen::MatrixXcd& matrix, Eigen::VectorXcd* u,
+                              Eigen::VectorXcd* v) {
+  const int m = static_cast<int>(matrix.rows()), n = static_cast<int>(matrix.cols());
+  if (m == 0 || n == 0) return 0.0;
+  Eigen::MatrixXcd a = matrix;
+  const int k = std::min(m, n);
+  std::vector<double> s(k), rwork(static_cast<size_t>(k) * std::max(5 * k + 7, 2 * std::max(m, n) + 2 * k + 1));
+  std::vector<int> iwork(8 * k);
+  Eigen::MatrixXcd left(m, k), right_h(k, n);
+  Complex query = 0.0;
+  int lwork = -1, status = 0;
+  zgesdd_("S", &m, &n, a.data(), &m, s.data(), left.data(), &m, right_h.data(), &k, &query,
+          &lwork, rwork.data(), iwork.data(), &status, 1);
+  if (status != 0) return std::nan("");
+  std::vector<Complex> work(std::max<size_t>(1, static_cast<size_t>(query.real())));
+  lwork = static_cast<int>(work.size());
+  zgesdd_("S", &m, &n, a.data(), &m, s.data(), left.data(), &m, right_h.data(), &k, work.data(),
+          &lwork, rwork.data(), iwork.data(), &status, 1);
+  if (status != 0) return std::nan("");
+  *u = left.col(0);
+  *v = right_h.row(0).adjoint();
+  return s[0];
+}
+
 }  // namespace formation

@@ -1,6 +1,6 @@
 // Eigenvalues of dense matrices from LAPACK (balancing, Hessenberg reduction, multishift QR with
 // aggressive early deflation: dgebal/dgehrd/dhseqr, zgebal/zgehrd/zhseqr), eigenvalues only; and
-// the two complex kernels of frequency responses (zgesv, zgesdd without vectors). Eigen's solvers
+// the complex kernels of frequency responses (zgesv, zgesdd). Eigen's solvers
 // are unblocked (and its complex products not vectorised for AVX here) and several times slower at
 // the sizes of large fleets (3000 x 3000 Hamiltonians, 500 x 500 responses of 500 drones).
 #ifndef FORMATION_SRC_ANALYSIS_DENSE_EIGEN_H_
@@ -27,6 +27,11 @@ std::complex<double> DenseLogDeterminant(const Eigen::MatrixXcd& a);
 
 // sigma_max(M) (zgesdd, singular values only); NaN if LAPACK fails, 0 for an empty M.
 double LargestSingularValue(const Eigen::MatrixXcd& matrix);
+
+// sigma_max(M) with its left and right singular vectors u, v (M v = sigma u; zgesdd, thin
+// vectors); NaN if LAPACK fails (u, v untouched), 0 for an empty M.
+double LargestSingularTriplet(const Eigen::MatrixXcd& matrix, Eigen::VectorXcd* u,
+                              Eigen::VectorXcd* v);
 
 }  // namespace formation
 

@@ -1,6 +1,5 @@
 #include "analysis/lmi.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "analysis/eigen_solvers.h"
 
 namespace formation {
 
@@ -290,12 +291,10 @@ CertificateCheck CheckCertificate(const DelaySystem& system, DelayLmi kind, doub
   constexpr double kRelative = 1e-10;
   CertificateCheck check;
   const Eigen::MatrixXd omega = EvaluateOmega(system, kind, t, d, m);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> omega_eig(0.5 * (omega + omega.transpose()),
-                                                           Eigen::EigenvaluesOnly);
-  check.omega_max_eigenvalue = omega_eig.eigenvalues().maxCoeff();
+  const Eigen::VectorXd omega_eig = SymmetricEigenvalues(0.5 * (omega + omega.transpose()));
+  check.omega_max_eigenvalue = omega_eig.maxCoeff();
   const bool omega_ok =
-      omega.allFinite() &&
-      check.omega_max_eigenvalue < -kRelative * MaxAbsEigenvalue(omega_eig.eigenvalues());
+      omega.allFinite() && check.omega_max_eigenvalue < -kRelative * MaxAbsEigenvalue(omega_eig);
   check.lyapunov_min_eigenvalue = std::numeric_limits<double>::infinity();
   bool positive_ok = true;
   std::string which;
@@ -309,11 +308,10 @@ CertificateCheck CheckCertificate(const DelaySystem& system, DelayLmi kind, doub
       which = name;
       continue;
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (*x + x->transpose()),
-                                                       Eigen::EigenvaluesOnly);
-    const double lo = eig.eigenvalues().minCoeff();
+    const Eigen::VectorXd eig = SymmetricEigenvalues(0.5 * (*x + x->transpose()));
+    const double lo = eig.minCoeff();
     check.lyapunov_min_eigenvalue = std::min(check.lyapunov_min_eigenvalue, lo);
-    if (!(lo > kRelative * MaxAbsEigenvalue(eig.eigenvalues()))) {
+    if (!(lo > kRelative * MaxAbsEigenvalue(eig))) {
       positive_ok = false;
       which = name;
     }
@@ -325,10 +323,7 @@ CertificateCheck CheckCertificate(const DelaySystem& system, DelayLmi kind, doub
     double trace = m.P.trace() + r_scale * m.R.trace();
     double smallest = -check.omega_max_eigenvalue;
     auto min_eig = [](const Eigen::MatrixXd& x) {
-      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (x + x.transpose()),
-                                                            Eigen::EigenvaluesOnly)
-          .eigenvalues()
-          .minCoeff();
+      return SymmetricEigenvalues(0.5 * (x + x.transpose())).minCoeff();
     };
     if (m.P.size() > 0 && m.R.size() > 0 && m.P.allFinite() && m.R.allFinite()) {
       smallest = std::min({smallest, min_eig(m.P), r_scale * min_eig(m.R)});

@@ -2,13 +2,13 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "analysis/dense_eigen.h"
+#include "analysis/eigen_solvers.h"
 #include "analysis/sdp.h"
 
 namespace formation {
@@ -28,12 +28,12 @@ constexpr int kLapackMinSize = 64;
 
 double MaxSingularValue(const Eigen::MatrixXcd& m) {
   if (m.size() == 0) return 0.0;
-  if (m.rows() <= 16) return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(0);
+  if (m.rows() <= 16) return JacobiSingularValues(m)(0);
   // LAPACK's zgesdd from 17 x 17 on: at ring20's 20 x 20 Eigen's BDCSVD took a third of a
   // small-gain design (120.9 s -> 79.4 s), with the same figures.
   const double sigma = LargestSingularValue(m);
   if (std::isfinite(sigma)) return sigma;
-  return Eigen::BDCSVD<Eigen::MatrixXcd>(m).singularValues()(0);
+  return JacobiSingularValues(m)(0);
 }
 
 double MaxSingularValue(const Eigen::MatrixXd& m) {
@@ -42,7 +42,7 @@ double MaxSingularValue(const Eigen::MatrixXd& m) {
     const double sigma = LargestSingularValue(Eigen::MatrixXcd(m.cast<Complex>()));
     if (std::isfinite(sigma)) return sigma;
   }
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues()(0);
+  return JacobiSingularValues(m)(0);
 }
 
 // max Re eig < -1e-9 (1 + |A|_F): the threshold of StableWithoutDelay (delay_system.h).
@@ -224,7 +224,7 @@ Eigen::MatrixXd FullScaling(const std::vector<Eigen::MatrixXcd>& g, double unsca
   for (const Eigen::MatrixXcd& gk : g) {
     lo = std::max(
         lo,
-        Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(gk, false).eigenvalues().cwiseAbs().maxCoeff());
+        EigenEigenvalues(gk).cwiseAbs().maxCoeff());
   }
   double hi = unscaled_peak * 1.001;
   Eigen::MatrixXd best = Eigen::MatrixXd::Identity(m, m);
@@ -244,13 +244,15 @@ Eigen::MatrixXd FullScaling(const std::vector<Eigen::MatrixXcd>& g, double unsca
   return best;
 }
 
-// Top singular triplet of M: exact SVD for small M, warm-started power iteration otherwise.
+// Top singular triplet of M: exact SVD for small M (Jacobi below 16 columns, LAPACK's
+// divide and conquer to 100; Eigen's BDCSVD did the same split but cost 110 s of compile time
+// under the sanitizers), warm-started power iteration otherwise.
 double TopSingular(const Eigen::MatrixXcd& m, Eigen::VectorXcd* u, Eigen::VectorXcd* v) {
+  if (m.cols() < 16) return JacobiTopSingularTriplet(m, u, v);
   if (m.rows() <= 100) {
-    Eigen::BDCSVD<Eigen::MatrixXcd> svd(m, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    *u = svd.matrixU().col(0);
-    *v = svd.matrixV().col(0);
-    return svd.singularValues()(0);
+    const double sigma = LargestSingularTriplet(m, u, v);
+    if (std::isfinite(sigma)) return sigma;
+    return JacobiTopSingularTriplet(m, u, v);
   }
   if (v->size() != m.cols()) *v = Eigen::VectorXcd::Ones(m.cols()).normalized();
   double sigma = 0.0;

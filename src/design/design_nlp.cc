@@ -1,13 +1,13 @@
 #include "design/design_nlp.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
 #include "analysis/delay_system.h"
+#include "analysis/eigen_solvers.h"
 #include "fleet/gains.h"
 
 namespace formation {
@@ -94,10 +94,9 @@ Eigen::MatrixXd Factor(const Eigen::MatrixXd& x, double floor, bool* ok) {
     if (l.allFinite() && l.diagonal().minCoeff() > 0.0) return l;
   }
   *ok = false;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sym);
-  const Eigen::VectorXd clamped = eig.eigenvalues().cwiseMax(floor);
-  const Eigen::MatrixXd fixed =
-      eig.eigenvectors() * clamped.asDiagonal() * eig.eigenvectors().transpose();
+  Eigen::MatrixXd vectors;
+  const Eigen::VectorXd clamped = SymmetricEigenvalues(sym, &vectors).cwiseMax(floor);
+  const Eigen::MatrixXd fixed = vectors * clamped.asDiagonal() * vectors.transpose();
   Eigen::LLT<Eigen::MatrixXd> again(0.5 * (fixed + fixed.transpose()));
   return again.matrixL();
 }

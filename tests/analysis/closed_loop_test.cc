@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/delay_system.h"
+#include "analysis/eigen_solvers.h"
 #include "base/errors.h"
 #include "support/delay_systems.h"
 #include "support/temp_dir.h"
@@ -28,8 +29,8 @@ DelaySystem AsPrinted(const Topology& topology, const Gains& g) {
 }
 
 std::vector<std::complex<double>> Eigenvalues(const Eigen::MatrixXd& m) {
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
-  std::vector<std::complex<double>> eig(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  const Eigen::VectorXcd values = EigenEigenvalues(m);
+  std::vector<std::complex<double>> eig(values.begin(), values.end());
   std::sort(eig.begin(), eig.end(), [](auto a, auto b) {
     return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
   });

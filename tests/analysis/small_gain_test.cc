@@ -9,6 +9,7 @@
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
 #include "analysis/dense_eigen.h"
+#include "analysis/eigen_solvers.h"
 #include "fleet/model.h"
 #include "support/delay_systems.h"
 
@@ -41,7 +42,7 @@ TEST(SmallGainTest, DenseEigenvaluesMatchEigen) {
   const Eigen::MatrixXd m = Eigen::MatrixXd::Random(30, 30);
   int info = -1;
   Eigen::VectorXcd lapack = DenseEigenvalues(m, &info);
-  Eigen::VectorXcd eigen = Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues();
+  Eigen::VectorXcd eigen = EigenEigenvalues(m);
   ASSERT_EQ(info, 0);
   auto order = [](std::complex<double> a, std::complex<double> b) {
     return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
@@ -159,6 +160,25 @@ TEST(SmallGainTest, RejectsBadInput) {
   EXPECT_THROW(HinfNormBelow(g, 0.0), std::invalid_argument);
   EXPECT_THROW(VerifySmallGain(g, Eigen::MatrixXd::Identity(2, 2), -1.0), std::invalid_argument);
   EXPECT_THROW(ScaledLoop(g, -Eigen::MatrixXd::Identity(2, 2)), std::invalid_argument);
+}
+
+// zgesdd's top triplet (the diagonal scaling's gradient, 16 to 100 drones) against Eigen's Jacobi.
+TEST(SmallGainTest, LargestSingularTripletMatchesJacobi) {
+  const Eigen::MatrixXcd m = Eigen::MatrixXcd::Random(30, 20);
+  Eigen::VectorXcd u, v, ju, jv;
+  const double sigma = LargestSingularTriplet(m, &u, &v);
+  const double reference = JacobiTopSingularTriplet(m, &ju, &jv);
+  EXPECT_NEAR(sigma, reference, 1e-12 * reference);
+  EXPECT_LT((m * v - sigma * u).norm(), 1e-12 * sigma);
+  EXPECT_LT((m.adjoint() * u - sigma * v).norm(), 1e-12 * sigma);
+  EXPECT_NEAR(std::abs(u.dot(ju)), 1.0, 1e-10);  // the same vector up to a phase
+  // A rank-one matrix: its triplet is known exactly.
+  const Eigen::VectorXcd a = Eigen::VectorXcd::Random(30).normalized();
+  const Eigen::VectorXcd b = Eigen::VectorXcd::Random(20).normalized();
+  EXPECT_NEAR(LargestSingularTriplet(3.0 * a * b.adjoint(), &u, &v), 3.0, 1e-12);
+  EXPECT_NEAR(std::abs(a.dot(u)), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(b.dot(v)), 1.0, 1e-12);
+  EXPECT_EQ(LargestSingularTriplet(Eigen::MatrixXcd(0, 3), &u, &v), 0.0);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "analysis/delay_system.h"
+#include "analysis/eigen_solvers.h"
 #include "analysis/lmi.h"
 #include "analysis/tmax.h"
 #include "base/errors.h"
@@ -161,8 +162,7 @@ TEST(DesignNlpTest, SolveLyapunovSolvesTheEquation) {
   const Eigen::MatrixXd c = Eigen::MatrixXd::Identity(14, 14);
   const Eigen::MatrixXd x = SolveLyapunov(a, c);
   EXPECT_LT((a.transpose() * x + x * a + c).cwiseAbs().maxCoeff(), 1e-9);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(x);
-  EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);  // A Hurwitz
+  EXPECT_GT(SymmetricEigenvalues(x).minCoeff(), 0.0);  // A Hurwitz
 }
 
 // The start point built from CSDP's Theorem 1 solution satisfies every equality, and the NLP's
