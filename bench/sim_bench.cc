@@ -1,8 +1,10 @@
 // sim_bench: the closed loop (Simulate: measure, delayed reads, protocol, actuation map, grip,
 // checks, telemetry) against bare mj_step on the same compiled model in the same process, for
-// generated polygon fleets (knn:4, radius growing with n so the spacing stays ~3 m).
+// generated polygon fleets (knn:4, radius growing with n so the spacing stays ~6 m, past the
+// standard drones' safety distance of 5.2 m that the generator keeps between slots).
 //
 //   build/bench/sim_bench [--n 5,50,200,500,1000] [--repeats 5] [--drone-steps 400000]
+//                         [--safety-filter off|on] [--csv]
 //
 // Per fleet: start-up (MJCF text -> compiled model -> Fleet), then --repeats alternating pairs
 // of bare mj_step (constant small controls, no grip) and the closed loop (telemetry at 100 Hz into
@@ -55,7 +57,7 @@ std::string FleetText(int n) {
   o.n = n;
   o.topology.kind = GeneratedTopology::Kind::kKnn;
   o.topology.k = 4;
-  o.radius = std::max(30.0, 3.0 * n / (2 * std::numbers::pi));
+  o.radius = std::max(30.0, 6.0 * n / (2 * std::numbers::pi));
   o.spread = std::max(50.0, o.radius);
   return GenerateFleetXml(o);
 }
@@ -75,9 +77,10 @@ double BareSeconds(const Fleet& fleet, long steps) {
   return ThreadCpuSeconds() - start;
 }
 
-double LoopSeconds(const Fleet& fleet, long steps, TelemetrySink& sink) {
+double LoopSeconds(const Fleet& fleet, long steps, TelemetrySink& sink, bool safety_filter) {
   SimulationOptions options;
   options.duration_s = steps * fleet.model->opt.timestep;
+  options.safety_filter = safety_filter;
   const double start = ThreadCpuSeconds();
   const RunSummary summary = Simulate(fleet, options, sink);
   const double seconds = ThreadCpuSeconds() - start;
@@ -96,10 +99,16 @@ int main(int argc, char** argv) {
   int repeats = 5;
   double drone_steps = 400000;
   bool csv = false;
+  std::string safety_filter = "off";
   app.add_option("--n", n_text, "Fleet sizes")->capture_default_str();
   app.add_option("--repeats", repeats, "Alternating bare/loop pairs per size")
       ->capture_default_str();
   app.add_option("--drone-steps", drone_steps, "Steps x drones per measurement")
+      ->capture_default_str();
+  app.add_option("--safety-filter", safety_filter,
+                 "off|on: the loop with the barrier filter (flight/safety.h); the separation "
+                 "monitor runs in both")
+      ->check(CLI::IsMember({"off", "on"}))
       ->capture_default_str();
   app.add_flag("--csv", csv, "Also time the loop with the telemetry streamed to a CSV file");
   CLI11_PARSE(app, argc, argv);
@@ -121,11 +130,11 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repeats; ++r) {
       bare.push_back(BareSeconds(fleet, steps));
       DropSink drop;
-      loop.push_back(LoopSeconds(fleet, steps, drop));
+      loop.push_back(LoopSeconds(fleet, steps, drop, safety_filter == "on"));
       ratio.push_back(loop.back() / bare.back());
       if (csv) {
         TelemetryCsvWriter writer(csv_path, "csv");
-        with_csv.push_back(LoopSeconds(fleet, steps, writer));
+        with_csv.push_back(LoopSeconds(fleet, steps, writer, safety_filter == "on"));
         writer.Commit();
       }
     }

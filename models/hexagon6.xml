@@ -47,6 +47,9 @@
     <text name="formation/delay" data="random:0.2:0.4:6"/>
     <numeric name="formation/delay_rate_bound" size="1" data="0.5"/>
     <numeric name="formation/sideslip_damping" size="1" data="400"/>
+    <!-- Two drones of this table pass 2.1 m apart unfiltered: the barrier filter keeps them apart
+         (flight/safety.h; docs/safety.md). -->
+    <text name="formation/safety_filter" data="on"/>
   </custom>
 
   <worldbody>

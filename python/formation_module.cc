@@ -52,7 +52,7 @@ struct PyRunResult {
 };
 
 // The CSV's columns (telemetry.h): t, tau, then N_x .. N_thrust_rate per drone, then under
-// packets N_aoi, N_lost per drone.
+// packets N_aoi, N_lost per drone, then min_clearance.
 std::vector<std::string> TelemetryColumns(const Telemetry& telemetry) {
   std::vector<std::string> columns = {"t", "tau"};
   for (const std::string& name : telemetry.drone_names) {
@@ -63,6 +63,7 @@ std::vector<std::string> TelemetryColumns(const Telemetry& telemetry) {
       columns.push_back(telemetry.drone_names[i] + "_" + column);
     }
   }
+  columns.push_back(kClearanceColumn);
   return columns;
 }
 
@@ -70,7 +71,7 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
   const size_t n = telemetry.drone_names.size();
   const size_t per_drone = kDroneTelemetryColumns.size();
   const size_t network = telemetry.packets ? kDroneNetworkColumns.size() * n : 0;
-  const size_t width = 2 + per_drone * n + network;
+  const size_t width = 2 + per_drone * n + network + 1;
   py::array_t<double> out({telemetry.samples.size(), width});
   auto a = out.mutable_unchecked<2>();
   for (size_t r = 0; r < telemetry.samples.size(); ++r) {
@@ -86,6 +87,7 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
       a(r, 2 + per_drone * n + 2 * i) = s.network[i].aoi;
       a(r, 3 + per_drone * n + 2 * i) = static_cast<double>(s.network[i].lost);
     }
+    a(r, width - 1) = s.min_clearance;
   }
   return out;
 }
@@ -344,7 +346,8 @@ PYBIND11_MODULE(_formation, m) {
       .def_readwrite("broadcast_rate", &Scenario::broadcast_rate_hz)
       .def_readwrite("loss", &Scenario::loss)
       .def_readwrite("jitter", &Scenario::jitter)
-      .def_readwrite("links", &Scenario::links);
+      .def_readwrite("links", &Scenario::links)
+      .def_readwrite("safety_filter", &Scenario::safety_filter);
   m.def("_simulate", &SimulateFleet, py::arg("fleet"), py::arg("scenario"), py::arg("duration"),
         py::arg("telemetry_rate"));
   m.def("_analyze", &PyAnalyze, py::arg("scenario"), py::arg("fleet"), py::arg("d"),

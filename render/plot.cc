@@ -198,7 +198,7 @@ void DrawGlyph(plstream& pls, double x, double y, const char* glyph) {
 
 // What the figures plot, pulled out of the telemetry once.
 struct Series {
-  std::vector<double> t, tau_ms, formation_error;
+  std::vector<double> t, tau_ms, formation_error, min_clearance;
   std::vector<std::vector<double>> x, y, v, theta_deg, slot_error;
   // Over packets: per drone, the largest age of information in each of about kAgeBins bins of
   // time (a 100 Hz sawtooth of five drones is a solid band), at the bins' centres; the fleet's
@@ -273,6 +273,7 @@ Series Extract(const FigureInputs& in) {
   for (const TelemetrySample& sample : tel.samples) {
     s.t.push_back(sample.t);
     s.tau_ms.push_back(sample.tau * 1e3);
+    s.min_clearance.push_back(sample.min_clearance);
     s.formation_error.push_back(
         ComputeMetrics(sample, in.offsets, in.target_velocity).formation_error_m);
     const Eigen::Vector2d centroid = SlotCentroid(sample, in.offsets);
@@ -777,6 +778,13 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
   if (const auto network = summary.find("network"); network != summary.end()) {
     in.worst_case_age_s = WorstCaseAgeOf(*network, summary, file);
   }
+  if (const auto safety = summary.find("safety"); safety != summary.end()) {
+    const auto margin = safety->find("margin_m");
+    if (margin == safety->end() || !margin->is_number() || !(margin->get<double>() >= 0)) {
+      throw InputError(file + ": key 'safety.margin_m': expected a distance >= 0 m");
+    }
+    in.safety_margin_m = margin->get<double>();
+  }
   in.telemetry = std::move(telemetry);
   return in;
 }
@@ -855,6 +863,20 @@ std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string&
       // l_max + (K + 1) / f, link.h
     }
     paths.push_back(TimeFigure(in, s, aoi_plot, dir));
+  }
+  const bool clearance = std::all_of(s.min_clearance.begin(), s.min_clearance.end(),
+                                     [](double c) { return std::isfinite(c); });
+  if (clearance && !s.min_clearance.empty()) {
+    TimePlot separation = NewTimePlot(
+        "separation.png", "Smallest clearance between two drones (below 0: a collision)",
+        "clearance [m]");
+    separation.overlay = s.min_clearance;
+    separation.overlay_label = "clearance";
+    if (in.safety_margin_m) {
+      separation.reference = *in.safety_margin_m;
+      separation.reference_label = "margin " + Compact(*in.safety_margin_m) + " m";
+    }
+    paths.push_back(TimeFigure(in, s, separation, dir));
   }
   return paths;
 }

@@ -27,6 +27,8 @@ struct FigureInputs {
   // Over packets with a burst cap: the hard bound l_max + (K + 1) / f on the age of information
   // (link.h), from the summary's `delay` and `network`; nullopt otherwise.
   std::optional<double> worst_case_age_s;
+  // The summary's safety.margin_m: the gap a pair keeps on top of its collision radii [m].
+  std::optional<double> safety_margin_m;
 };
 
 // Figure size in pixels.
@@ -51,7 +53,9 @@ FigureInputs LoadFigureInputs(const std::string& telemetry_csv, const std::strin
 // trajectories.png, speed.png, heading.png, formation_error.png, delay.png, and a sixth,
 // age_of_information.png, when the telemetry has the N_aoi columns of a fleet over packets
 // (each drone's largest age over its in-links, with the worst-case bound as a dashed line when
-// the network has one). Each PNG is written
+// the network has one), and separation.png when the telemetry has the min_clearance column (the
+// smallest gap between two drones' collision circles, with the safety margin dashed: below it a
+// pair is inside its safety distance, below 0 it collides). Each PNG is written
 // to a temporary name in out_dir and renamed into place. Throws InputError if out_dir cannot be
 // created or written, or if the inputs are inconsistent (no samples, drone counts that differ).
 std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string& out_dir);

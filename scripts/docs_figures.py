@@ -201,8 +201,9 @@ def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
 
 
 RING_SIZES = [10, 20, 30, 40, 60]
-RING_GENERATE = ("generate --n {n} --topology ring --informed 1 --gains 2.5,10,5.9,10 "
-                 "--out {tmp}/ring{n}.xml")
+# The radius keeps the slots their safety distance apart (the analysis never reads positions).
+RING_GENERATE = ("generate --n {n} --radius {radius} --topology ring --informed 1 "
+                 "--gains 2.5,10,5.9,10 --out {tmp}/ring{n}.xml")
 
 
 def long_rings(tool: Tool) -> str:
@@ -210,7 +211,7 @@ def long_rings(tool: Tool) -> str:
     rows = ""
     for n in RING_SIZES:
         with tempfile.TemporaryDirectory() as tmp:
-            tool.run(RING_GENERATE.format(n=n, tmp=tmp))
+            tool.run(RING_GENERATE.format(n=n, radius=2 * n, tmp=tmp))
             report = json.loads(tool.run(f"analyze --model {tmp}/ring{n}.xml --bounds exact --json"))
         a = report["spectral_abscissa"]
         rows += f"| {n} | {a:+.4f}{' (unstable)' if a > 0 and not rows.count('unstable') else ''} |\n"
@@ -332,6 +333,65 @@ def render_scale(tool: Tool) -> str:
     return rows
 
 
+# docs/safety.md: every shipped fleet flown 120 s as shipped with the barrier filter off and on
+# (--safety-filter), its closest pass, collisions and settle time; the swarms take minutes, so
+# their rows are kept unless --all.
+SAFETY_FLEETS = [FleetRow("pentagon5.xml"), FleetRow("pentagon5_lossy.xml"),
+                 FleetRow("pentagon5_pillars.xml"), FleetRow("hexagon6.xml"),
+                 FleetRow("line4.xml"), FleetRow("ring20.xml"),
+                 FleetRow("swarm100.xml", slow=True), FleetRow("swarm500.xml", slow=True)]
+SAFETY_HEADER = (
+    "| file | filter | exit | collisions | closest pass (safety distance) | obstacle clearance | "
+    "formation error at the end | settle time | filter steps active / fallback |\n"
+    "|---|---|---|---|---|---|---|---|---|\n")
+
+
+def safety_rows(tool: Tool, row: FleetRow) -> str:
+    out = ""
+    for mode in ("off", "on"):
+        with tempfile.TemporaryDirectory() as tmp:
+            args = (f"run --model models/{row.file} --duration 120 --telemetry-rate 10 "
+                    f"--safety-filter {mode} --telemetry {tmp}/run.csv --summary {tmp}/s.json")
+            result = subprocess.run([tool.binary] + shlex.split(args), cwd=ROOT, text=True,
+                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, check=False)
+            if result.returncode not in (0, 3):
+                sys.exit(f"docs_figures: 'build/formation {args}' exited {result.returncode}:\n"
+                         f"{result.stdout}")
+            s = json.load(open(f"{tmp}/s.json"))
+        safety = s["safety"]
+        closest = safety["closest_pass"]
+        obstacles = safety.get("obstacles")
+        clearance = "" if obstacles is None else f"{obstacles['clearance_m']:.2f} m"
+        settle = s["settle_time_s"]
+        error = s["final"]["formation_error_m"]
+        end = "diverged at %.1f s" % s["end_time_s"] if s["diverged"] else "0"
+        out += (f"| `{row.file}` | {mode} | {end} | "
+                f"{safety['collisions'] + (obstacles or {}).get('collisions', 0)} | "
+                f"{closest['distance_m']:.2f} m ({closest['safety_distance_m']:.2f} m) | "
+                f"{clearance} | {error:.2g} m | "
+                f"{'%.1f s' % settle if settle is not None else 'not settled'} | "
+                f"{safety['filter']['active_steps']} / {safety['filter']['fallback_steps']} |\n")
+    return out
+
+
+def safety_table(tool: Tool, committed: str, all_rows: bool) -> str:
+    kept = {}
+    for line in committed.split("\n"):
+        m = re.match(r"\| `([\w.]+)` \| (on|off) \|", line)
+        if m:
+            kept.setdefault(m.group(1), "")
+            kept[m.group(1)] += line + "\n"
+    rows = []
+    for row in SAFETY_FLEETS:
+        if row.slow and not all_rows:
+            if row.file not in kept:
+                sys.exit(f"docs_figures: no committed safety rows for {row.file}; use --all")
+            rows.append(kept[row.file])
+        else:
+            rows.append(safety_rows(tool, row))
+    return SAFETY_HEADER + "".join(rows)
+
+
 @dataclasses.dataclass
 class Figure:
     doc: str  # relative to the repository root
@@ -370,6 +430,7 @@ FIGURES: List[Figure] = [
     Figure("docs/stability_map.md", "stability-map", stability_map, slow=True),
     Figure("docs/network.md", "network-rates", network_rates),
     Figure("docs/rendering.md", "render-scale", render_scale, slow=True),
+    Figure("docs/safety.md", "safety-table", safety_table, partial=True),
 ]
 
 

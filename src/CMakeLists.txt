@@ -17,8 +17,10 @@ add_library(formation_core
   fleet/gains.cc
   fleet/graph.cc
   fleet/model.cc
+  fleet/safety_spec.cc
   flight/actuate.cc
   flight/actuation.cc
+  flight/barrier_qp.cc
   flight/communicate.cc
   flight/continuous_reading.cc
   flight/flight_loop.cc
@@ -29,9 +31,12 @@ add_library(formation_core
   flight/physics.cc
   flight/protocol.cc
   flight/protocol_stage.cc
+  flight/proximity.cc
   flight/record.cc
+  flight/safety.cc
   flight/scenario.cc
   flight/sense.cc
+  flight/separation_monitor.cc
   flight/simulation.cc
   flight/telemetry.cc
   network/link.cc

@@ -133,7 +133,17 @@ def _network_fields(network):
     return dict(network)
 
 
-def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None):
+def _switch_text(value):
+    """None -> "" (the model's), True/False -> "on"/"off", text as given (checked by C++)."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "on" if value else "off"
+    return str(value)
+
+
+def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None,
+              safety_filter=None):
     """The keywords as the C++ Scenario (src/scenario.h) that the CLI's flags fill."""
     scenario = _formation._Scenario()
     scenario.model = _model_path(model)
@@ -145,6 +155,7 @@ def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None
     for key in ("loss", "jitter", "links"):
         if key in fields:
             setattr(scenario, key, str(fields[key]))
+    scenario.safety_filter = _switch_text(safety_filter)
     return scenario
 
 
@@ -189,7 +200,8 @@ class SimulationResult:
     columns:     the telemetry CSV's columns: t, tau, then N_x, N_y, N_theta, N_v, N_omega, N_F,
                  N_torque, N_thrust_rate per drone N (SI units, theta in rad), then over packets
                  N_aoi, N_lost per drone N (largest age of information over N's in-links [s],
-                 packets lost on them so far)
+                 packets lost on them so far), then min_clearance (the smallest
+                 |xi_i - xi_j| - r_i - r_j over the pairs [m]; negative: a collision)
     array:       float64 numpy array, one row per sample, in `columns` order
     t, tau:      1-D arrays [s]
     states:      float64 array (samples, drones, 8): x, y, theta, v, omega, F, torque,
@@ -237,7 +249,8 @@ class SimulationResult:
         )
 
 
-def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetry_rate=100.0):
+def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetry_rate=100.0,
+             safety_filter=None):
     """Flies the fleet in MuJoCo -> SimulationResult (formation run, in memory).
 
     duration:        simulated seconds (--duration)
@@ -251,14 +264,18 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
                      links (per-link laws "FROM->TO latency=LAW loss=LAW jitter=LAW; ...",
                      --links)
     telemetry_rate:  telemetry rows per second (--telemetry-rate)
+    safety_filter:   True/"on" or False/"off": the barrier filter that keeps the drones apart
+                     (docs/safety.md); None: the model's formation/safety_filter
+                     (--safety-filter). The summary's "safety" object and the telemetry's
+                     min_clearance column measure separation either way.
 
     The same flags give the same numbers as `formation run`. Raises InputError with the CLI's
     message, naming the keyword (e.g. "gains: ...", "network['loss']: ..."). The GIL is released
     while MuJoCo runs.
     """
     with _Keywords("formation.Fleet.simulate", "duration", "gains", "delay", "network",
-                   "telemetry_rate"):
-        scenario = _scenario(self.source, gains, delay, network)
+                   "telemetry_rate", "safety_filter"):
+        scenario = _scenario(self.source, gains, delay, network, safety_filter)
         raw = _formation._simulate(self, scenario, _float(duration, "duration"),
                                    _float(telemetry_rate, "telemetry_rate"))
     return SimulationResult(raw)
@@ -428,8 +445,9 @@ def plot(telemetry="out/run.csv", summary=None, out_dir="out/figures"):
     """The paper's figures of a recorded run (formation plot) -> dict {"figures": [PNG paths]}.
 
     telemetry: the run's CSV; summary: its summary.json (default beside the telemetry);
-    out_dir: folder for trajectories, speed, heading, formation_error and delay .png, and
-    age_of_information.png when the telemetry is of a fleet over packets.
+    out_dir: folder for trajectories, speed, heading, formation_error and delay .png,
+    age_of_information.png when the telemetry is of a fleet over packets, and separation.png
+    when it has the min_clearance column (every run's since docs/safety.md).
     """
     with _Keywords("formation.plot", "telemetry", "summary", "out_dir"):
         return {"figures": _formation._plot(str(telemetry), "" if summary is None else str(summary),

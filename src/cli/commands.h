@@ -20,6 +20,9 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitDiverged = 3;
 // `design`: no certified design (constraints infeasible, Ipopt failed, not certified).
 inline constexpr int kExitNoDesign = 4;
+// `run`, `render` with --on-collision stop: two drones (or a drone and an obstacle) collided and
+// the flight ended there; its telemetry and summary are still written.
+inline constexpr int kExitCollision = 4;
 
 // Holds every subcommand's parsed flags; Run() executes the one the user chose.
 class Commands {

@@ -71,6 +71,9 @@ void AddScenarioFlags(CLI::App& app, Scenario& scenario) {
   app.add_option("--links", scenario.links,
                  "Per-link laws replacing the model's formation/links: \"FROM->TO latency=LAW "
                  "loss=LAW jitter=LAW; ...\" (each key optional)");
+  app.add_option("--safety-filter", scenario.safety_filter,
+                 "on|off: the barrier filter that keeps drones apart (default: the model's "
+                 "formation/safety_filter)");
 }
 
 Fleet LoadScenarioFleet(const Scenario& scenario) {
@@ -80,10 +83,18 @@ Fleet LoadScenarioFleet(const Scenario& scenario) {
 void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
   AddScenarioFlags(app, flags.scenario);
   app.add_option("--duration", flags.duration_s, "Simulated seconds")->capture_default_str();
+  app.add_option("--on-collision", flags.on_collision,
+                 "report: count collisions and fly on; stop: end the flight at the first one "
+                 "(exit 4)")
+      ->check(CLI::IsMember({"report", "stop"}))
+      ->capture_default_str();
 }
 
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
-  return ScenarioOptions(flags.scenario, flags.duration_s, flags.telemetry_rate_hz);
+  SimulationOptions options =
+      ScenarioOptions(flags.scenario, flags.duration_s, flags.telemetry_rate_hz);
+  options.stop_on_collision = flags.on_collision == "stop";
+  return options;
 }
 
 }  // namespace formation::cli

@@ -26,7 +26,8 @@ inline constexpr const char* kDefaultSummary = "out/summary.json";
 // `flag`, the path and every place it looked.
 std::string ResolveModelPath(const std::string& path, const std::string& flag = "--model");
 
-// --model, --gains, --delay, --broadcast-rate, --loss, --jitter and --links into `scenario`.
+// --model, --gains, --delay, --broadcast-rate, --loss, --jitter, --links and --safety-filter into
+// `scenario`.
 void AddScenarioFlags(CLI::App& app, Scenario& scenario);
 // The scenario's fleet: its --model resolved (ResolveModelPath) and loaded.
 Fleet LoadScenarioFleet(const Scenario& scenario);
@@ -35,9 +36,10 @@ struct FlightFlags {
   Scenario scenario;
   double duration_s = SimulationOptions{}.duration_s;
   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
+  std::string on_collision = "report";  // --on-collision report|stop
 };
 
-// The scenario's flags and --duration (each command adds --telemetry-rate if it has one).
+// The scenario's flags, --duration and --on-collision (each command adds --telemetry-rate if it has one).
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
 // Parses the scenario's flags (InputError naming the flag) into a flight's options.
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);

@@ -49,7 +49,8 @@ struct GenerateFlags {
         target_heading(d.target_heading_deg),
         gains(GainsText(d.gains)),
         delay(d.delay),
-        delay_rate_bound(d.delay_rate_bound) {}
+        delay_rate_bound(d.delay_rate_bound),
+        safety_filter(d.safety_filter ? "on" : "off") {}
   int n = 0;
   std::string shape;
   double radius;
@@ -64,6 +65,7 @@ struct GenerateFlags {
   std::string gains;
   std::string delay;
   double delay_rate_bound;
+  std::string safety_filter;
   std::string name;
   std::string out;
 };
@@ -112,6 +114,7 @@ GeneratorOptions ToOptions(const GenerateFlags& f) {
   o.delay = f.delay;
   o.delay_rate_bound = f.delay_rate_bound;
   o.model_name = f.name;
+  o.safety_filter = f.safety_filter == "on";
   return o;
 }
 
@@ -124,7 +127,7 @@ std::string CommandLine(const GeneratorOptions& o, const std::string& out) {
          " --spread " + Exact(o.spread) + " --target-speed " + Exact(o.target_speed) +
          " --target-heading " + Exact(o.target_heading_deg) + " --gains " + GainsText(o.gains) +
          " --delay " + Quoted(o.delay) + " --delay-rate-bound " + Exact(o.delay_rate_bound) +
-         (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
+         " --safety-filter " + (o.safety_filter ? "on" : "off") + (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
 }
 
 }  // namespace
@@ -162,6 +165,10 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   sub->add_option("--delay-rate-bound", f->delay_rate_bound,
                   "d of Theorem 1: a bound on |tau'|, 0 <= d < 1")
+      ->capture_default_str();
+  sub->add_option("--safety-filter", f->safety_filter,
+                  "on|off: the barrier filter that keeps the drones apart (formation/safety_filter)")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   sub->add_option("--name", f->name, "Model name (default: shape and n, e.g. polygon5)");
   sub->add_option("--out", f->out, "Fleet file to write (.xml)")->required();

@@ -67,14 +67,15 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     TelemetryCsvWriter csv(telemetry, "--telemetry");
     const RunSummary result = Simulate(fleet, options, csv);
     // A diverged run stops early: film what was flown, then exit 3 like `run`.
-    if (result.diverged) render.duration = 0;
+    if (result.diverged || result.safety.stopped) render.duration = 0;
     // A telemetry that cannot be filmed (a flight that stopped before two samples or one frame)
     // exits 2 before either output is written.
     ValidateRenderCsv(fleet, csv.Flush(), render);
     WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
     RenderVideoFromCsv(fleet, telemetry, render);
-    return result.diverged ? kExitDiverged : kExitOk;
+    if (result.diverged) return kExitDiverged;
+    return result.safety.stopped ? kExitCollision : kExitOk;
   });
 }
 

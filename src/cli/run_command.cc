@@ -31,7 +31,8 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
     TelemetryCsvWriter csv(*telemetry, "--telemetry");
     const RunSummary result = Simulate(fleet, options, csv);
     WriteRunOutputs(fleet, options, result, csv, *summary);
-    return result.diverged ? kExitDiverged : kExitOk;
+    if (result.diverged) return kExitDiverged;
+    return result.safety.stopped ? kExitCollision : kExitOk;
   });
 }
 

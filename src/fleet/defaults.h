@@ -15,6 +15,12 @@ inline constexpr double kDefaultDivergenceError = 5000.0;  // formation/divergen
 // formation/divergence_velocity_error: this many times the target speed ends a run as diverged.
 inline constexpr double kDefaultDivergenceSpeedFactor = 5.0;
 
+// Safety (fleet/safety_spec.h, flight/safety.h).
+inline constexpr double kDefaultSafetyMargin = 0.5;    // formation/safety_margin [m]
+inline constexpr double kDefaultSafetyRate = 4.0;      // formation/safety_rate lambda [1/s]
+inline constexpr double kDefaultSensingRange = 60.0;   // formation/sensing_range [m]
+inline constexpr const char* kDefaultSensingDelay = "none";  // formation/sensing_delay
+
 // What `formation generate` writes unless told otherwise (fleet_generator.h).
 inline constexpr double kDefaultTargetSpeed = 50;       // |xi*| [m/s]
 inline constexpr double kDefaultTargetHeadingDeg = 45;  // heading of xi* [degrees]

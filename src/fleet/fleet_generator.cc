@@ -67,8 +67,28 @@ std::string XmlComment(std::string text) {
   return wrapped + line;
 }
 
+// Draws of one position before the spread is called too small for the fleet.
+constexpr int kMaxPlacementAttempts = 1000;
+// Random sequential placement of discs jams near 55 % of the plane; refuse well before.
+constexpr double kMaxScatterDensity = 0.3;
+
 [[noreturn]] void Fail(const std::string& what, const std::string& why) {
   throw InputError(what + ": " + why);
+}
+
+// The smallest spread at which n discs of diameter `apart` fill kMaxScatterDensity of the square.
+double LeastSpread(int n, double apart) {
+  return 0.5 * std::sqrt(n * std::numbers::pi * apart * apart / 4 / kMaxScatterDensity);
+}
+
+[[noreturn]] void FailSpread(const GeneratorOptions& o, double apart) {
+  char least[32];
+  std::snprintf(least, sizeof least, "%.0f", std::ceil(LeastSpread(o.n, apart)));
+  Fail("--spread", Num(o.spread) + " m is too small for " + std::to_string(o.n) +
+                       " drones started at least their safety distance " + Num(apart) +
+                       " m apart and closing no faster than the safety filter's rate allows "
+                       "(fleet/safety_spec.h, StartsInsideBarrier): use --spread " +
+                       least + " or more");
 }
 
 void CheckFinite(double value, double lo, bool lo_open, const std::string& what,
@@ -344,6 +364,11 @@ std::string CustomXml(const FleetSpec& spec) {
                          " 0 0");
     }
   }
+  if (spec.safety_filter) {
+    xml += "    <!-- The barrier filter that keeps the drones apart (flight/safety.h). -->\n";
+    xml += std::string("    <text name=\"formation/safety_filter\" data=\"") +
+           (*spec.safety_filter ? "on" : "off") + "\"/>\n";
+  }
   if (!spec.command.empty()) {
     xml += "    <!-- The command that wrote this file. -->\n";
     xml += "    <text name=\"generator/command\" data=\"" + XmlAttribute(spec.command) + "\"/>\n";
@@ -601,7 +626,21 @@ void ValidateGeneratorOptions(const GeneratorOptions& o) {
       })) {
     Fail("--name", "expected letters, digits, '_', '-' or '.', got '" + o.model_name + "'");
   }
-  const Topology topology = MakeTopology(o, Offsets(o));
+  const std::vector<Eigen::Vector2d> offsets = Offsets(o);
+  const double apart = StandardSafetyDistance();
+  for (int i = 0; i < o.n; ++i) {
+    for (int j = i + 1; j < o.n; ++j) {
+      const double d = (offsets[i] - offsets[j]).norm();
+      if (d < apart) {
+        Fail("--radius", Num(o.radius) + " puts the slots of d" + std::to_string(i + 1) + " and d" +
+                             std::to_string(j + 1) + " " + Num(d) +
+                             " m apart, closer than the safety distance " + Num(apart) +
+                             " m of two standard drones");
+      }
+    }
+  }
+  if (o.spread < LeastSpread(o.n, apart)) FailSpread(o, apart);
+  const Topology topology = MakeTopology(o, offsets);
   const std::vector<int> cut_off = UnreachableFromInformed(topology);
   if (!cut_off.empty()) {
     std::string list;
@@ -623,18 +662,31 @@ FleetSpec GenerateFleetSpec(const GeneratorOptions& o) {
   spec.delay_rate_bound = o.delay_rate_bound;
   const std::vector<Eigen::Vector2d> offsets = Offsets(o);
   spec.topology = MakeTopology(o, offsets);
+  spec.safety_filter = o.safety_filter;
+  const double apart = StandardSafetyDistance();
   SplitMix64 random(o.seed);
   for (int i = 0; i < o.n; ++i) {
     DroneSpec d;
     d.name = "d";
     d.name += std::to_string(i + 1);
     d.offset = offsets[i];
-    // Rounded so the file reads well; still fully determined by the seed.
-    const double x = o.start.x() + random.Uniform(-o.spread, o.spread);
-    const double y = o.start.y() + random.Uniform(-o.spread, o.spread);
-    d.position = Eigen::Vector2d(std::round(x * 100) / 100, std::round(y * 100) / 100);
-    d.speed = std::round(random.Uniform(kMinInitialSpeed, kMaxInitialSpeed) * 100) / 100;
-    d.heading_deg = std::round(random.Uniform(kMinInitialHeading, kMaxInitialHeading) * 100) / 100;
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == kMaxPlacementAttempts) FailSpread(o, apart);
+      // Rounded so the file reads well; still fully determined by the seed.
+      const double x = o.start.x() + random.Uniform(-o.spread, o.spread);
+      const double y = o.start.y() + random.Uniform(-o.spread, o.spread);
+      d.position = Eigen::Vector2d(std::round(x * 100) / 100, std::round(y * 100) / 100);
+      d.speed = std::round(random.Uniform(kMinInitialSpeed, kMaxInitialSpeed) * 100) / 100;
+      d.heading_deg =
+          std::round(random.Uniform(kMinInitialHeading, kMaxInitialHeading) * 100) / 100;
+      if (std::all_of(spec.drones.begin(), spec.drones.end(), [&](const DroneSpec& other) {
+            return StartsInsideBarrier(d.position - other.position,
+                                       InitialVelocity(d) - InitialVelocity(other), apart,
+                                       kDefaultSafetyRate);
+          })) {
+        break;
+      }
+    }
     spec.drones.push_back(d);
   }
   std::ostringstream comment;
@@ -647,6 +699,26 @@ FleetSpec GenerateFleetSpec(const GeneratorOptions& o) {
   spec.comment = comment.str();
   return spec;
 }
+
+Eigen::Vector2d InitialVelocity(const DroneSpec& d) {
+  const double theta = d.heading_deg * kDegree;
+  return d.speed * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+}
+
+double StandardDroneRadius() {
+  static const double radius = [] {
+    DroneSpec d;
+    d.name = "d1";
+    const std::string xml = std::string("<mujoco><include file=\"") + kStandardDroneFile +
+                            "\"/><asset><material name=\"d1\"/></asset><worldbody>" +
+                            DroneBodyXml(d, 10) + "</worldbody></mujoco>";
+    const ModelPtr m = CompileMjcfString(xml, "the standard drone");
+    return BodyCollisionRadius(m.get(), mj_name2id(m.get(), mjOBJ_BODY, "d1"));
+  }();
+  return radius;
+}
+
+double StandardSafetyDistance() { return 2 * StandardDroneRadius() + kDefaultSafetyMargin; }
 
 std::string GenerateFleetXml(const GeneratorOptions& options) {
   return FleetXml(GenerateFleetSpec(options));

@@ -24,7 +24,12 @@
 //             heard).
 //   initial   reproducible from `seed` with SplitMix64 (no std:: distributions): positions
 //             uniform in the square start +- spread, speeds uniform in [75, 100] m/s, headings
-//             uniform in [10, 75] degrees (the ranges of the paper's table), no thrust.
+//             uniform in [10, 75] degrees (the ranges of the paper's table), no thrust. A
+//             drone whose start is not inside the barrier of some earlier drone (fleet/
+//             safety_spec.h, StartsInsideBarrier: at least the safety distance apart, and not
+//             closing faster than the filter's default rate allows) is drawn again, position,
+//             speed and heading, so a scatter that needs no redraw is the one drawn before this
+//             rule; a spread too small for n such draws is refused, naming --spread.
 //
 // Past MuJoCo 2.2's XML limits the file gives per drone what one field cannot hold: the offsets
 // beyond 250 drones (formation/offset/NAME), the initial state beyond 333 (formation/initial/NAME
@@ -76,6 +81,7 @@ struct FleetSpec {
   double delay_rate_bound = kDefaultDelayRateBound;   // d of Theorem 1
   double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]
   double altitude = 10;                               // [m]
+  std::optional<bool> safety_filter;  // if set: written as formation/safety_filter on|off
 };
 
 // Writes the standard drone (models/drone.xml) as drone.xml in the folder of `fleet_path`, so
@@ -121,7 +127,15 @@ struct GeneratorOptions {
   std::string delay = kDefaultDelay;
   double delay_rate_bound = kDefaultDelayRateBound;  // written as formation/delay_rate_bound
   std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
+  bool safety_filter = false;  // formation/safety_filter (flight/safety.h)
 };
+
+// The standard drone's collision radius (fleet/safety_spec.h) and the safety distance of two
+// standard drones at the default margin: what the generator keeps between slots and starts.
+double StandardDroneRadius();
+double StandardSafetyDistance();
+// The world velocity of a drone's initial state.
+Eigen::Vector2d InitialVelocity(const DroneSpec& d);
 
 // Flag parsers: InputError naming `what` and the accepted forms.
 FleetShape ParseFleetShape(const std::string& text, const std::string& what);

@@ -16,6 +16,8 @@
 
 #include "base/errors.h"
 #include "base/parse.h"
+#include "fleet/custom_fields.h"
+#include "fleet/safety_spec.h"
 #include "fleet/standard_drone.h"
 #include "network/network.h"
 
@@ -24,67 +26,6 @@ namespace {
 
 constexpr int kErrorLength = 1000;
 constexpr double kFrameTolerance = 1e-6;  // m, and quaternion components
-
-// Reads the formation/* custom fields of one model; every message names the file and field.
-class CustomFields {
- public:
-  CustomFields(const mjModel* model, const std::string& source) : m_(model), source_(source) {}
-
-  std::string Field(const std::string& name) const { return "field '" + name + "'"; }
-  [[noreturn]] void Fail(const std::string& name, const std::string& what) const {
-    throw InputError(source_ + ": custom " + Field(name) + ": " + what);
-  }
-
-  std::optional<std::string> Text(const std::string& name) const {
-    const int id = mj_name2id(m_, mjOBJ_TEXT, name.c_str());
-    if (id < 0) return std::nullopt;
-    return std::string(m_->text_data + m_->text_adr[id]);
-  }
-  std::string RequiredText(const std::string& name, const std::string& expected) const {
-    auto text = Text(name);
-    if (!text) {
-      throw InputError(source_ + ": missing <custom><text name=\"" + name + "\">: expected " +
-                       expected);
-    }
-    return *text;
-  }
-
-  std::optional<std::vector<double>> Numeric(const std::string& name) const {
-    const int id = mj_name2id(m_, mjOBJ_NUMERIC, name.c_str());
-    if (id < 0) return std::nullopt;
-    const mjtNum* data = m_->numeric_data + m_->numeric_adr[id];
-    std::vector<double> values(data, data + m_->numeric_size[id]);
-    for (double v : values) {
-      if (!std::isfinite(v)) Fail(name, "expected finite numbers, got " + std::to_string(v));
-    }
-    return values;
-  }
-  std::vector<double> RequiredNumeric(const std::string& name, int size,
-                                      const std::string& expected) const {
-    auto values = Numeric(name);
-    if (!values) {
-      throw InputError(source_ + ": missing <custom><numeric name=\"" + name + "\">: expected " +
-                       expected);
-    }
-    if (static_cast<int>(values->size()) != size) {
-      Fail(name, "expected " + std::to_string(size) + " numbers (" + expected + "), got " +
-                     std::to_string(values->size()));
-    }
-    return *values;
-  }
-  double Scalar(const std::string& name, double fallback) const {
-    auto values = Numeric(name);
-    if (!values) return fallback;
-    if (values->size() != 1) {
-      Fail(name, "expected one number, got " + std::to_string(values->size()));
-    }
-    return (*values)[0];
-  }
-
- private:
-  const mjModel* m_;
-  std::string source_;
-};
 
 int FindId(const mjModel* m, mjtObj type, const std::string& name, const char* kind,
            const std::string& source) {
@@ -633,6 +574,7 @@ Fleet FleetFromModel(ModelPtr model, const std::string& source) {
   ReadOptionalFields(fields, speed, fleet);
   ReadNetworkFields(fields, model->opt.timestep, fleet);
   MeasureInertias(m, fleet.keyframe, source, fleet.drones);
+  fleet.safety = ReadSafetySpec(m, fields, fleet.drones, fleet.offsets);
   fleet.model = std::move(model);
   return fleet;
 }

@@ -22,6 +22,7 @@
 #include "fleet/defaults.h"
 #include "fleet/gains.h"
 #include "fleet/graph.h"
+#include "fleet/safety_spec.h"
 #include "network/link.h"
 
 namespace formation {
@@ -82,6 +83,7 @@ struct Fleet {
   double divergence_error = kDefaultDivergenceError;  // [m] formation error that ends a run
   double divergence_velocity_error = 0;               // [m/s] velocity error that ends a run
   NetworkSpec network;  // packets, loss, jitter; continuous reading by default (link.h)
+  SafetySpec safety;    // collision radii, margin, obstacles, the barrier filter (safety_spec.h)
   int size() const { return static_cast<int>(drones.size()); }
 };
 

@@ -14,6 +14,7 @@
 #include "flight/record.h"
 #include "flight/safety.h"
 #include "flight/sense.h"
+#include "flight/separation_monitor.h"
 
 namespace formation {
 
@@ -25,7 +26,7 @@ void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   const std::unique_ptr<Communication> communicate = MakeCommunication(
       fleet, EffectiveNetwork(fleet, options), options.delay.value_or(fleet.delay), steps * dt,
       options.delay ? "--delay" : fleet.source + ": formation/delay");
-  SafetyFilter safety;
+  SafetyFilter safety(fleet, options.safety_filter.value_or(fleet.safety.filter));
   SingleModelPhysics physics(fleet);
   std::vector<std::unique_ptr<Monitor>> monitors;
   monitors.push_back(std::make_unique<FiniteCheck>());
@@ -34,6 +35,7 @@ void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   monitors.push_back(std::make_unique<DivergenceMonitor>(fleet));
   monitors.push_back(std::make_unique<FinalMetricsMonitor>(fleet));
   monitors.push_back(std::make_unique<SettleMonitor>(dt));
+  monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
   Recorder record(fleet, stride, communicate->packets(), sink);
 
   FlightFrame frame(fleet.size());
@@ -46,7 +48,7 @@ void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
     Sense(fleet, physics.data(), frame);
     communicate->Step(frame);
     RunProtocol(fleet, summary.gains, frame);
-    safety.Step(frame);
+    safety.Step(frame, summary);
     Actuate(fleet, frame, physics.data());
     for (const auto& monitor : monitors) monitor->Observe(frame, summary);
     if (!frame.last) {

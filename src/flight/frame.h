@@ -60,6 +60,9 @@ struct FlightFrame {
   // not finite).
   bool finite = true;
   StepErrors errors;
+  // The smallest clearance |xi_i - xi_j| - r_i - r_j over the pairs at t_k [m] (negative: two
+  // drones overlap); infinite with one drone (flight/separation_monitor.h).
+  double min_clearance = 0;
 };
 
 }  // namespace formation

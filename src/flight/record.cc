@@ -21,6 +21,7 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
                         frame.commands[i].thrust_rate};
   }
   sample.network = frame.network;
+  sample.min_clearance = frame.min_clearance;
 }
 
 Recorder::Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink)

@@ -4,6 +4,7 @@
 #define FORMATION_SRC_FLIGHT_RUN_SUMMARY_H_
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,37 @@ struct LinkSummary {
   double max_age_s = 0, mean_age_s = 0;
 };
 
+// Separation over a flight (flight/separation_monitor.h): centre distances d_ij, collision radii
+// r_i, clearance d_ij - r_i - r_j (negative: the two overlap), safety distance D_ij = r_i + r_j +
+// margin. Drones are indices into the fleet.
+struct SafetySummary {
+  // The closest pass: the smallest clearance between two drones over the flight.
+  double closest_clearance_m = std::numeric_limits<double>::infinity();
+  double closest_distance_m = std::numeric_limits<double>::infinity();
+  double closest_safety_distance_m = 0;
+  double closest_time_s = 0;
+  int closest_a = -1, closest_b = -1;
+  // Collision episodes: a pair that starts to overlap (clearance < 0) counts once per episode.
+  std::int64_t collisions = 0;
+  std::optional<double> first_collision_time_s;
+  int first_a = -1, first_b = -1;
+  double collision_time_s = 0;  // time during which some pair overlaps
+  double unsafe_time_s = 0;     // time during which some pair is inside its safety distance
+  // Obstacles (formation/obstacles): the smallest clearance of a drone to one, and the episodes.
+  bool has_obstacles = false;
+  double obstacle_clearance_m = std::numeric_limits<double>::infinity();
+  double obstacle_time_s = 0;
+  int obstacle_drone = -1, obstacle = -1;
+  std::int64_t obstacle_collisions = 0;
+  // The barrier filter (flight/safety.h).
+  bool filter = false;
+  std::int64_t filter_active_steps = 0;    // steps at which a barrier changed some drone's u_i
+  std::int64_t filter_corrections = 0;     // (drone, step) pairs it changed
+  std::int64_t filter_fallback_steps = 0;  // steps at which some drone's QP had no solution
+  std::int64_t filter_saturations = 0;     // (drone, step) pairs clipped to the jerk box alone
+  bool stopped = false;                    // --on-collision stop ended the flight
+};
+
 struct RunSummary {
   Gains gains;
   std::string delay;
@@ -37,6 +69,7 @@ struct RunSummary {
   bool diverged = false;
   std::string divergence_reason;
   std::vector<LinkSummary> links;  // sampled networks only, in the order of formation/neighbours
+  SafetySummary safety;
 };
 
 }  // namespace formation

@@ -1,5 +1,7 @@
 #include "flight/scenario.h"
 
+#include "base/errors.h"
+
 namespace formation {
 
 SimulationOptions ScenarioOptions(const Scenario& scenario, double duration_s,
@@ -8,6 +10,11 @@ SimulationOptions ScenarioOptions(const Scenario& scenario, double duration_s,
       ParseSimulationOptions(duration_s, telemetry_rate_hz, scenario.gains, scenario.delay);
   ParseNetworkOptions(scenario.broadcast_rate_hz, scenario.loss, scenario.jitter, options);
   if (!scenario.links.empty()) options.links = scenario.links;
+  if (scenario.safety_filter == "on" || scenario.safety_filter == "off") {
+    options.safety_filter = scenario.safety_filter == "on";
+  } else if (!scenario.safety_filter.empty()) {
+    throw InputError("--safety-filter: expected on or off, got '" + scenario.safety_filter + "'");
+  }
   return options;
 }
 

@@ -26,6 +26,10 @@ struct SimulationOptions {
   std::optional<JitterSpec> jitter;
   // Replaces the model's formation/links (per-link laws, link.h); checked against the fleet.
   std::optional<std::string> links;
+  // Overrides the model's formation/safety_filter (--safety-filter on|off; flight/safety.h).
+  std::optional<bool> safety_filter;
+  // --on-collision stop: the flight ends at the first collision (summary.safety.stopped).
+  bool stop_on_collision = false;
 };
 
 // Checks `options` against `fleet` as Simulate does before flying (InputError naming the flag).

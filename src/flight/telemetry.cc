@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "base/atomic_file.h"
@@ -87,6 +88,12 @@ void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
       for (const char* column : kDroneNetworkColumns) line_ += "," + name + "_" + column;
     }
   }
+  // One drone has no pair: no clearance column (the reader gives NaN, as for an old file).
+  clearance_ = layout.drone_names.size() >= 2;
+  if (clearance_) {
+    line_ += ",";
+    line_ += kClearanceColumn;
+  }
   line_ += "\n";
   Write();
 }
@@ -109,6 +116,10 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
       line_ += ",";
       line_ += std::to_string(n.lost);
     }
+  }
+  if (clearance_) {
+    line_ += ",";
+    AppendNumber(line_, sample.min_clearance);
   }
   line_ += "\n";
   Write();
@@ -182,7 +193,9 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
     drone_names_.push_back(name);
     at += kColumnsPerDrone;
   }
-  const size_t rest = header.size() - at, n = drone_names_.size();
+  // The last column, min_clearance (files written before it was added have none).
+  clearance_ = header.back() == kClearanceColumn;
+  const size_t rest = header.size() - at - (clearance_ ? 1 : 0), n = drone_names_.size();
   if (n == 0) {
     throw InputError(where +
                      "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
@@ -223,6 +236,7 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
     }
     sample->t = values[0];
     sample->tau = values[1];
+    sample->min_clearance = clearance_ ? values.back() : std::numeric_limits<double>::quiet_NaN();
     sample->drones.resize(drone_names_.size());
     for (size_t d = 0; d < drone_names_.size(); ++d) {
       const double* v = &values[2 + d * kColumnsPerDrone];

@@ -5,7 +5,9 @@
 // over packets (link.h) adds, after every drone's columns, per drone N: N_aoi,N_lost: the largest
 // age of information over N's in-links [s] and the packets lost on them since t = 0 (a running
 // count, so a decimated telemetry still shows every loss as a step; the video flashes N's
-// in-links at each step). Continuous-reading runs have no such columns.
+// in-links at each step). Continuous-reading runs have no such columns. The last column,
+// min_clearance, is the smallest |xi_i - xi_j| - r_i - r_j over the pairs of drones at t [m]
+// (negative: two drones overlap; flight/separation_monitor.h); a fleet of one drone has none.
 #ifndef FORMATION_SRC_FLIGHT_TELEMETRY_H_
 #define FORMATION_SRC_FLIGHT_TELEMETRY_H_
 
@@ -36,11 +38,14 @@ struct DroneNetworkSample {
   std::int64_t lost = 0;  // packets lost on its in-links so far
 };
 
+inline constexpr const char* kClearanceColumn = "min_clearance";
+
 struct TelemetrySample {
   double t = 0;
   double tau = 0;  // the delay in force at t (under packets: the largest age of information)
   std::vector<DroneSample> drones;
   std::vector<DroneNetworkSample> network;  // one per drone under packets, else empty
+  double min_clearance = 0;  // [m]; NaN when read from a file without the column
 };
 
 // What the columns are: the drones, and whether the N_aoi,N_lost columns follow.
@@ -111,6 +116,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   std::FILE* file_ = nullptr;
   std::string line_;
   bool packets_ = false;
+  bool clearance_ = true;  // the min_clearance column: two drones or more
 };
 
 // Writes atomically (temp file + rename). Throws InputError if the path cannot be written.
@@ -134,6 +140,7 @@ class TelemetryCsvReader {
   size_t columns_ = 0;
   std::vector<std::string> drone_names_;
   bool packets_ = false;
+  bool clearance_ = false;  // the header ends with min_clearance
   int line_number_ = 1;
 };
 

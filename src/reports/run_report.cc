@@ -15,6 +15,48 @@
 
 namespace formation {
 
+nlohmann::json SafetyJson(const Fleet& fleet, const SafetySummary& s) {
+  const auto name = [&](int i) { return fleet.drones[i].name; };
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
+  nlohmann::json closest = nullptr;
+  if (s.closest_a >= 0) {
+    closest = {{"t_s", s.closest_time_s},
+               {"drones", {name(s.closest_a), name(s.closest_b)}},
+               {"distance_m", s.closest_distance_m},
+               {"clearance_m", s.closest_clearance_m},
+               {"safety_distance_m", s.closest_safety_distance_m}};
+  }
+  nlohmann::json first = nullptr;
+  if (s.first_collision_time_s) {
+    first = {{"t_s", *s.first_collision_time_s}, {"drones", {name(s.first_a), name(s.first_b)}}};
+  }
+  nlohmann::json json = {
+      {"margin_m", fleet.safety.margin},
+      {"closest_pass", closest},
+      {"collisions", s.collisions},
+      {"first_collision", first},
+      {"collision_time_s", s.collision_time_s},
+      {"unsafe_time_s", s.unsafe_time_s},
+      {"stopped_at_collision", s.stopped},
+      {"filter",
+       {{"on", s.filter},
+        {"active_steps", s.filter_active_steps},
+        {"corrections", s.filter_corrections},
+        {"fallback_steps", s.filter_fallback_steps},
+        {"saturations", s.filter_saturations}}},
+  };
+  if (s.has_obstacles) {
+    json["obstacles"] = {
+        {"clearance_m", finite_or_null(s.obstacle_clearance_m)},
+        {"t_s", s.obstacle_time_s},
+        {"drone", s.obstacle_drone >= 0 ? nlohmann::json(name(s.obstacle_drone)) : nullptr},
+        {"obstacle",
+         s.obstacle >= 0 ? nlohmann::json(fleet.safety.obstacles[s.obstacle].name) : nullptr},
+        {"collisions", s.obstacle_collisions}};
+  }
+  return json;
+}
+
 nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
                            const RunResult& result) {
   return SummaryJson(fleet, options, result.summary);
@@ -49,6 +91,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
       {"diverged", s.diverged},
   };
   if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
+  summary["safety"] = SafetyJson(fleet, s.safety);
   if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
     nlohmann::json links = nlohmann::json::array();
     std::int64_t sent = 0, lost = 0, late = 0;
@@ -81,6 +124,19 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
   return summary;
 }
 
+std::string SafetyLine(const SafetySummary& s) {
+  if (s.closest_a < 0) return ", one drone: no pair to collide";
+  char line[160];
+  std::snprintf(line, sizeof line,
+                ", %lld collision%s, closest pass %.3g m (safety distance %.3g m)",
+                static_cast<long long>(s.collisions + s.obstacle_collisions),
+                s.collisions + s.obstacle_collisions == 1 ? "" : "s", s.closest_distance_m,
+                s.closest_safety_distance_m);
+  std::string text = line;
+  if (s.stopped) text += ", stopped at the first collision";
+  return text;
+}
+
 std::string RunResultLine(const Fleet& fleet, const RunSummary& s) {
   char settled[40] = "not settled";
   if (s.settle_time_s) {
@@ -94,7 +150,7 @@ std::string RunResultLine(const Fleet& fleet, const RunSummary& s) {
       fleet.name.c_str(), s.end_time_s, s.final.formation_error_m, s.final_velocity_error_mps,
       s.final.heading_error_deg, settled, s.max_sideslip_mps, 100 * s.max_sideslip_ratio,
       kSideslipGraceS);
-  return line;
+  return line + SafetyLine(s.safety);
 }
 
 std::string DivergedLine(const RunSummary& s, const std::string& telemetry_path,

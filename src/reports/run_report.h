@@ -20,6 +20,8 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
 
 // The one-line result on stdout: "NAME: t = ..., formation error ..., settled at ...".
 std::string RunResultLine(const Fleet& fleet, const RunSummary& summary);
+// The summary's "safety" object: the closest pass, the collisions, the filter's counters.
+nlohmann::json SafetyJson(const Fleet& fleet, const SafetySummary& safety);
 // The line on stderr of a diverged run: when, why, and where its outputs are.
 std::string DivergedLine(const RunSummary& summary, const std::string& telemetry_path,
                          const std::string& summary_path);

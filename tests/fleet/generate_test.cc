@@ -152,6 +152,7 @@ TEST(GeneratorTest, LargeFleetsCarryOffsetsAndInitialStatePerDrone) {
     SCOPED_TRACE(n);
     GeneratorOptions o = Options(n, FleetShape::kPolygon, GeneratedTopology::Kind::kRing);
     o.radius = 500;
+    o.spread = 200;  // room for n starts apart (fleet_generator.h)
     const FleetSpec spec = GenerateFleetSpec(o);
     const std::string xml = FleetXml(spec);
     EXPECT_EQ(xml.find("\"formation/offsets\""), std::string::npos);
@@ -451,13 +452,15 @@ TEST_F(GenerateCliTest, BadFlagsExitTwoNamingTheFlagAndLeaveNothing) {
 // message names the flag and the limit.
 TEST_F(GenerateCliTest, AThousandDronesAreAcceptedAndOneMoreIsRefused) {
   const Outcome outcome =
-      Formation("generate --n 1000 --topology knn:4 --out " + Path("polygon1000.xml"));
+      Formation("generate --n 1000 --topology knn:4 --radius 900 --spread 320 --out " +
+                Path("polygon1000.xml"));
   ASSERT_EQ(outcome.status, 0) << outcome.output;
   const Fleet fleet = LoadFleet(Path("polygon1000.xml"));
   EXPECT_EQ(fleet.size(), 1000);
   EXPECT_EQ(fleet.drones.back().name, "d1000");
   const Outcome refused =
-      Formation("generate --n 1001 --topology knn:4 --out " + Path("polygon1001.xml"));
+      Formation("generate --n 1001 --topology knn:4 --radius 900 --spread 320 --out " +
+                Path("polygon1001.xml"));
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("--n: expected between 2 and 1000 drones, got 1001"),
             std::string::npos)

@@ -68,6 +68,7 @@ std::string RunHash(const Fleet& fleet, const SimulationOptions& options) {
   nlohmann::json json = SummaryJson(fleet, options, result);
   json.erase("model");    // the fleet file's path depends on where the checkout is
   json.erase("colours");  // the model's drone colours: presentation, recorded after the goldens
+  json.erase("safety");   // separation, measured since: it judges the flight, never changes it
   const std::string summary = json.dump();
   hash.Add(summary.data(), summary.size());
   return hash.Hex() + " " + std::to_string(result.telemetry.samples.size());
@@ -86,6 +87,7 @@ SimulationOptions Options(double duration_s, double rate_hz, const char* delay =
   SimulationOptions options;
   options.duration_s = duration_s;
   options.telemetry_rate_hz = rate_hz;
+  options.safety_filter = false;  // the loop as recorded: the protocol's u_i, unfiltered
   if (delay) options.delay = ParseDelayLaw(delay, "test");
   return options;
 }

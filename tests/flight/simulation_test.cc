@@ -356,12 +356,12 @@ TEST(SimulationTest, StreamedCsvOverPacketsHasTheAgeColumns) {
   EXPECT_TRUE(
       header.ends_with(",d4_thrust_rate,d5_x,d5_y,d5_theta,d5_v,d5_omega,d5_F,d5_torque,"
                        "d5_thrust_rate,d1_aoi,d1_lost,d2_aoi,d2_lost,d3_aoi,d3_lost,d4_aoi,"
-                       "d4_lost,d5_aoi,d5_lost"))
+                       "d4_lost,d5_aoi,d5_lost,min_clearance"))
       << header;
   // The twin: the continuous flight's header stops at the last drone's thrust rate.
   WriteTelemetryCsv(Simulate(LoadFleet(kPentagon), options).telemetry, dir + "/continuous.csv");
   const std::string continuous = FileText(dir + "/continuous.csv");
-  EXPECT_TRUE(continuous.substr(0, continuous.find('\n')).ends_with(",d5_torque,d5_thrust_rate"));
+  EXPECT_TRUE(continuous.substr(0, continuous.find('\n')).ends_with(",d5_torque,d5_thrust_rate,min_clearance"));
   std::filesystem::remove_all(dir);
 }
 

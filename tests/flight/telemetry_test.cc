@@ -42,7 +42,7 @@ TEST_F(TelemetryTest, HeaderNamesEveryDroneColumn) {
   std::getline(in, header);
   EXPECT_EQ(header,
             "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
-            "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate");
+            "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate,min_clearance");
 }
 
 TEST_F(TelemetryTest, RoundTrips) {
@@ -77,7 +77,7 @@ TEST_F(TelemetryTest, PacketsAddTheAgeColumnsAfterEveryDrone) {
   EXPECT_EQ(FirstLine(Path("run.csv")),
             "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
             "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate,"
-            "d1_aoi,d1_lost,d2_aoi,d2_lost");
+            "d1_aoi,d1_lost,d2_aoi,d2_lost,min_clearance");
   const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
   EXPECT_TRUE(back.packets);
   ASSERT_EQ(back.samples.size(), 3u);
@@ -137,6 +137,22 @@ TEST_F(TelemetryTest, MalformedAgeColumnsAreRefusedNamingTheColumn) {
   // The twin: the same header and a well-formed row read.
   Write("good.csv", header + row + ",0.01,1,0.01,0\n");
   EXPECT_EQ(ErrorOf(Path("good.csv")), "");
+}
+
+TEST_F(TelemetryTest, TheClearanceColumnRoundTripsAndOldFilesStillRead) {
+  Telemetry t = Sample();
+  for (size_t k = 0; k < t.samples.size(); ++k) t.samples[k].min_clearance = 1.5 - k;
+  WriteTelemetryCsv(t, Path("run.csv"));
+  const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
+  for (size_t k = 0; k < t.samples.size(); ++k) {
+    EXPECT_EQ(back.samples[k].min_clearance, 1.5 - k);
+  }
+  // A file written before the column: the same rows, the clearance unknown.
+  const std::string row = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+  Write("old.csv", PacketHeader("") + row + "\n");
+  const Telemetry old = ReadTelemetryCsv(Path("old.csv"));
+  ASSERT_EQ(old.samples.size(), 1u);
+  EXPECT_TRUE(std::isnan(old.samples[0].min_clearance));
 }
 
 TEST_F(TelemetryTest, WritesIntoAMissingFolder) {

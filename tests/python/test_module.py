@@ -59,7 +59,7 @@ def test_simulate_gives_the_clis_summary(pentagon, formation_cli, tmp_path):
     assert all(dtype == np.float64 for dtype in frame.dtypes)
     assert result.array.dtype == np.float64
     assert not any(c.endswith(("_aoi", "_lost")) for c in result.columns)  # continuous reading
-    assert result.array.shape == (len(rows) - 1, 2 + 8 * 5)
+    assert result.array.shape == (len(rows) - 1, 2 + 8 * 5 + 1)  # and min_clearance
     np.testing.assert_allclose(result.array, np.array(rows[1:], dtype=float), rtol=1e-6, atol=1e-9)
     assert result.states.shape == (len(rows) - 1, 5, 8)
     assert result.t[0] == 0.0
@@ -113,10 +113,12 @@ def test_network_matches_the_cli_flags(pentagon, formation_cli, tmp_path):
     assert completed.returncode == 0, completed.stderr
     assert result.summary == json.loads((tmp_path / "summary.json").read_text())
     assert result.summary["network"]["packets_lost"] > 0
-    # The age-of-information columns, as in the CSV: after the drones' states, N_aoi, N_lost.
+    # The age-of-information columns, as in the CSV: after the drones' states, N_aoi, N_lost, then
+    # min_clearance.
     csv_frame = pandas.read_csv(tmp_path / "run.csv")
     assert list(result.telemetry.columns) == list(csv_frame.columns)
-    assert result.columns[-10:] == [f"d{i}_{c}" for i in range(1, 6) for c in ("aoi", "lost")]
+    assert result.columns[-11:-1] == [f"d{i}_{c}" for i in range(1, 6) for c in ("aoi", "lost")]
+    assert result.columns[-1] == "min_clearance"
     assert np.allclose(result.telemetry.to_numpy(), csv_frame.to_numpy(), rtol=1e-11, atol=1e-12)
     lost = sum(result.telemetry[f"d{i}_lost"].iloc[-1] for i in range(1, 6))
     assert lost == result.summary["network"]["packets_lost"]
@@ -191,13 +193,14 @@ def test_plot_writes_the_figures(pentagon, formation_cli, tmp_path):
     assert completed.returncode == 0, completed.stderr
     figures = formation.plot(telemetry=str(tmp_path / "run.csv"), out_dir=str(tmp_path / "fig"))
     assert [f.split("/")[-1] for f in figures["figures"]] == [
-        "trajectories.png", "speed.png", "heading.png", "formation_error.png", "delay.png"]
+        "trajectories.png", "speed.png", "heading.png", "formation_error.png", "delay.png",
+        "separation.png"]
 
 
 def test_help_shows_the_signatures():
     import inspect
     assert list(inspect.signature(formation.Fleet.simulate).parameters) == [
-        "self", "duration", "gains", "delay", "network", "telemetry_rate"]
+        "self", "duration", "gains", "delay", "network", "telemetry_rate", "safety_filter"]
     assert "InputError" in formation.load_fleet.__doc__
 
 
@@ -296,3 +299,14 @@ def test_the_same_keywords_with_good_values_pass(pentagon, tmp_path):
     assert formation.analyze(fleet, d=0.5, bounds="smallgain")["d"] == 0.5
     assert formation.render(fleet, duration=1, fps=10, width=160, height=96,
                             out=str(tmp_path / "x.mp4"))["status"] == 0
+
+
+def test_safety_filter_keyword_flies_the_filter_and_names_itself():
+    fleet = formation.load_fleet("models/hexagon6.xml")
+    off = fleet.simulate(duration=5, safety_filter=False)
+    on = fleet.simulate(duration=5)  # the file says on
+    assert off.summary["safety"]["collisions"] >= 1 and not off.summary["safety"]["filter"]["on"]
+    assert on.summary["safety"]["collisions"] == 0 and on.summary["safety"]["filter"]["on"]
+    assert on.telemetry["min_clearance"].min() >= on.summary["safety"]["closest_pass"]["clearance_m"]
+    with pytest.raises(formation.InputError, match="^safety_filter: expected on or off, got 'maybe'"):
+        fleet.simulate(duration=1, safety_filter="maybe")

@@ -337,6 +337,7 @@ Fleet Polygon(int n) {
   GeneratorOptions o;
   o.n = n;
   o.radius = 1.5 * n;
+  o.spread = 10 * std::sqrt(n);  // room for n starts apart (fleet_generator.h)
   o.topology = ParseGeneratedTopology("knn:4", "--topology");
   return FleetFromModel(CompileMjcfString(FleetXml(GenerateFleetSpec(o)), "polygon.xml"),
                         "polygon.xml");

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +45,7 @@ FigureInputs SyntheticRun(double duration_s = 4.0, double dt = 0.02) {
     TelemetrySample sample;
     sample.t = t;
     sample.tau = 0.15 * std::pow(std::sin(2 * t), 2);
+    sample.min_clearance = std::nan("");  // unknown, as read from an old CSV: no separation.png
     for (int i = 0; i < 5; ++i) {
       const Eigen::Vector2d error0 = starts[i] - centre0 - in.offsets[i];
       const Eigen::Vector2d p =
@@ -155,6 +157,19 @@ TEST(PlotTest, WritesFiveReadableFigures) {
   }
   // No temporary files left behind.
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 5);
+}
+
+// A run that measured separation (every CSV since the min_clearance column) gets a sixth figure:
+// the clearance over time, with the margin dashed; an old CSV without the column, none (above).
+TEST(PlotTest, TheClearanceColumnAddsTheSeparationFigure) {
+  TempDir tmp{"plot_test"};
+  FigureInputs in = SyntheticRun();
+  for (TelemetrySample& sample : in.telemetry.samples) sample.min_clearance = 20 - 4 * sample.t;
+  in.safety_margin_m = 0.5;
+  const std::vector<std::string> paths = WriteFigures(in, tmp.path().string());
+  ASSERT_EQ(paths.size(), 6u);
+  EXPECT_EQ(fs::path(paths.back()), tmp.path() / "separation.png");
+  ExpectReadableFigure(paths.back(), false, in);
 }
 
 // A fleet over packets at 20 Hz: each drone's age a sawtooth from 10 ms, one loss in ten.
@@ -308,7 +323,8 @@ TEST(PlotSummaryTest, ReadsTheModelsDroneColoursMatchingDronesByName) {
 
 TEST(PlotSummaryTest, ReadsTelemetryCsvAndTheSummaryBesideIt) {
   TempDir tmp{"plot_test"};
-  const FigureInputs run = SyntheticRun(0.5);
+  FigureInputs run = SyntheticRun(0.5);
+  for (TelemetrySample& s : run.telemetry.samples) s.min_clearance = 10;  // a CSV holds numbers
   const std::string csv = (tmp.path() / "run.csv").string();
   WriteTelemetryCsv(run.telemetry, csv);
   WriteText(tmp.path() / "summary.json", Summary("", kOffsets));

@@ -1,0 +1,107 @@
+#include "flight/barrier_qp.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace formation {
+namespace {
+
+bool Feasible(const Eigen::Vector2d& u, std::span<const HalfPlane> constraints) {
+  for (const HalfPlane& c : constraints) {
+    if (!c.Holds(u, kQpTolerance)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+QpResult SolveHalfPlaneQp(const Eigen::Vector2d& q, std::span<const HalfPlane> constraints) {
+  if (Feasible(q, constraints)) return {q, QpStatus::kUnchanged};
+  QpResult best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  const size_t m = constraints.size();
+  for (size_t k = 0; k < m; ++k) {
+    const HalfPlane& line = constraints[k];
+    if (line.a.dot(q) >= line.b) continue;  // the minimiser's active set holds a violated one
+    // Line k as u(t) = base + t d; the others cut it to an interval [lo, hi] of t.
+    const double norm2 = line.a.squaredNorm();
+    const Eigen::Vector2d base = line.b / norm2 * line.a;
+    const Eigen::Vector2d d(-line.a.y(), line.a.x());
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool empty = false;
+    for (size_t j = 0; j < m && !empty; ++j) {
+      if (j == k) continue;
+      const HalfPlane& c = constraints[j];
+      const double slope = c.a.dot(d), rest = c.b - c.a.dot(base);  // slope t >= rest
+      const double tolerance = kQpTolerance * (1.0 + std::abs(c.b));
+      if (std::abs(slope) <= 1e-12 * c.a.norm() * d.norm()) {
+        empty = rest > tolerance;  // parallel: all of line k or none of it
+      } else if (slope > 0) {
+        lo = std::max(lo, rest / slope);
+      } else {
+        hi = std::min(hi, rest / slope);
+      }
+    }
+    if (empty || lo > hi + kQpTolerance * (1.0 + std::abs(lo) + std::abs(hi))) continue;
+    const double t = std::clamp(d.dot(q - base) / d.squaredNorm(), lo, std::max(lo, hi));
+    const Eigen::Vector2d u = base + t * d;
+    const double cost = (u - q).squaredNorm();
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = {u, QpStatus::kSolved};
+    }
+  }
+  return best;
+}
+
+Eigen::Vector2d LeastViolating(const Eigen::Vector2d& q, std::span<const HalfPlane> soft,
+                               std::span<const HalfPlane> hard) {
+  // Rows (a, c) of a . u - c s >= b over (u, s): c = |a| for soft, 0 for hard.
+  struct Row {
+    Eigen::Vector3d w;
+    double b;
+  };
+  std::vector<Row> rows;
+  for (const HalfPlane& h : hard) rows.push_back({{h.a.x(), h.a.y(), 0.0}, h.b});
+  for (const HalfPlane& h : soft) rows.push_back({{h.a.x(), h.a.y(), -h.a.norm()}, h.b});
+  if (soft.empty()) throw std::invalid_argument("LeastViolating: no soft constraint");
+  bool found = false;
+  double best_s = 0, best_cost = 0;
+  Eigen::Vector2d best = q;
+  auto feasible = [&](const Eigen::Vector3d& x) {
+    for (const Row& r : rows) {
+      if (r.w.dot(x) < r.b - kQpTolerance * (1.0 + std::abs(r.b))) return false;
+    }
+    return true;
+  };
+  const size_t m = rows.size();
+  for (size_t i = 0; i < m; ++i) {
+    for (size_t j = i + 1; j < m; ++j) {
+      for (size_t k = j + 1; k < m; ++k) {
+        Eigen::Matrix3d w;
+        w << rows[i].w.transpose(), rows[j].w.transpose(), rows[k].w.transpose();
+        const Eigen::FullPivLU<Eigen::Matrix3d> lu(w);
+        if (!lu.isInvertible()) continue;
+        const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(rows[i].b, rows[j].b, rows[k].b));
+        if (!x.allFinite() || !feasible(x)) continue;
+        const Eigen::Vector2d u = x.head<2>();
+        const double cost = (u - q).squaredNorm();
+        const double tie = 1e-12 * (1.0 + std::abs(best_s));
+        if (!found || x.z() > best_s + tie || (x.z() > best_s - tie && cost < best_cost)) {
+          found = true;
+          best_s = x.z();
+          best_cost = cost;
+          best = u;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace formation
