@@ -183,21 +183,27 @@ def fleet_row(tool: Tool, row: FleetRow) -> str:
             f"{seconds(report['smallgain_tmax_s'])} |\n")
 
 
-def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
+def table_rows(tool: Tool, committed: str, all_rows: bool, fleets, make) -> str:
+    """Each fleet's rows from make(tool, row), or for a slow fleet without --all its committed
+    rows (those whose first cell is its `file`)."""
     kept = {}
     for line in committed.split("\n"):
         m = re.match(r"\| `([\w.]+)` \|", line)
         if m:
-            kept[m.group(1)] = line + "\n"
+            kept[m.group(1)] = kept.get(m.group(1), "") + line + "\n"
     rows = []
-    for row in FLEETS:
+    for row in fleets:
         if row.slow and not all_rows:
             if row.file not in kept:
-                sys.exit(f"docs_figures: no committed row for {row.file}; run without --check")
+                sys.exit(f"docs_figures: no committed row for {row.file}; run with --all")
             rows.append(kept[row.file])
         else:
-            rows.append(fleet_row(tool, row))
-    return FLEET_HEADER + "".join(rows)
+            rows.append(make(tool, row))
+    return "".join(rows)
+
+
+def fleet_table(tool: Tool, committed: str, all_rows: bool) -> str:
+    return FLEET_HEADER + table_rows(tool, committed, all_rows, FLEETS, fleet_row)
 
 
 RING_SIZES = [10, 20, 30, 40, 60]
@@ -375,21 +381,7 @@ def safety_rows(tool: Tool, row: FleetRow) -> str:
 
 
 def safety_table(tool: Tool, committed: str, all_rows: bool) -> str:
-    kept = {}
-    for line in committed.split("\n"):
-        m = re.match(r"\| `([\w.]+)` \| (on|off) \|", line)
-        if m:
-            kept.setdefault(m.group(1), "")
-            kept[m.group(1)] += line + "\n"
-    rows = []
-    for row in SAFETY_FLEETS:
-        if row.slow and not all_rows:
-            if row.file not in kept:
-                sys.exit(f"docs_figures: no committed safety rows for {row.file}; use --all")
-            rows.append(kept[row.file])
-        else:
-            rows.append(safety_rows(tool, row))
-    return SAFETY_HEADER + "".join(rows)
+    return SAFETY_HEADER + table_rows(tool, committed, all_rows, SAFETY_FLEETS, safety_rows)
 
 
 @dataclasses.dataclass

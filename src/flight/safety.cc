@@ -1,6 +1,7 @@
 #include "flight/safety.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace formation {
@@ -104,7 +105,6 @@ void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
   grid_.Build(sensed_positions_, spec_.sensing_range);
 
   bool changed = false, fallback = false;
-  std::vector<HalfPlane> box(4);
   for (int i = 0; i < n; ++i) {
     Eigen::Vector2d nudge;
     Constraints(i, frame, &nudge);
@@ -121,10 +121,8 @@ void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
       }
       continue;
     }
-    box[0] = {h, -j_max};
-    box[1] = {-h, -j_max};
-    box[2] = {side, -j_max};
-    box[3] = {-side, -j_max};
+    const std::array<HalfPlane, 4> box = {HalfPlane{h, -j_max}, HalfPlane{-h, -j_max},
+                                          HalfPlane{side, -j_max}, HalfPlane{-side, -j_max}};
     const size_t barriers = constraints_.size();
     constraints_.insert(constraints_.end(), box.begin(), box.end());
     // One nudge however many pairs ask for it: in a crowd their sum would swamp the barrier.
