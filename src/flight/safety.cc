@@ -39,12 +39,9 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
   *nudge = Eigen::Vector2d::Zero();
   const PublishedState& self = frame.published[i];
   const Eigen::Vector2d& q = frame.u[i];
-  const double dp = dp_, dv = dv_, da = da_;
   // One barrier: p, v, a relative; D the distance; `share` 1/2 for a pair, 1 for an obstacle.
-  const double lambda = spec_.rate;
   auto add = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& v, const Eigen::Vector2d& a,
-                 double distance, double share, bool robust) {
-    if (robust) distance += dp + dv / lambda + da / (lambda * lambda);
+                 double distance, double share) {
     const double r = std::max(p.norm(), kMinRange);
     const Eigen::Vector2d e = p / r;
     const double ev = e.dot(v), ea = e.dot(a);
@@ -57,13 +54,12 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
     violated_.push_back(c.a.dot(q) < c.b);
     return violated_.back();
   };
-  const bool robust = spec_.age_accounted && dp > 0;
   grid_.ForEachNear(self.position, spec_.sensing_range, [&](int j, double) {
     if (j == i) return;
     const PublishedState& other = sensed_[j];
     const Eigen::Vector2d p = self.position - other.position;
     if (add(p, self.velocity - other.velocity, self.acceleration - other.acceleration,
-            spec_.Distance(i, j), 0.5, robust) &&
+            spec_.Distance(i, j) + inflation_, 0.5) &&
         p.squaredNorm() > 0) {
       *nudge += Left(p.normalized());
     }
@@ -71,7 +67,7 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
   for (const Obstacle& o : spec_.obstacles) {
     const Eigen::Vector2d p = self.position - o.centre;
     if (p.squaredNorm() >= spec_.sensing_range * spec_.sensing_range) continue;
-    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o), 1.0, false);
+    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o), 1.0);
   }
 }
 
@@ -99,9 +95,11 @@ void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
   }
   // Every drone's jerk stays in its box |u.h|, |u.n| <= j_max, so |u_j| <= sqrt(2) j_max.
   const double j_max = spec_.max_jerk, jerk = std::sqrt(2.0) * j_max;
-  dp_ = jerk * accounted * accounted * accounted / 6;
-  dv_ = jerk * accounted * accounted / 2;
-  da_ = jerk * accounted;
+  const double dp = jerk * accounted * accounted * accounted / 6;
+  const double dv = jerk * accounted * accounted / 2;
+  const double da = jerk * accounted;
+  const double lambda = spec_.rate;
+  inflation_ = dp + dv / lambda + da / (lambda * lambda);  // 0 with fresh or ignored ages
   grid_.Build(sensed_positions_, spec_.sensing_range);
 
   bool changed = false, fallback = false;

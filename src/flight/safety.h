@@ -86,7 +86,7 @@ class SafetyFilter {
   std::optional<StateHistory> history_;  // when the sensor has a latency
   std::vector<PublishedState> sensed_;   // every drone as sensed, predicted over the age
   std::vector<Eigen::Vector2d> sensed_positions_;
-  double dp_ = 0, dv_ = 0, da_ = 0;  // the prediction's error bounds this step
+  double inflation_ = 0;  // dp + dv / lambda + da / lambda^2 of this step's age [m]
   ProximityGrid grid_;
   std::vector<HalfPlane> constraints_;
   std::vector<char> violated_;                    // per constraint: q_i violates it
