@@ -28,6 +28,12 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+# dlib's Hungarian algorithm (fleet/slot_assignment.cc) is a header template: no library to link.
+find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h)
+if(NOT DLIB_INCLUDE_DIR)
+  message(FATAL_ERROR "dlib/optimization/max_cost_assignment.h not found: install libdlib-dev "
+                      "(scripts/setup.sh does)")
+endif()
 
 add_compile_options(-Wall -Wextra)
 

@@ -63,7 +63,7 @@
     <!-- The barrier filter that keeps the drones apart (flight/safety.h). -->
     <text name="formation/safety_filter" data="on"/>
     <!-- The command that wrote this file. -->
-    <text name="generator/command" data="build/formation generate --n 20 --shape polygon --radius 60 --topology ring --chords 5 --informed 1,6,11,16 --seed 20 --start 0,600 --spread 50 --target-speed 50 --target-heading 45 --gains 2.5,10,5.9,10 --delay sin2:0.05 --delay-rate-bound 0.2 --safety-filter on --name ring20 --out models/ring20.xml"/>
+    <text name="generator/command" data="build/formation generate --n 20 --shape polygon --radius 60 --topology ring --chords 5 --informed 1,6,11,16 --seed 20 --start 0,600 --spread 50 --assign index --target-speed 50 --target-heading 45 --gains 2.5,10,5.9,10 --delay sin2:0.05 --delay-rate-bound 0.2 --safety-filter on --name ring20 --out models/ring20.xml"/>
   </custom>
 
   <worldbody>

@@ -1546,7 +1546,7 @@
     <!-- The barrier filter that keeps the drones apart (flight/safety.h). -->
     <text name="formation/safety_filter" data="off"/>
     <!-- The command that wrote this file. -->
-    <text name="generator/command" data="build/formation generate --n 500 --shape grid --radius 10 --topology knn:4 --chords 0 --informed 1,21,41,61,81,101,121,141,161,181,201,221,241,261,281,301,321,341,361,381,401,421,441,461,481 --seed 500 --start 0,600 --spread 150 --target-speed 50 --target-heading 45 --gains 1.5,6,5,10 --delay random:0.05:0.5:1 --delay-rate-bound 0.5 --safety-filter off --name swarm500 --out models/swarm500.xml"/>
+    <text name="generator/command" data="build/formation generate --n 500 --shape grid --radius 10 --topology knn:4 --chords 0 --informed 1,21,41,61,81,101,121,141,161,181,201,221,241,261,281,301,321,341,361,381,401,421,441,461,481 --seed 500 --start 0,600 --spread 150 --assign index --target-speed 50 --target-heading 45 --gains 1.5,6,5,10 --delay random:0.05:0.5:1 --delay-rate-bound 0.5 --safety-filter off --name swarm500 --out models/swarm500.xml"/>
   </custom>
 
   <worldbody>

@@ -18,6 +18,8 @@ namespace {
 
 // Extra scene geoms per drone: trail segments, ghost disc and dot, error line, base disc.
 constexpr int kExtraGeomsPerDrone = 100;
+// Colliding pairs past this many in one frame are not marked (the scene has room for these).
+constexpr int kMarkedCollisions = 64;
 // Far from the camera, drones are drawn larger, up to RenderQuality::max_drone_scale, so that
 // their radius is this fraction of the camera distance.
 constexpr double kDroneScreenRadius = 0.03;
@@ -126,8 +128,11 @@ FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
   mjv_defaultScene(&scene_);
   int links = 0;
   for (const std::vector<int>& heard : fleet.topology.neighbours) links += heard.size();
-  // Four geoms a link (its glow, its shaft and its head's two strokes) under packets.
-  mjv_makeScene(m, &scene_, m->ngeom + kExtraGeomsPerDrone * fleet.size() + 4 * links + 16);
+  // Four geoms a link (its glow, its shaft and its head's two strokes) under packets; 33 for each
+  // of up to kMarkedCollisions colliding pairs (two rings of 16 and a bar).
+  const int collisions = 33 * std::min(fleet.size(), kMarkedCollisions);
+  mjv_makeScene(m, &scene_,
+                m->ngeom + kExtraGeomsPerDrone * fleet.size() + 4 * links + collisions + 16);
   mjr_defaultContext(&context_);
   mjr_makeContext(m, &context_, FontScaleFor(height));
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -307,6 +312,51 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
   }
 }
 
+void FleetRenderer::AddCollisions(const FrameState& state) {
+  const TelemetrySample& sample = state.sample;
+  const int n = std::min<int>(fleet_.size(), static_cast<int>(sample.drones.size()));
+  if (n < 2) return;
+  positions_.resize(n);
+  double largest = 0;
+  for (int i = 0; i < n; ++i) {
+    positions_[i] = {sample.drones[i].x, sample.drones[i].y};
+    largest = std::max(largest, fleet_.safety.radius[i]);
+  }
+  // Pairs whose centres are closer than r_i + r_j (fleet/safety_spec.h): a red ring about each
+  // drone, half again as large as the drone is drawn, and a red bar joining them.
+  const Rgba red = {1.0f, 0.08f, 0.05f, 0.9f};
+  const double distance = state.camera.distance;
+  const double half_width = std::max(0.5, 0.006 * distance);
+  grid_.Build(positions_, 2 * largest);
+  for (int i = 0; i < n; ++i) {
+    const double z = data_->xpos[3 * fleet_.drones[i].body + 2];
+    grid_.ForEachNear(positions_[i], 2 * largest, [&](int j, double) {
+      if (j <= i || j >= n) return;
+      if ((positions_[i] - positions_[j]).norm() >=
+          fleet_.safety.radius[i] + fleet_.safety.radius[j])
+        return;
+      // An outline, not a disc: a drone may itself be red (fleet/drone_colours.h).
+      for (int k : {i, j}) {
+        const double radius = 1.5 * DroneScale(k, distance) * extents_[k];
+        constexpr int kSegments = 16;
+        for (int q = 0; q < kSegments; ++q) {
+          const double a0 = 2 * M_PI * q / kSegments, a1 = 2 * M_PI * (q + 1) / kSegments;
+          mjvGeom* g = NewGeom();
+          if (g == nullptr) return;
+          MakeRibbon(g, positions_[k] + radius * Eigen::Vector2d(std::cos(a0), std::sin(a0)),
+                     positions_[k] + radius * Eigen::Vector2d(std::cos(a1), std::sin(a1)), z + 0.5,
+                     half_width, 0.05, red);
+          g->emission = 0.6f;
+        }
+      }
+      mjvGeom* bar = NewGeom();
+      if (bar == nullptr) return;
+      MakeRibbon(bar, positions_[i], positions_[j], z + 0.5, half_width, 0.05, red);
+      bar->emission = 0.6f;
+    });
+  }
+}
+
 void FleetRenderer::AddLinks(const FrameState& state) {
   const TelemetrySample& sample = state.sample;
   const int n = fleet_.size();
@@ -421,6 +471,7 @@ void FleetRenderer::Render(const FrameState& state) {
   if (quality_.markers) {
     AddMarkers(state);
     AddLinks(state);
+    AddCollisions(state);
   }
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);

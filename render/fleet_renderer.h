@@ -4,6 +4,8 @@
 // (the telemetry's N_aoi, N_lost columns) also shows its network: each link j -> i as an arrow
 // from sender to receiver, coloured by the receiver's age of information (AgeColour), with a
 // white glow that flashes when a packet on the receiver's in-links was lost (docs/rendering.md).
+// A pair of drones closer than the sum of their collision radii (colliding) is marked in red: a
+// ring under each and a bar between them.
 #ifndef FORMATION_RENDER_FLEET_RENDERER_H_
 #define FORMATION_RENDER_FLEET_RENDERER_H_
 
@@ -16,6 +18,7 @@
 
 #include "fleet/drone_colours.h"
 #include "fleet/model.h"
+#include "flight/proximity.h"
 #include "frame_plan.h"
 
 namespace formation {
@@ -90,6 +93,7 @@ class FleetRenderer {
   void ScaleDrones(double distance);
   void AddMarkers(const FrameState& state);
   void AddLinks(const FrameState& state);
+  void AddCollisions(const FrameState& state);
   void DrawHud(const FrameState& state);
   mjvGeom* NewGeom();
 
@@ -100,6 +104,8 @@ class FleetRenderer {
   DataPtr data_;
   std::vector<Rgba> colours_;
   std::vector<int> drone_of_body_;  // body id -> drone index, -1 for other bodies
+  std::vector<Eigen::Vector2d> positions_;  // AddCollisions' scratch: the drones at this frame
+  ProximityGrid grid_;
   std::vector<double> extents_;     // per drone: horizontal radius about its origin [m]
   std::vector<double> depths_;      // per drone: how far it reaches below its origin [m]
   double slot_spacing_ = INFINITY;  // the smallest distance between two target slots [m]

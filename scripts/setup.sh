@@ -14,6 +14,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   googletest libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev
+  libdlib-dev                                     # the Hungarian algorithm (slot assignment)
   libplplot-dev plplot-driver-cairo
   clang libclang-rt-14-dev
   # The Python module (python/) and its tests: pybind11, numpy/pandas results, Dask sweeps.

@@ -18,6 +18,7 @@ add_library(formation_core
   fleet/graph.cc
   fleet/model.cc
   fleet/safety_spec.cc
+  fleet/slot_assignment.cc
   flight/actuate.cc
   flight/actuation.cc
   flight/barrier_qp.cc
@@ -46,6 +47,7 @@ add_library(formation_core
   ${FORMATION_STANDARD_DRONE_CC}
 )
 target_include_directories(formation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(formation_core SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
 # Build time: the heavy third-party headers parsed once per library, not once per file.
 target_precompile_headers(formation_core PRIVATE
   <Eigen/Core> <mujoco/mujoco.h> <nlohmann/json.hpp> <string> <vector>)

@@ -69,6 +69,7 @@ formation_add_test(flight/barrier_qp_test LIBS formation_analysis)
 # Issue 5, swappable fleets: shipped fleets fly, the generator, fleet and flag validation.
 formation_add_test(fleet/fleets_test LIBS formation_analysis nlohmann_json::nlohmann_json COST 50)
 add_dependencies(fleets_test formation)
+formation_add_test(fleet/slot_assignment_test LIBS formation_core)
 formation_add_test(fleet/generate_test LIBS formation_core nlohmann_json::nlohmann_json)
 add_dependencies(generate_test formation)
 formation_add_test(flight/physics_theory_test LIBS formation_analysis COST 100)

@@ -45,6 +45,7 @@ struct GenerateFlags {
         seed(std::to_string(d.seed)),
         start(Exact(d.start.x()) + "," + Exact(d.start.y())),
         spread(d.spread),
+        assign(ToString(d.assign)),
         target_speed(d.target_speed),
         target_heading(d.target_heading_deg),
         gains(GainsText(d.gains)),
@@ -60,6 +61,7 @@ struct GenerateFlags {
   std::string seed;
   std::string start;
   double spread;
+  std::string assign;
   double target_speed;
   double target_heading;
   std::string gains;
@@ -108,6 +110,7 @@ GeneratorOptions ToOptions(const GenerateFlags& f) {
   }
   o.start = Eigen::Vector2d(start[0], start[1]);
   o.spread = f.spread;
+  o.assign = ParseStartAssignment(f.assign, "--assign");
   o.target_speed = f.target_speed;
   o.target_heading_deg = f.target_heading;
   o.gains = ParseGains(f.gains, "--gains");
@@ -124,10 +127,11 @@ std::string CommandLine(const GeneratorOptions& o, const std::string& out) {
          " --radius " + Exact(o.radius) + " --topology " + ToString(o.topology) + " --chords " +
          std::to_string(o.chords) + " --informed " + NumbersText(o.informed) + " --seed " +
          std::to_string(o.seed) + " --start " + Exact(o.start.x()) + "," + Exact(o.start.y()) +
-         " --spread " + Exact(o.spread) + " --target-speed " + Exact(o.target_speed) +
-         " --target-heading " + Exact(o.target_heading_deg) + " --gains " + GainsText(o.gains) +
-         " --delay " + Quoted(o.delay) + " --delay-rate-bound " + Exact(o.delay_rate_bound) +
-         " --safety-filter " + (o.safety_filter ? "on" : "off") + (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
+         " --spread " + Exact(o.spread) + " --assign " + ToString(o.assign) + " --target-speed " +
+         Exact(o.target_speed) + " --target-heading " + Exact(o.target_heading_deg) + " --gains " +
+         GainsText(o.gains) + " --delay " + Quoted(o.delay) + " --delay-rate-bound " +
+         Exact(o.delay_rate_bound) + " --safety-filter " + (o.safety_filter ? "on" : "off") +
+         (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
 }
 
 }  // namespace
@@ -157,6 +161,11 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   sub->add_option("--spread", f->spread, "Half-width of the initial scatter square [m]")
       ->capture_default_str();
+  sub->add_option("--assign", f->assign,
+                  "index: drone i takes the i-th start drawn | optimal: starts handed to the slots "
+                  "by least total squared distance")
+      ->check(CLI::IsMember({"index", "optimal"}))
+      ->capture_default_str();
   sub->add_option("--target-speed", f->target_speed, "|xi*| [m/s]")->capture_default_str();
   sub->add_option("--target-heading", f->target_heading, "Heading of xi* [degrees]")
       ->capture_default_str();
@@ -166,8 +175,9 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--delay-rate-bound", f->delay_rate_bound,
                   "d of Theorem 1: a bound on |tau'|, 0 <= d < 1")
       ->capture_default_str();
-  sub->add_option("--safety-filter", f->safety_filter,
-                  "on|off: the barrier filter that keeps the drones apart (formation/safety_filter)")
+  sub->add_option(
+         "--safety-filter", f->safety_filter,
+         "on|off: the barrier filter that keeps the drones apart (formation/safety_filter)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   sub->add_option("--name", f->name, "Model name (default: shape and n, e.g. polygon5)");

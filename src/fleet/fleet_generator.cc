@@ -15,6 +15,7 @@
 #include "base/parse.h"
 #include "base/split_mix64.h"
 #include "fleet/model.h"
+#include "fleet/slot_assignment.h"
 #include "fleet/standard_drone.h"
 #include "network/network.h"
 
@@ -517,6 +518,12 @@ FleetShape ParseFleetShape(const std::string& text, const std::string& what) {
   Fail(what, "unknown shape '" + text + "'; expected polygon, line, v or grid");
 }
 
+StartAssignment ParseStartAssignment(const std::string& text, const std::string& what) {
+  if (text == "index") return StartAssignment::kIndex;
+  if (text == "optimal") return StartAssignment::kOptimal;
+  Fail(what, "unknown assignment '" + text + "'; expected index or optimal");
+}
+
 GeneratedTopology ParseGeneratedTopology(const std::string& text, const std::string& what) {
   GeneratedTopology topology;
   if (text == "ring") return topology;
@@ -550,6 +557,10 @@ std::vector<int> ParseDroneNumbers(const std::string& text, const std::string& w
     numbers.push_back(static_cast<int>(value));
   }
   return numbers;
+}
+
+std::string ToString(StartAssignment assign) {
+  return assign == StartAssignment::kOptimal ? "optimal" : "index";
 }
 
 std::string ToString(FleetShape shape) {
@@ -688,6 +699,17 @@ FleetSpec GenerateFleetSpec(const GeneratorOptions& o) {
       }
     }
     spec.drones.push_back(d);
+  }
+  if (o.assign == StartAssignment::kOptimal) {
+    std::vector<Eigen::Vector2d> starts;
+    for (const DroneSpec& d : spec.drones) starts.push_back(d.position);
+    const std::vector<int> sigma = MinSquaredDistanceAssignment(starts, offsets);
+    const std::vector<DroneSpec> drawn = spec.drones;
+    for (int j = 0; j < o.n; ++j) {
+      spec.drones[j].position = drawn[sigma[j]].position;
+      spec.drones[j].speed = drawn[sigma[j]].speed;
+      spec.drones[j].heading_deg = drawn[sigma[j]].heading_deg;
+    }
   }
   std::ostringstream comment;
   comment << o.n << " drones in a " << ToString(o.shape) << " (" << Num(o.radius)

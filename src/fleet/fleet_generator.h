@@ -30,6 +30,9 @@
 //             closing faster than the filter's default rate allows) is drawn again, position,
 //             speed and heading, so a scatter that needs no redraw is the one drawn before this
 //             rule; a spread too small for n such draws is refused, naming --spread.
+//   assign    index: drone i takes the i-th start drawn; optimal: the drawn starts are handed to
+//             the slots by the least total squared distance from start to offset (fleet/
+//             slot_assignment.h), so paths into the formation cross little (docs/safety.md).
 //
 // Past MuJoCo 2.2's XML limits the file gives per drone what one field cannot hold: the offsets
 // beyond 250 drones (formation/offset/NAME), the initial state beyond 333 (formation/initial/NAME
@@ -104,6 +107,7 @@ std::string DroneBodyXml(const DroneSpec& drone, double altitude);
 std::string FleetXml(const FleetSpec& spec);
 
 enum class FleetShape { kPolygon, kLine, kV, kGrid };
+enum class StartAssignment { kIndex, kOptimal };
 
 struct GeneratedTopology {
   enum class Kind { kRing, kBidirectionalRing, kKnn, kStar };
@@ -128,6 +132,7 @@ struct GeneratorOptions {
   double delay_rate_bound = kDefaultDelayRateBound;  // written as formation/delay_rate_bound
   std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
   bool safety_filter = false;  // formation/safety_filter (flight/safety.h)
+  StartAssignment assign = StartAssignment::kIndex;
 };
 
 // The standard drone's collision radius (fleet/safety_spec.h) and the safety distance of two
@@ -143,7 +148,9 @@ GeneratedTopology ParseGeneratedTopology(const std::string& text, const std::str
 // "1,3" -> {1, 3}: whole numbers, no range check (ValidateGeneratorOptions does that).
 std::vector<int> ParseDroneNumbers(const std::string& text, const std::string& what);
 
+StartAssignment ParseStartAssignment(const std::string& text, const std::string& what);
 std::string ToString(FleetShape shape);
+std::string ToString(StartAssignment assign);
 std::string ToString(const GeneratedTopology& topology);
 
 // Throws InputError naming the flag: n outside [2, 1000], radius or spread not finite or <= 0 /

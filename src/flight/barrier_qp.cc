@@ -1,11 +1,10 @@
 #include "flight/barrier_qp.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 
 namespace formation {
 namespace {
@@ -54,51 +53,6 @@ QpResult SolveHalfPlaneQp(const Eigen::Vector2d& q, std::span<const HalfPlane> c
     if (cost < best_cost) {
       best_cost = cost;
       best = {u, QpStatus::kSolved};
-    }
-  }
-  return best;
-}
-
-Eigen::Vector2d LeastViolating(const Eigen::Vector2d& q, std::span<const HalfPlane> soft,
-                               std::span<const HalfPlane> hard) {
-  // Rows (a, c) of a . u - c s >= b over (u, s): c = |a| for soft, 0 for hard.
-  struct Row {
-    Eigen::Vector3d w;
-    double b;
-  };
-  std::vector<Row> rows;
-  for (const HalfPlane& h : hard) rows.push_back({{h.a.x(), h.a.y(), 0.0}, h.b});
-  for (const HalfPlane& h : soft) rows.push_back({{h.a.x(), h.a.y(), -h.a.norm()}, h.b});
-  if (soft.empty()) throw std::invalid_argument("LeastViolating: no soft constraint");
-  bool found = false;
-  double best_s = 0, best_cost = 0;
-  Eigen::Vector2d best = q;
-  auto feasible = [&](const Eigen::Vector3d& x) {
-    for (const Row& r : rows) {
-      if (r.w.dot(x) < r.b - kQpTolerance * (1.0 + std::abs(r.b))) return false;
-    }
-    return true;
-  };
-  const size_t m = rows.size();
-  for (size_t i = 0; i < m; ++i) {
-    for (size_t j = i + 1; j < m; ++j) {
-      for (size_t k = j + 1; k < m; ++k) {
-        Eigen::Matrix3d w;
-        w << rows[i].w.transpose(), rows[j].w.transpose(), rows[k].w.transpose();
-        const Eigen::FullPivLU<Eigen::Matrix3d> lu(w);
-        if (!lu.isInvertible()) continue;
-        const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(rows[i].b, rows[j].b, rows[k].b));
-        if (!x.allFinite() || !feasible(x)) continue;
-        const Eigen::Vector2d u = x.head<2>();
-        const double cost = (u - q).squaredNorm();
-        const double tie = 1e-12 * (1.0 + std::abs(best_s));
-        if (!found || x.z() > best_s + tie || (x.z() > best_s - tie && cost < best_cost)) {
-          found = true;
-          best_s = x.z();
-          best_cost = cost;
-          best = u;
-        }
-      }
     }
   }
   return best;

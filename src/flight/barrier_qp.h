@@ -10,11 +10,8 @@
 // over k: exact, deterministic (ties to the lowest k), O(v m) for v violated constraints of m. KKT
 // at the result: u - q = sum_k mu_k a_k with mu_k >= 0 only on active constraints
 // (tests/flight/barrier_qp_test.cc checks it, and the result against CSDP).
-//
-// When the constraints have no common point, the fallback maximises the smallest slack of the
-// soft constraints (each a_k . u - b_k over |a_k|: a distance in u's units) over the hard ones (the
-// actuator box): a linear programme in (u, s) whose optimum is a vertex where three constraints
-// meet, found by enumeration (ties: the vertex closest to q).
+// When the constraints have no common point it says so (kInfeasible); the filter has its own
+// fallback (flight/safety.h).
 #ifndef FORMATION_SRC_FLIGHT_BARRIER_QP_H_
 #define FORMATION_SRC_FLIGHT_BARRIER_QP_H_
 
@@ -41,11 +38,6 @@ struct QpResult {
 inline constexpr double kQpTolerance = 1e-9;  // relative, on each constraint
 
 QpResult SolveHalfPlaneQp(const Eigen::Vector2d& q, std::span<const HalfPlane> constraints);
-
-// The fallback: argmax over u meeting every `hard` constraint of min_k (a_k.u - b_k) / |a_k| over
-// the `soft` ones. Precondition: the hard constraints bound u (a box) and have a common point.
-Eigen::Vector2d LeastViolating(const Eigen::Vector2d& q, std::span<const HalfPlane> soft,
-                               std::span<const HalfPlane> hard);
 
 }  // namespace formation
 

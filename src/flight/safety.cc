@@ -10,10 +10,19 @@ namespace {
 // Of j_max, per violated pair: enough to tip a symmetric stand-off, small against the barrier
 // (at 0.25 j_max the nudges of a crowd of twenty drones drove it to chaos).
 constexpr double kNudge = 0.02;
-constexpr size_t kFallbackConstraints = 8;
 constexpr double kMinRange = 1e-6;  // [m]: two centres closer than this share a direction
+// [m] added to every barrier's distance: the jerk MuJoCo realises differs from u by the side slip
+// the model of flight/actuation.h leaves out (swarm100 dipped 1.4 mm inside D without it).
+constexpr double kTrackingAllowance = 0.01;
 
 Eigen::Vector2d Left(const Eigen::Vector2d& x) { return {-x.y(), x.x()}; }
+
+// [lo, hi] of an actuator quantity times its gear; the whole line when not limited.
+std::pair<double, double> Range(bool limited, const mjtNum* range, double gear) {
+  if (!limited) return {-INFINITY, INFINITY};
+  const double a = range[0] * gear, b = range[1] * gear;
+  return {std::min(a, b), std::max(a, b)};
+}
 
 }  // namespace
 
@@ -26,6 +35,17 @@ SafetyFilter::SafetyFilter(const Fleet& fleet, bool enabled)
       c0_(spec_.rate * spec_.rate * spec_.rate),
       sensing_delay_(spec_.sensing_delay) {
   if (!enabled_) return;
+  const mjModel* m = fleet.model.get();
+  for (const Drone& d : fleet.drones) {
+    const int t = d.thrust_actuator, y = d.torque_actuator;
+    const auto [alpha_lo, alpha_hi] =
+        Range(m->actuator_ctrllimited[t], m->actuator_ctrlrange + 2 * t, m->actuator_gear[6 * t]);
+    const auto [thrust_lo, thrust_hi] =
+        Range(m->actuator_actlimited[t], m->actuator_actrange + 2 * t, m->actuator_gear[6 * t]);
+    const auto [torque_lo, torque_hi] =
+        Range(m->actuator_ctrllimited[y], m->actuator_ctrlrange + 2 * y, m->actuator_gear[6 * y]);
+    ranges_.push_back({alpha_lo, alpha_hi, thrust_lo, thrust_hi, torque_lo, torque_hi});
+  }
   if (spec_.sensing_delay.peak() > 0) {
     history_.emplace(fleet.size(), fleet.model->opt.timestep, spec_.sensing_delay.peak());
   }
@@ -59,7 +79,7 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
     const PublishedState& other = sensed_[j];
     const Eigen::Vector2d p = self.position - other.position;
     if (add(p, self.velocity - other.velocity, self.acceleration - other.acceleration,
-            spec_.Distance(i, j) + inflation_, 0.5) &&
+            spec_.Distance(i, j) + kTrackingAllowance + inflation_, 0.5) &&
         p.squaredNorm() > 0) {
       *nudge += Left(p.normalized());
     }
@@ -67,8 +87,51 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
   for (const Obstacle& o : spec_.obstacles) {
     const Eigen::Vector2d p = self.position - o.centre;
     if (p.squaredNorm() >= spec_.sensing_range * spec_.sensing_range) continue;
-    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o), 1.0);
+    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o) + kTrackingAllowance,
+        1.0);
   }
+}
+
+SafetyFilter::JerkBox SafetyFilter::RealisableBox(int i, const Measured& m) const {
+  const Drone& d = fleet_.drones[i];
+  const ActuatorRange& r = ranges_[i];
+  const BodyState& b = m.body;
+  const double j_max = spec_.max_jerk;
+  // Along h, u.h = alpha / m - v w^2 (flight/actuation.h): alpha inside its range, and F kept
+  // inside its own by a first-order barrier (rate 3 lambda), since a saturated F turns alpha off.
+  const double spin = b.v * b.omega * b.omega, rate = c2_;
+  double along_lo = std::max({r.alpha_lo, rate * (r.thrust_lo - b.thrust)}) / d.mass - spin;
+  double along_hi = std::min({r.alpha_hi, rate * (r.thrust_hi - b.thrust)}) / d.mass - spin;
+  // Across, the map asks tau = J (u.n - 2 F w / m) / v_eff: u.n inside what tau can give.
+  const double v_eff =
+      std::abs(b.v) >= fleet_.min_speed ? b.v : std::copysign(fleet_.min_speed, b.v);
+  const double turn = 2 * b.thrust * b.omega / d.mass;
+  const double t1 = r.torque_lo * v_eff / d.yaw_inertia, t2 = r.torque_hi * v_eff / d.yaw_inertia;
+  double across_lo = turn + std::min(t1, t2), across_hi = turn + std::max(t1, t2);
+  along_lo = std::max(along_lo, -j_max), along_hi = std::min(along_hi, j_max);
+  across_lo = std::max(across_lo, -j_max), across_hi = std::min(across_hi, j_max);
+  // An empty interval (F at its bound and spinning): its middle, the least infeasible point.
+  if (along_lo > along_hi) along_lo = along_hi = 0.5 * (along_lo + along_hi);
+  if (across_lo > across_hi) across_lo = across_hi = 0.5 * (across_lo + across_hi);
+  return {along_lo, along_hi, across_lo, across_hi};
+}
+
+Eigen::Vector2d SafetyFilter::AlignAndBrake(int i, const FlightFrame& frame,
+                                            const JerkBox& box) const {
+  const PublishedState& self = frame.published[i];
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  int count = 0;
+  grid_.ForEachNear(self.position, spec_.sensing_range, [&](int j, double) {
+    if (j == i) return;
+    mean += sensed_[j].velocity;
+    ++count;
+  });
+  Eigen::Vector2d target = -c2_ * self.acceleration;
+  if (count > 0) target -= c1_ * (self.velocity - mean / count);
+  const Eigen::Vector2d& h = frame.measured[i].heading;
+  const Eigen::Vector2d side = Left(h);
+  return std::clamp(target.dot(h), box.along_lo, box.along_hi) * h +
+         std::clamp(target.dot(side), box.across_lo, box.across_hi) * side;
 }
 
 void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
@@ -109,36 +172,27 @@ void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
     bool any = false;
     for (char v : violated_) any |= v;
     const Eigen::Vector2d h = frame.measured[i].heading, side = Left(h);
+    const JerkBox jb = RealisableBox(i, frame.measured[i]);
     if (!any) {
-      // No barrier asks anything: only the actuator box, which the protocol's u_i rarely meets.
+      // No barrier asks anything: only the box, which the protocol's u_i rarely meets.
       const double along = frame.u[i].dot(h), across = frame.u[i].dot(side);
-      if (std::abs(along) > j_max || std::abs(across) > j_max) {
-        frame.u[i] =
-            std::clamp(along, -j_max, j_max) * h + std::clamp(across, -j_max, j_max) * side;
+      if (along < jb.along_lo || along > jb.along_hi || across < jb.across_lo ||
+          across > jb.across_hi) {
+        frame.u[i] = std::clamp(along, jb.along_lo, jb.along_hi) * h +
+                     std::clamp(across, jb.across_lo, jb.across_hi) * side;
         ++s.filter_saturations;
       }
       continue;
     }
-    const std::array<HalfPlane, 4> box = {HalfPlane{h, -j_max}, HalfPlane{-h, -j_max},
-                                          HalfPlane{side, -j_max}, HalfPlane{-side, -j_max}};
-    const size_t barriers = constraints_.size();
+    const std::array<HalfPlane, 4> box = {HalfPlane{h, jb.along_lo}, HalfPlane{-h, -jb.along_hi},
+                                          HalfPlane{side, jb.across_lo},
+                                          HalfPlane{-side, -jb.across_hi}};
     constraints_.insert(constraints_.end(), box.begin(), box.end());
     // One nudge however many pairs ask for it: in a crowd their sum would swamp the barrier.
     const Eigen::Vector2d q = frame.u[i] + kNudge * j_max * nudge / std::max(1.0, nudge.norm());
     QpResult result = SolveHalfPlaneQp(q, constraints_);
     if (result.status == QpStatus::kInfeasible) {
-      // The fallback weighs the constraints q violates most (its enumeration is cubic).
-      worst_.clear();
-      for (size_t c = 0; c < barriers; ++c) {
-        const double slack =
-            (constraints_[c].a.dot(q) - constraints_[c].b) / constraints_[c].a.norm();
-        if (slack < 0) worst_.emplace_back(slack, c);
-      }
-      std::sort(worst_.begin(), worst_.end());
-      if (worst_.size() > kFallbackConstraints) worst_.resize(kFallbackConstraints);
-      soft_.clear();
-      for (const auto& [slack, c] : worst_) soft_.push_back(constraints_[c]);
-      result.u = LeastViolating(q, soft_, box);
+      result.u = AlignAndBrake(i, frame, jb);
       fallback = true;
     }
     frame.u[i] = result.u;

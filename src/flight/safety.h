@@ -35,22 +35,29 @@
 // An obstacle (centre c, static, known): p = xi_i - c, v = xi_i', a = xi_i'', and drone i alone
 // keeps e.u_i + f >= 0.
 //
-// Per drone, each step: if q_i meets every constraint, u_i = q_i clipped to the jerk box (so a
-// fleet whose pairs are far apart flies the certified protocol exactly once its u_i are inside
-// the box, as they are in a formed fleet; the clipping is what makes J a bound). Else u_i solves
-// the QP of flight/barrier_qp.h: minimise |u - q'_i|^2 over the constraints and the box, where
-// q'_i = q_i + 0.02 j_max n / max(1, |n|), n the sum of R(+90 deg) e over the violated pairs: a
-// deterministic nudge to each drone's right that breaks the symmetric head-on deadlock (two drones
-// braking to a stand-off on one line). No solution: the fallback (LeastViolating) keeps the worst
-// of the (at most eight) constraints q'_i violates most least violated inside the box; the steps
-// that needed it are counted.
+// The box. The barrier assumes the jerk flown is the jerk asked for. flight/actuation.h makes
+// u.h = alpha / m - v w^2 and u.n = 2 F w / m + v_eff tau / J, so drone i's box is the j_max box
+// intersected with what its MJCF ranges give: alpha in the thrust rate's ctrlrange, F kept in its
+// actrange by alpha <= 3 lambda (F_max - F) (and the mirror), tau in the torque's ctrlrange.
+//
+// Per drone, each step: if q_i meets every constraint, u_i = q_i clipped to the box (so a fleet
+// whose pairs are far apart flies the certified protocol exactly once its u_i are inside the box,
+// as they are in a formed fleet; the clipping is what makes J a bound). Else u_i solves the QP of
+// flight/barrier_qp.h: minimise |u - q'_i|^2 over the constraints and the box, where q'_i = q_i +
+// 0.02 j_max n / max(1, |n|), n the sum of R(+90 deg) e over the violated pairs: a deterministic
+// nudge to each drone's right that breaks the symmetric head-on deadlock (two drones braking to a
+// stand-off on one line). Every barrier's D carries 1 cm more (the side slip the model leaves out
+// makes the realised jerk differ from u). No solution (pressed from two sides): the fallback
+// brakes and aligns, u_i = -3 lambda xi_i'' - 3 lambda^2 (xi_i' - mean velocity of the sensed
+// drones), clipped to the box, which takes out the closing speeds that made the QP infeasible;
+// the steps that needed it are counted.
 //
 // What this guarantees (docs/safety.md): with fresh data (no sensing delay), safety while the QP
 // is feasible, under the stated bounds (each drone's jerk at most j_max, the realised jerk the
 // commanded one), and the certified protocol once no constraint is active. Not: liveness in every
-// crowd, safety through a fallback step, or a proof under delay (the inflation is a margin). In
-// dense swarms the QP is often infeasible and the filter does not keep them stable (swarm100
-// diverges with it on): docs/safety.md.
+// crowd (a crowd whose drones must cross it can jam; the generator's --assign optimal avoids
+// most crossings), safety through a fallback step, or a proof under delay (the inflation is a
+// margin).
 #ifndef FORMATION_SRC_FLIGHT_SAFETY_H_
 #define FORMATION_SRC_FLIGHT_SAFETY_H_
 
@@ -78,8 +85,25 @@ class SafetyFilter {
   // *nudge gets the sum of R(+90) p / |p| over the pairs whose constraint q_i violates.
   void Constraints(int i, const FlightFrame& frame, Eigen::Vector2d* nudge);
 
+  // What drone i's actuators can realise this step: u.h in [along_lo, along_hi] and u.n in
+  // [across_lo, across_hi] (the realisable-jerk box, see Step).
+  struct JerkBox {
+    double along_lo, along_hi, across_lo, across_hi;
+  };
+  JerkBox RealisableBox(int i, const Measured& m) const;
+  // The fallback when the QP has no solution: drone i's jerk toward zero acceleration and the
+  // mean velocity of the drones it senses (xi''' = -3 lambda xi'' - 3 lambda^2 (xi' - mean)),
+  // clipped to its box.
+  Eigen::Vector2d AlignAndBrake(int i, const FlightFrame& frame, const JerkBox& box) const;
+  // Per drone, from the MJCF: alpha (thrust rate), F (thrust) and tau (torque) ranges, already
+  // multiplied by the gear; infinite where the actuator is not limited.
+  struct ActuatorRange {
+    double alpha_lo, alpha_hi, thrust_lo, thrust_hi, torque_lo, torque_hi;
+  };
+
   const Fleet& fleet_;
   const SafetySpec& spec_;
+  std::vector<ActuatorRange> ranges_;
   bool enabled_;
   double c2_, c1_, c0_;  // 3 lambda, 3 lambda^2, lambda^3
   DelaySampler sensing_delay_;
@@ -89,9 +113,7 @@ class SafetyFilter {
   double inflation_ = 0;  // dp + dv / lambda + da / lambda^2 of this step's age [m]
   ProximityGrid grid_;
   std::vector<HalfPlane> constraints_;
-  std::vector<char> violated_;                    // per constraint: q_i violates it
-  std::vector<std::pair<double, size_t>> worst_;  // the fallback's (slack, constraint)
-  std::vector<HalfPlane> soft_;
+  std::vector<char> violated_;  // per constraint: q_i violates it
 };
 
 }  // namespace formation

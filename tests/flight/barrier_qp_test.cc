@@ -128,25 +128,5 @@ TEST(BarrierQpTest, AFeasibleInputIsReturnedUnchanged) {
   EXPECT_EQ(r.u, Eigen::Vector2d(0.3, -0.2));
 }
 
-TEST(BarrierQpTest, LeastViolatingBalancesContradictoryConstraintsInsideTheBox) {
-  // u_x >= 1 and u_x <= -1 cannot both hold: the best is u_x = 0, one unit short of each.
-  const std::vector<HalfPlane> soft = {{Eigen::Vector2d(1, 0), 1.0}, {Eigen::Vector2d(-1, 0), 1.0}};
-  const std::vector<HalfPlane> box = {{Eigen::Vector2d(1, 0), -5.0},
-                                      {Eigen::Vector2d(-1, 0), -5.0},
-                                      {Eigen::Vector2d(0, 1), -5.0},
-                                      {Eigen::Vector2d(0, -1), -5.0}};
-  std::vector<HalfPlane> all = soft;
-  all.insert(all.end(), box.begin(), box.end());
-  EXPECT_EQ(SolveHalfPlaneQp(Eigen::Vector2d(3, 2), all).status, QpStatus::kInfeasible);
-  const Eigen::Vector2d u = LeastViolating(Eigen::Vector2d(3, 2), soft, box);
-  EXPECT_NEAR(u.x(), 0.0, 1e-12);
-  EXPECT_LE(std::abs(u.y()), 5.0 + 1e-12);
-  // Ties in the slack go to the vertex closest to q.
-  EXPECT_NEAR(u.y(), 5.0, 1e-12);
-  // A constraint the box cannot meet: pushed as far as the box allows.
-  const std::vector<HalfPlane> far = {{Eigen::Vector2d(1, 0), 8.0}};
-  EXPECT_NEAR(LeastViolating(Eigen::Vector2d(0, 0), far, box).x(), 5.0, 1e-12);
-}
-
 }  // namespace
 }  // namespace formation

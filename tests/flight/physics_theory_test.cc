@@ -1,11 +1,13 @@
 // Physics agrees with theory: the exact constant-delay margin that the analysis computes from the
 // model's graph and gains separates the MuJoCo runs that form from those that diverge, on the
 // pentagon and on the 100-drone swarm; and a delay law whose peak is the small-gain certificate
-// (any tau(t) up to it) lets the swarm form.
+// (any tau(t) up to it) lets the swarm form. The swarm flies as shipped, with the safety filter
+// on (flight/safety.h); the pentagon both ways: the filter changes neither verdict.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "analysis/delay_margin.h"
 #include "analysis/delay_system.h"
@@ -34,33 +36,46 @@ double ExactFleetMargin(const Fleet& fleet) {
   return margin.tau_s;
 }
 
-RunSummary FlyWithDelay(const Fleet& fleet, const std::string& delay) {
+RunSummary FlyWithDelay(const Fleet& fleet, const std::string& delay,
+                        std::optional<bool> safety_filter = std::nullopt) {
   SimulationOptions options;
   options.duration_s = 60;
   options.delay = ParseDelayLaw(delay, "test");
+  options.safety_filter = safety_filter;
   return Simulate(fleet, options).summary;
 }
 
-RunSummary FlyWithConstantDelay(const Fleet& fleet, double tau) {
+RunSummary FlyWithConstantDelay(const Fleet& fleet, double tau,
+                                std::optional<bool> safety_filter = std::nullopt) {
   char spec[64];
   std::snprintf(spec, sizeof spec, "const:%.6f", tau);
-  return FlyWithDelay(fleet, spec);
+  return FlyWithDelay(fleet, spec, safety_filter);
 }
 
 TEST(PhysicsTheoryTest, FormsBelowTheExactMargin) {
   const Fleet fleet = LoadFleet(kPentagon);
-  const RunSummary s = FlyWithConstantDelay(fleet, 0.9 * ExactMargin(fleet));
-  EXPECT_FALSE(s.diverged) << s.divergence_reason;
-  EXPECT_LE(s.final.formation_error_m, 0.1);
-  EXPECT_LE(s.final_velocity_error_mps, 0.05);
-  EXPECT_LE(s.final.heading_error_deg, 0.1);
+  for (bool filter : {false, true}) {
+    const RunSummary s = FlyWithConstantDelay(fleet, 0.9 * ExactMargin(fleet), filter);
+    EXPECT_FALSE(s.diverged) << s.divergence_reason;
+    EXPECT_LE(s.final.formation_error_m, 0.1) << filter;
+    EXPECT_LE(s.final_velocity_error_mps, 0.05) << filter;
+    EXPECT_LE(s.final.heading_error_deg, 0.1) << filter;
+    // Near its margin the loop rings, and the pentagon without the filter collides on the way.
+    if (filter) {
+      EXPECT_EQ(s.safety.collisions, 0);
+    } else {
+      EXPECT_GE(s.safety.collisions, 1);
+    }
+  }
 }
 
 TEST(PhysicsTheoryTest, DivergesAboveTheExactMargin) {
   const Fleet fleet = LoadFleet(kPentagon);
-  const RunSummary s = FlyWithConstantDelay(fleet, 1.15 * ExactMargin(fleet));
-  EXPECT_TRUE(s.diverged);
-  EXPECT_LT(s.end_time_s, 60.0);
+  for (bool filter : {false, true}) {
+    const RunSummary s = FlyWithConstantDelay(fleet, 1.15 * ExactMargin(fleet), filter);
+    EXPECT_TRUE(s.diverged) << filter;
+    EXPECT_LT(s.end_time_s, 60.0) << filter;
+  }
 }
 
 // Issue 12: a sampled, lossy, jittery network whose worst-case age of information (link.h:
@@ -138,18 +153,29 @@ TEST(PhysicsTheoryTest, SwarmDoesNotFormAboveTheExactMargin) {
   EXPECT_GT(s.final_velocity_error_mps, 10.0);
 }
 
+// Both ways: the certificate is the protocol's, and the filter (on in the shipped file) only
+// slows the transient here, where its barriers meet the delay's larger swings: the swarm settles
+// at 33 s without it and at 61 s with it, so the filtered flight gets 120 s.
 TEST(PhysicsTheoryTest, SwarmFormsUnderARandomDelayPeakingAtTheSmallGainBound) {
   const Fleet fleet = LoadFleet(kSwarm100);
+  ASSERT_TRUE(fleet.safety.filter);
   const SmallGainResult bound = SmallGainTmax(fleet.topology, fleet.gains);
   ASSERT_EQ(bound.status, SmallGainStatus::kCertified) << bound.reason;
   char spec[64];
   // Rounded down: the peak never exceeds the certified bound.
   std::snprintf(spec, sizeof spec, "random:%.6f:0.5:1", std::floor(bound.t_max_s * 1e6) / 1e6);
-  const RunSummary s = FlyWithDelay(fleet, spec);
-  EXPECT_FALSE(s.diverged) << s.divergence_reason;
-  EXPECT_TRUE(s.settle_time_s.has_value());
-  EXPECT_LE(s.final.formation_error_m, 0.1);
-  EXPECT_LE(s.final_velocity_error_mps, 0.05);
+  for (bool filter : {false, true}) {
+    SimulationOptions options;
+    options.duration_s = filter ? 120 : 60;
+    options.delay = ParseDelayLaw(spec, "test");
+    options.safety_filter = filter;
+    const RunSummary s = Simulate(fleet, options).summary;
+    EXPECT_FALSE(s.diverged) << s.divergence_reason;
+    EXPECT_TRUE(s.settle_time_s.has_value()) << filter;
+    EXPECT_LE(s.final.formation_error_m, 0.1) << filter;
+    EXPECT_LE(s.final_velocity_error_mps, 0.05) << filter;
+    if (filter) EXPECT_EQ(s.safety.collisions, 0);
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "base/errors.h"
@@ -235,6 +236,107 @@ TEST(SafetyTest, GeneratedStartsKeepTheSafetyDistance) {
         }
       },
       InputError);
+}
+
+// --assign optimal hands the same drawn starts to the slots by least total squared distance: the
+// same set of starts (so each still keeps the safety distance), a permutation of index's, and a
+// smaller total distance to the slots than the draw order's.
+TEST(SafetyTest, OptimalAssignmentPermutesTheDrawnStartsToTheSlots) {
+  GeneratorOptions o;
+  o.n = 40;
+  o.radius = 60;
+  o.spread = 100;
+  o.seed = 4;
+  const FleetSpec index = GenerateFleetSpec(o);
+  o.assign = StartAssignment::kOptimal;
+  const FleetSpec optimal = GenerateFleetSpec(o);
+  auto key = [](const DroneSpec& d) {
+    return std::make_tuple(d.position.x(), d.position.y(), d.speed, d.heading_deg);
+  };
+  std::vector<std::tuple<double, double, double, double>> a, b;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // the same for both: the same starts
+  for (const DroneSpec& d : index.drones) centre += d.position / o.n;
+  double index_cost = 0, optimal_cost = 0;  // from the scatter's centre
+  for (int i = 0; i < o.n; ++i) {
+    a.push_back(key(index.drones[i]));
+    b.push_back(key(optimal.drones[i]));
+    EXPECT_EQ(index.drones[i].offset, optimal.drones[i].offset);
+    index_cost += (index.drones[i].position - centre - index.drones[i].offset).squaredNorm();
+    optimal_cost += (optimal.drones[i].position - centre - optimal.drones[i].offset).squaredNorm();
+  }
+  EXPECT_NE(a, b);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(a, b);
+  EXPECT_LT(optimal_cost, 0.5 * index_cost);
+}
+
+// The filter only asks for what the actuators can give: with the thrust at the top of its range
+// it asks for no more thrust (u.h <= -v w^2, alpha <= 0), where the protocol's u would push the
+// saturated F and get nothing.
+TEST(SafetyTest, TheFilterAsksNoMoreThanTheActuatorsCanGive) {
+  FleetSpec spec = HeadOnSpec();
+  spec.drones[1].position = {600, 0};  // far out of sensing range: no barrier, only the box
+  const Fleet fleet = Load(spec);
+  SafetyFilter filter(fleet, true);
+  FlightFrame frame(2);
+  for (int i = 0; i < 2; ++i) {
+    Measured& m = frame.measured[i];
+    m.body = {0.0, 40.0, 0.5, 1000.0};  // th, v, w, F: F at the standard drone's actrange top
+    m.heading = Heading(0.0);
+    m.published.position = spec.drones[i].position;
+    m.published.velocity = {40, 0};
+    frame.published[i] = m.published;
+    frame.u[i] = {300, 0};  // along h: more thrust
+  }
+  RunSummary summary;
+  filter.Step(frame, summary);
+  EXPECT_LE(frame.u[0].x(), -40.0 * 0.5 * 0.5 + 1e-9);
+  EXPECT_EQ(summary.safety.filter_saturations, 2);
+  // Twin: below the top of the range the same u passes unchanged.
+  for (int i = 0; i < 2; ++i) {
+    frame.measured[i].body.thrust = 0;
+    frame.u[i] = {300, 0};
+  }
+  filter.Step(frame, summary);
+  EXPECT_EQ(frame.u[0], Eigen::Vector2d(300, 0));
+  EXPECT_EQ(summary.safety.filter_saturations, 2);
+}
+
+// A drone pressed from both sides (two drones 6 m off, closing on it at 20 m/s each) has no input
+// that keeps both halves: the fallback brakes its acceleration and matches the mean velocity of
+// the drones it senses, u = -3 lambda a - 3 lambda^2 (v - mean), and the step is counted.
+TEST(SafetyTest, ASqueezedDroneFallsBackToBrakeAndAlign) {
+  FleetSpec spec = HeadOnSpec();
+  DroneSpec middle = spec.drones[0];
+  middle.name = "d3";
+  middle.offset = {0, 30};
+  spec.drones.push_back(middle);
+  spec.topology.neighbours = {{1}, {0}, {0}};
+  spec.topology.informed = {true, true, true};
+  const Fleet fleet = Load(spec);
+  const double lambda = fleet.safety.rate;
+  SafetyFilter filter(fleet, true);
+  FlightFrame frame(3);
+  const std::vector<Eigen::Vector2d> at = {{-6, 0}, {6, 0}, {0, 0}};
+  const std::vector<Eigen::Vector2d> v = {{20, 0}, {-20, 0}, {0, 3}};
+  for (int i = 0; i < 3; ++i) {
+    Measured& m = frame.measured[i];
+    m.body = {M_PI / 2, 3.0, 0.0, 0.0};
+    m.heading = Heading(M_PI / 2);
+    m.published.position = at[i];
+    m.published.velocity = v[i];
+    m.published.acceleration = {0, 0.5};
+    frame.published[i] = m.published;
+    frame.u[i] = Eigen::Vector2d::Zero();
+  }
+  RunSummary summary;
+  filter.Step(frame, summary);
+  EXPECT_EQ(summary.safety.filter_fallback_steps, 1);
+  const Eigen::Vector2d mean = (v[0] + v[1]) / 2;
+  const Eigen::Vector2d expected =
+      -3 * lambda * frame.published[2].acceleration - 3 * lambda * lambda * (v[2] - mean);
+  EXPECT_NEAR((frame.u[2] - expected).norm(), 0.0, 1e-9) << frame.u[2].transpose();
 }
 
 // Bad safety fields exit 2 naming the field (InputError); slots too close name the two drones.

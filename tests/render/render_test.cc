@@ -239,6 +239,36 @@ TEST_F(RenderTest, LinksShowTheAgeOfInformationAndFlashOnALoss) {
   EXPECT_GT(AgeColour(1)[0], AgeColour(1)[1]);   // ... to red
 }
 
+// Saturated red pixels (hue within 12 degrees of 0): the collision markers.
+int RedPixels(const RgbImage& image) {
+  return CountPixels(image, 0, 0, image.width, image.height, [](const Hsv& p) {
+    return (p.h <= 12 || p.h >= 348) && p.s > 0.7 && p.v > 0.5;
+  });
+}
+
+// Two drones closer than the sum of their collision radii are marked in red; the twin, the same
+// frame with every drone apart, has no such marks.
+TEST_F(RenderTest, ACollidingPairIsMarkedInRed) {
+  RenderOptions options = SmallOptions("");
+  options.fps = 10;
+  options.duration = 1.0;
+  auto frame = [&](const Telemetry& telemetry, const std::string& name) {
+    options.out_path = dir_ / (name + ".mp4");
+    RenderVideo(*fleet_, telemetry, options);
+    return DecodeFrame(options.out_path, 5, dir_ / (name + ".ppm"));
+  };
+  Telemetry colliding = *telemetry_;
+  for (TelemetrySample& s : colliding.samples) {
+    s.drones[1].x = s.drones[0].x + 1.5;  // 1.5 m apart: the standard drones overlap below 4.7 m
+    s.drones[1].y = s.drones[0].y;
+  }
+  const RgbImage plain = frame(*telemetry_, "plain");
+  const RgbImage marked = frame(colliding, "marked");
+  ASSERT_FALSE(plain.pixels.empty() || marked.pixels.empty());
+  EXPECT_GT(RedPixels(marked), RedPixels(plain) + 100)
+      << "red pixels " << RedPixels(marked) << " against " << RedPixels(plain);
+}
+
 TEST_F(RenderTest, ProbeCheckFailsOnAFileThatIsNoVideo) {
   { std::ofstream(dir_ / "not_a_video.mp4") << "not a video"; }
   EXPECT_EQ(testing::ProbeVideo(dir_ / "not_a_video.mp4").count("codec_name"), 0u);
