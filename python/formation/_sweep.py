@@ -89,7 +89,7 @@ def sweep(base, grid_or_cases, client=None, out=None, threads=None, progress=Tru
     Columns: id, model, k1..k4, gain_scale, delay, seed, broadcast_rate_hz, loss, jitter,
     link_laws, duration_s, end_time_s, mid_formation_error_m, formation_error_m,
     velocity_error_mps, heading_error_deg, max_sideslip_mps, max_sideslip_ratio, settle_time_s,
-    diverged, divergence_reason, max_age_s, packets_lost (the network's columns null for a flight
+    diverged, converged (docs/model.md, "Convergence"), divergence_reason, max_age_s, packets_lost (the network's columns null for a flight
     that reads continuously; and d,
     spectral_abscissa, exact_margin_s, theorem1_tmax_s, theorem2_tmax_s, smallgain_tmax_s,
     analysis_status with bounds). Bad cases raise InputError before any flight, naming the case

@@ -11,6 +11,7 @@
 #include "base/atomic_file.h"
 #include "base/output_paths.h"
 #include "fleet/drone_colours.h"
+#include "flight/convergence.h"
 #include "network/link.h"
 
 namespace formation {
@@ -89,6 +90,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
         {"max_sideslip_ratio", s.max_sideslip_ratio}}},
       {"settle_time_s", s.settle_time_s ? nlohmann::json(*s.settle_time_s) : nullptr},
       {"diverged", s.diverged},
+      {"converged", Converged(s)},  // flight/convergence.h: the one criterion
   };
   if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
   summary["safety"] = SafetyJson(fleet, s.safety);

@@ -339,6 +339,7 @@ nlohmann::json RunSweepCase(const nlohmann::json& c, const Fleet* fleet) {
       {"end_time_s", summary["end_time_s"]},
       {"settle_time_s", summary["settle_time_s"]},
       {"diverged", summary["diverged"]},
+      {"converged", summary["converged"]},
       {"divergence_reason", summary.value("divergence_reason", "")},
   };
   for (const auto& [key, value] : summary["final"].items()) row[key] = value;
@@ -402,6 +403,7 @@ std::vector<std::string> SweepColumns(bool bounds) {
                                       "max_sideslip_ratio",
                                       "settle_time_s",
                                       "diverged",
+                                      "converged",
                                       "divergence_reason",
                                       "max_age_s",
                                       "packets_lost"};

@@ -57,6 +57,7 @@ TEST_F(CliTest, RunConvergesAndWritesBothFiles) {
   }
   EXPECT_EQ(summary["delay"], "sin2:0.15");
   EXPECT_FALSE(summary["diverged"].get<bool>());
+  EXPECT_TRUE(summary["converged"].get<bool>());
   EXPECT_LE(summary["final"]["formation_error_m"].get<double>(), 0.1);
 }
 

@@ -18,6 +18,7 @@
 #include "analysis/small_gain.h"
 #include "fleet/graph.h"
 #include "fleet/model.h"
+#include "flight/convergence.h"
 #include "flight/simulation.h"
 #include "network/network.h"
 #include "support/subprocess.h"
@@ -147,6 +148,9 @@ TEST_P(FleetsTest, FliesToConvergenceUnderItsOwnDelayLaw) {
   EXPECT_EQ(s.delay, fleet.delay.spec());
   EXPECT_FALSE(s.diverged) << s.divergence_reason;
   EXPECT_DOUBLE_EQ(s.end_time_s, GetParam().duration_s);
+  // Converged in the one sense of the docs (flight/convergence.h), and then within the core
+  // regression's tighter tolerances.
+  EXPECT_TRUE(Converged(s)) << "settle time " << s.settle_time_s.value_or(-1);
   EXPECT_LE(s.final.formation_error_m, 0.1);
   EXPECT_LE(s.final_velocity_error_mps, 0.05);
   EXPECT_LE(s.final.heading_error_deg, 0.1);
@@ -217,6 +221,7 @@ TEST(FleetsConvergenceTest, TenSecondsAreNotEnoughForTheRing) {
   options.telemetry_rate_hz = 10;
   const RunResult result = Simulate(fleet, options);
   EXPECT_GT(result.summary.final.formation_error_m, 0.1);
+  EXPECT_FALSE(Converged(result.summary));
 }
 
 // The command line takes each file unchanged.

@@ -69,6 +69,7 @@ std::string RunHash(const Fleet& fleet, const SimulationOptions& options) {
   json.erase("model");    // the fleet file's path depends on where the checkout is
   json.erase("colours");  // the model's drone colours: presentation, recorded after the goldens
   json.erase("safety");   // separation, measured since: it judges the flight, never changes it
+  json.erase("converged");  // flight/convergence.h, a verdict on the summary's other keys
   const std::string summary = json.dump();
   hash.Add(summary.data(), summary.size());
   return hash.Hex() + " " + std::to_string(result.telemetry.samples.size());

@@ -13,6 +13,7 @@
 
 #include "base/errors.h"
 #include "flight/actuation.h"
+#include "flight/convergence.h"
 #include "reports/run_report.h"
 #include "support/fleet_xml.h"
 #include "support/mujoco_guard.h"
@@ -63,7 +64,47 @@ TEST(SimulationTest, PentagonFormsUnderThePapersDelay) {
   EXPECT_LT(s.max_sideslip_ratio, 0.01);
   ASSERT_TRUE(s.settle_time_s.has_value());
   EXPECT_LT(*s.settle_time_s, 60.0);
+  EXPECT_TRUE(Converged(s));
+  EXPECT_TRUE(SummaryJson(fleet, options, result)["converged"].get<bool>());
   EXPECT_EQ(result.telemetry.samples.size(), 6001u);
+}
+
+// The one convergence criterion (flight/convergence.h) on the flights it must refuse, each one
+// seen in the stability map: 25 m off at the end, an error that dips under 1 m only in the last
+// instant, the right shape at the wrong velocity; and a diverged run. Twin of the line above.
+TEST(SimulationTest, ConvergedRefusesWhatOnlyLooksClose) {
+  RunSummary good;
+  good.end_time_s = 60;
+  good.settle_time_s = 36.76;
+  good.final.formation_error_m = 0.04;
+  good.final_velocity_error_mps = 0.02;
+  ASSERT_TRUE(Converged(good));
+  RunSummary far = good;  // settle_time_s is null whenever the final error is >= 1 m
+  far.final.formation_error_m = 25.7;
+  far.settle_time_s.reset();
+  EXPECT_FALSE(Converged(far));
+  RunSummary late = good;
+  late.settle_time_s = 59.998;
+  EXPECT_FALSE(Converged(late));
+  late.settle_time_s = 50.0;  // exactly the last 10 s below 1 m
+  EXPECT_TRUE(Converged(late));
+  RunSummary drifting = good;
+  drifting.final_velocity_error_mps = 19.7;
+  EXPECT_FALSE(Converged(drifting));
+  RunSummary diverged = good;
+  diverged.diverged = true;
+  EXPECT_FALSE(Converged(diverged));
+}
+
+// Twin on a real flight: 30 s are too short for the pentagon, which settles at 36.8 s.
+TEST(SimulationTest, ThirtySecondsAreNotConvergedForThePentagon) {
+  const Fleet fleet = LoadFleet(kPentagon);
+  SimulationOptions options;
+  options.duration_s = 30;
+  const RunResult result = Simulate(fleet, options);
+  EXPECT_FALSE(result.summary.diverged);
+  EXPECT_FALSE(Converged(result.summary));
+  EXPECT_FALSE(SummaryJson(fleet, options, result)["converged"].get<bool>());
 }
 
 // Twin: the paper's printed gains are unstable on its graph even without delay.

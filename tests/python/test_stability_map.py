@@ -1,4 +1,5 @@
-"""scripts/stability_map.py on a small grid: the certified curve lies inside the converged cells."""
+"""scripts/stability_map.py on a small grid: the certified curve lies inside the converged cells
+(docs/model.md, "Convergence")."""
 
 import importlib.util
 
@@ -24,7 +25,12 @@ def test_the_certified_curve_lies_inside_the_converged_region(stability_map, pen
     assert len(cells) == 8
     # The certificate is below the exact margin, and cells lie on both sides of it.
     assert all(bounds["smallgain_tmax_s"] < bounds["exact_margin_s"])
+    # 30 s are too short for the one convergence criterion (the pentagon settles at 36.8 s, and
+    # must then stay under 1 m for 10 s): the cells under the curve are flown again, for 120 s.
+    cells = stability_map.refly_unconverged(pentagon, cells, bounds, 120, threads=2,
+                                            progress=False)
     assert stability_map.check_certified_inside(cells, bounds) == []
+    assert (cells["converged_long"] == True).sum() >= 1  # noqa: E712 (an object column)
     certified = 0
     for _, b in bounds.iterrows():
         certified += ((cells["s"] == b["s"]) & (cells["T"] <= b["smallgain_tmax_s"])).sum()
@@ -35,5 +41,7 @@ def test_the_certified_curve_lies_inside_the_converged_region(stability_map, pen
     shifted = bounds.copy()
     shifted["smallgain_tmax_s"] = 0.7  # a "certificate" past the margin is caught
     assert stability_map.check_certified_inside(cells, shifted)
+    # And the longer flight is what passes the cells under the curve: without it they fail.
+    assert stability_map.check_certified_inside(cells.drop(columns="converged_long"), bounds)
     stability_map.draw(cells, bounds, str(tmp_path / "map.png"), "test")
     assert (tmp_path / "map.png").stat().st_size > 1000
