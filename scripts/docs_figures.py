@@ -384,6 +384,147 @@ def safety_table(tool: Tool, committed: str, all_rows: bool) -> str:
     return SAFETY_HEADER + table_rows(tool, committed, all_rows, SAFETY_FLEETS, safety_rows)
 
 
+# README.md's reference tables: each command's flags from its --help (CLI11's layout: the flag, its
+# type and default, two or more spaces, the meaning, continued on lines indented past column 28).
+HELP_OPTION = re.compile(r"^  (?:-h,)?(--[a-z][a-z0-9-]*)((?: \S+)*?)(?:\s{2,}(\S.*))?$")
+
+
+def cell(text: str) -> str:
+    return text.replace("|", "\\|")
+
+
+def flag_table(command: str):
+    """| flag | value | default | meaning | of `build/formation COMMAND --help`."""
+
+    def make(tool: Tool) -> str:
+        rows, current = [], None
+        lines = tool.run(f"{command} --help").split("\n")
+        for line in lines[next(i for i, l in enumerate(lines) if l == "Options:") + 1:]:
+            m = HELP_OPTION.match(line)
+            if m:
+                spec = m.group(2).strip()
+                kind, _, default = spec.partition("=")
+                required = kind.endswith(" REQUIRED")
+                kind = kind.replace(" REQUIRED", "")
+                current = [m.group(1), kind, "(required)" if required else default,
+                           m.group(3) or ""]
+                if m.group(1) != "--help":
+                    rows.append(current)
+            elif current is not None and line.startswith(" " * 28) and line.strip():
+                current[3] = (current[3] + " " + line.strip()).strip()
+        text = "| flag | value | default | meaning |\n|---|---|---|---|\n"
+        for flag, kind, default, meaning in rows:
+            value = f"`{cell(kind)}`" if kind else "(none)"
+            shown = f"`{cell(default)}`" if default and default != "(required)" else default
+            text += f"| `{flag}` | {value} | {shown} | {cell(meaning)} |\n"
+        return text
+
+    return make
+
+
+# The meaning of every telemetry column and summary key. The tables are made from what the tool
+# writes (a 1 s run of the lossy pentagon, over packets, so that every optional part is there):
+# a column or key the tool writes that has no meaning here, or a meaning of one it no longer
+# writes, stops the rewrite, so the tables cannot drift from the tool.
+TELEMETRY_COLUMNS = {
+    "t": "time [s]",
+    "tau": "the delay tau(t) [s] of a continuous-reading run; under packets the largest age of "
+           "information over all links",
+    "NAME_x": "drone NAME's position x [m], world frame",
+    "NAME_y": "position y [m]",
+    "NAME_theta": "heading theta [rad], unwrapped (0 along +x)",
+    "NAME_v": "forward speed v along the heading [m/s]",
+    "NAME_omega": "yaw rate omega [rad/s]",
+    "NAME_F": "thrust F [N]",
+    "NAME_torque": "yaw torque input Gamma [N m] (docs/model.md)",
+    "NAME_thrust_rate": "thrust-rate input alpha [N/s]",
+    "NAME_aoi": "packets only: the largest age of information over NAME's in-links [s]",
+    "NAME_lost": "packets only: packets lost on NAME's in-links since t = 0 (a running count)",
+    "min_clearance": "the smallest gap |xi_i - xi_j| - r_i - r_j between two drones [m] "
+                     "(negative: they overlap; docs/safety.md)",
+}
+SUMMARY_KEYS = {
+    "model": "the fleet file, as given",
+    "drones": "drone names, in `formation/drones` order",
+    "duration_s": "the requested flight time [s]",
+    "end_time_s": "when the flight ended [s] (earlier when it diverged or stopped)",
+    "gains": "k1..k4 flown",
+    "delay": "the delay law flown (its spec)",
+    "offsets": "Delta_i per drone, [x, y] [m]",
+    "colours": "each drone's model colour, RGB in [0, 1] (the figures draw it)",
+    "target_velocity": "xi* [m/s], [x, y]",
+    "final": "the metrics at the end (docs/model.md, \"Metrics\")",
+    "final.formation_error_m": "max over drones of the distance to the slot [m]",
+    "final.velocity_error_mps": "max over drones of |xi'_i - xi*| [m/s] (true world velocity)",
+    "final.heading_error_deg": "max over drones of |theta_i - theta*| [deg]",
+    "final.max_sideslip_mps": "max lateral speed over drones after 5 s [m/s]",
+    "final.max_sideslip_ratio": "the same divided by the speed",
+    "settle_time_s": "from then on the formation error stayed below 1 m (null: it ends above)",
+    "diverged": "the run stopped at a divergence threshold, a NaN or a MuJoCo warning",
+    "converged": "the one convergence criterion (docs/model.md, \"Convergence\")",
+    "safety": "separation: closest pass, collisions, the filter's counts (docs/safety.md)",
+    "network": "packets only: the network flown and its counts",
+    "network.broadcast_rate_hz": "f [Hz]",
+    "network.loss": "the loss law",
+    "network.jitter": "the jitter law",
+    "network.self_terms": "`delayed` or `local` (models/README.md)",
+    "network.seed": "the loss and jitter seed",
+    "network.packets_sent": "over all links",
+    "network.packets_lost": "over all links",
+    "network.packets_late": "arrived after a newer packet, dropped",
+    "network.max_age_s": "the largest age of information [s]",
+    "network.links": "per link: `from`, `to`, `sent`, `lost`, `late`, `max_age_s`, "
+                     "`mean_age_s`",
+}
+# Written only in some runs: the reason of a diverged run, the per-link laws when links have
+# their own.
+OPTIONAL_SUMMARY_KEYS = {
+    "divergence_reason": "why it diverged (a diverged run only)",
+    "network.link_laws": "the per-link laws, when links have their own (`--links`)",
+}
+REFERENCE_RUN = "run --model models/pentagon5_lossy.xml --duration 1"
+
+
+def reference_run(tool: Tool):
+    """(the telemetry header, the summary) of REFERENCE_RUN."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tool.run(f"{REFERENCE_RUN} --telemetry {tmp}/r.csv --summary {tmp}/s.json")
+        header = open(f"{tmp}/r.csv").readline().strip().split(",")
+        return header, json.load(open(f"{tmp}/s.json"))
+
+
+def described(found: List[str], meanings: dict, optional: dict, what: str) -> str:
+    missing = [k for k in found if k not in meanings and k not in optional]
+    stale = [k for k in meanings if k not in found]
+    if missing or stale:
+        sys.exit(f"docs_figures: {what}: no meaning in docs_figures.py for {missing}; "
+                 f"meanings of what {REFERENCE_RUN} no longer writes: {stale}")
+    rows = "".join(f"| `{k}` | {cell(meanings[k])} |\n" for k in found)
+    return rows + "".join(f"| `{k}` | {cell(v)} |\n" for k, v in optional.items())
+
+
+def telemetry_table(tool: Tool) -> str:
+    header, _ = reference_run(tool)
+    names = []
+    for column in header:
+        name = re.sub(r"^d\d+_", "NAME_", column)
+        if name not in names:
+            names.append(name)
+    return ("| column | meaning |\n|---|---|\n" +
+            described(names, TELEMETRY_COLUMNS, {}, "telemetry columns"))
+
+
+def summary_table(tool: Tool) -> str:
+    _, summary = reference_run(tool)
+    keys = []
+    for key, value in summary.items():
+        keys.append(key)
+        if key in ("final", "network"):
+            keys += [f"{key}.{k}" for k in value]
+    return ("| key | meaning |\n|---|---|\n" +
+            described(keys, SUMMARY_KEYS, OPTIONAL_SUMMARY_KEYS, "summary keys"))
+
+
 @dataclasses.dataclass
 class Figure:
     doc: str  # relative to the repository root
@@ -396,6 +537,10 @@ class Figure:
 FIGURES: List[Figure] = [
     Figure("README.md", "default-run", fenced(shell("run" + RUN_OUTPUTS, tail=1))),
     Figure("README.md", "default-analyze", fenced(shell("analyze"))),
+    *[Figure("README.md", f"flags-{c}", flag_table(c))
+      for c in ("run", "render", "plot", "analyze", "design", "generate", "sweep")],
+    Figure("README.md", "telemetry-columns", telemetry_table),
+    Figure("README.md", "summary-keys", summary_table),
     Figure("models/README.md", "lossy-analyze",
            fenced(shell("analyze --model models/pentagon5_lossy.xml --bounds smallgain", tail=4))),
     Figure("models/README.md", "fleet-table", fleet_table, partial=True),

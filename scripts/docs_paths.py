@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Checks that every path the docs name exists (README.md, models/README.md, docs/*.md).
+"""Checks that every path the docs name exists (README.md, models/README.md, docs/*.md: the
+model, the analysis and every other doc).
 
 A path is a Markdown link target (relative to the doc), or any token that starts with one of the
 repository's folders (src/, tests/, render/, bench/, scripts/, models/, docs/, python/, assets/,
@@ -82,6 +83,9 @@ def self_test():
     """The twin: a doc line naming a file that is not there fails, and one naming files that are
     passes."""
     known = file_names(ROOT)
+    for doc in ("README.md", "models/README.md", "docs/model.md", "docs/analysis.md"):
+        if doc not in docs(ROOT):
+            sys.exit(f"docs_paths: --self-test: {doc} is not among the checked docs")
     good = "See `src/fleet/model.h`, [the errata](docs/errata.md) and `delay_system.h`.\n"
     if check_lines(ROOT, "README.md", [good], known):
         sys.exit("docs_paths: --self-test: paths that exist failed the check")

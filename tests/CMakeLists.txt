@@ -99,6 +99,14 @@ set_tests_properties(docs_figures PROPERTIES COST 200)
 add_test(NAME docs_paths COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_paths.py)
 add_test(NAME docs_paths_catches_a_missing_path
          COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_paths.py --self-test)
+# Every `build/formation CMD` synopsis in README.md names exactly the flags of CMD --help
+# (scripts/docs_synopsis.py); its twin shows that a missing, misspelt or unknown flag fails.
+add_test(NAME docs_synopsis
+         COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_synopsis.py
+                 --build ${PROJECT_BINARY_DIR})
+add_test(NAME docs_synopsis_catches_a_stale_synopsis
+         COMMAND ${FORMATION_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/docs_synopsis.py --self-test
+                 --build ${PROJECT_BINARY_DIR})
 
 # Issue 28, kernel variants (label blas): OpenBLAS picks its kernels by CPU, so the last bits of
 # LAPACK, CSDP and Ipopt arithmetic change from machine to machine. The fast analysis tests and
