@@ -25,7 +25,7 @@ ABSOLUTE_FLOOR (1e-14) for values near 0 (LAPACK's zero is a few 1e-16). A numbe
 standing alone, optionally signed: -0.1520, 36.76, 1e-9, 0.05108827932357228; digits inside a
 word (pentagon5, d3, k1, ring20.xml, sin2) or a dotted run (2.2.2) are text. Why: OpenBLAS picks
 its kernels by CPU (OPENBLAS_CORETYPE), so a 17-digit eigenvalue from LAPACK changes in its last
-bits from one machine to the next (issue 28); a change a reader can see, in a table's 4 digits or
+bits from one machine to the next; a change a reader can see, in a table's 4 digits or
 in the first 9 digits of a JSON number, still fails. The rewrite mode keeps a committed block
 that matches within the tolerance, so the docs do not churn from machine to machine.
 """
@@ -177,10 +177,19 @@ def fleet_row(tool: Tool, row: FleetRow) -> str:
     fields = model_fields(path)
     gains = " ".join(f"{k:.4g}" for k in report["gains"])
     d = fields.get("delay_rate_bound", "0.5")
+    if "network" in report:
+        # Over packets every link has its own age, so the bounds of one shared delay do not
+        # apply (models/README.md): the per-link certificate and the worst-case age do.
+        network = report["network"]
+        age = network["worst_case_age_s"]
+        bounds = (f"over packets: T_link {seconds(network['certified_per_link_s'])} per link, "
+                  f"worst-case age {'unbounded' if age is None else seconds(age)}")
+    else:
+        bounds = (f"{seconds(report['theorem1_tmax_s'])} / {seconds(report['theorem2_tmax_s'])} / "
+                  f"{seconds(report['smallgain_tmax_s'])}")
     return (f"| `{row.file}` | {gains} | `{report['delay']}` | {d} | "
             f"{report['spectral_abscissa']:.3f} | {seconds(report['exact_margin_s'])} | "
-            f"{seconds(report['theorem1_tmax_s'])} / {seconds(report['theorem2_tmax_s'])} / "
-            f"{seconds(report['smallgain_tmax_s'])} |\n")
+            f"{bounds} |\n")
 
 
 def table_rows(tool: Tool, committed: str, all_rows: bool, fleets, make) -> str:

@@ -108,6 +108,23 @@ TEST(PhysicsTheoryTest, OneSlowLinkWithinTheStructuredCertificateForms) {
   }
 }
 
+// Twin of the test above: the same age, 0.57 s, on every link of the same fleet is not certified
+// (docs/network.md: each channel carries its own bound, so one slow link is not all links slow).
+TEST(PhysicsTheoryTest, TheSlowLinksAgeOnEveryLinkIsNotCertified) {
+  Fleet fleet = LoadFleet(FORMATION_SOURCE_DIR "/models/pentagon5_lossy.xml");
+  std::string every_link;
+  for (const char* link : {"d2->d1", "d3->d2", "d5->d2", "d4->d3", "d1->d4", "d3->d5"}) {
+    every_link += std::string(every_link.empty() ? "" : "; ") + link +
+                  " latency=const:0.5 loss=none";
+  }
+  fleet.network.links = ParseLinkOverrides(every_link, {"d1", "d2", "d3", "d4", "d5"},
+                                           fleet.topology.neighbours, "test");
+  const NetworkAge age = NetworkAgeBound(fleet.topology, fleet.gains, fleet.delay, fleet.network);
+  ASSERT_NEAR(age.worst_age_s, 0.57, 1e-12);
+  EXPECT_NE(age.certificate.status, SmallGainStatus::kCertified);
+  EXPECT_EQ(Verdict(AnalysisReport{}, age), DelayVerdict::kNotCertified);
+}
+
 // ... and a 100 Hz network whose constant latency is 1.15 x the exact constant-delay margin
 // does not.
 TEST(PhysicsTheoryTest, NetworkAboveTheExactMarginDiverges) {
