@@ -15,6 +15,7 @@ packages=(
   googletest libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev
   libdlib-dev                                     # the Hungarian algorithm (slot assignment)
+  libtbb-dev                                      # oneTBB: the islands' thread pool
   libplplot-dev plplot-driver-cairo
   clang libclang-rt-14-dev
   # The Python module (python/) and its tests: pybind11, numpy/pandas results, Dask sweeps.

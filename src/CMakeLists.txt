@@ -26,6 +26,8 @@ add_library(formation_core
   flight/continuous_reading.cc
   flight/flight_loop.cc
   flight/health_monitors.cc
+  flight/island_model.cc
+  flight/island_physics.cc
   flight/metric_monitors.cc
   flight/metrics.cc
   flight/packet_network.cc
@@ -53,7 +55,8 @@ target_precompile_headers(formation_core PRIVATE
   <Eigen/Core> <mujoco/mujoco.h> <nlohmann/json.hpp> <string> <vector>)
 # FORMATION_DEMAND's messages name files relative to the repository.
 target_compile_definitions(formation_core PRIVATE FORMATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(formation_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(formation_core PUBLIC mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json
+                      TBB::tbb)
 
 add_subdirectory(analysis)
 add_subdirectory(design)

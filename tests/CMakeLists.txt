@@ -46,6 +46,8 @@ formation_add_test(flight/actuation_test LIBS formation_core)
 formation_add_test(fleet/model_test LIBS formation_core)
 formation_add_test(flight/simulation_test LIBS formation_core)
 formation_add_test(flight/flight_stages_test LIBS formation_core)
+# Islands against the single model, bit for bit, for every shipped fleet; thread counts.
+formation_add_test(flight/island_physics_test LIBS formation_core COST 30)
 formation_add_test(flight/proximity_test LIBS formation_core)
 formation_add_test(flight/safety_test LIBS formation_core COST 5)
 formation_add_test(reports/run_report_test LIBS formation_core)

@@ -1,9 +1,11 @@
 #include "cli/flight_flags.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #include "base/atomic_file.h"
@@ -88,12 +90,28 @@ void AddFlightFlags(CLI::App& app, FlightFlags& flags) {
                  "(exit 4)")
       ->check(CLI::IsMember({"report", "stop"}))
       ->capture_default_str();
+  app.add_option("--physics", flags.physics,
+                 "auto: one MuJoCo island per drone unless the drones are coupled, then the "
+                 "single model; islands: refuse a coupled fleet; single: the fleet's one model")
+      ->capture_default_str();
+  app.add_option("--threads", flags.threads,
+                 "Threads stepping the islands (0: every core); the telemetry is the same for any "
+                 "count")
+      ->capture_default_str();
 }
 
 SimulationOptions ToSimulationOptions(const FlightFlags& flags) {
   SimulationOptions options =
       ScenarioOptions(flags.scenario, flags.duration_s, flags.telemetry_rate_hz);
   options.stop_on_collision = flags.on_collision == "stop";
+  options.physics = ParsePhysicsPath(flags.physics, "--physics");
+  if (flags.threads < 0) {
+    throw InputError("--threads: expected a thread count >= 1, or 0 for every core, got " +
+                     std::to_string(flags.threads));
+  }
+  options.threads = flags.threads > 0
+                        ? flags.threads
+                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   return options;
 }
 

@@ -37,9 +37,12 @@ struct FlightFlags {
   double duration_s = SimulationOptions{}.duration_s;
   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
   std::string on_collision = "report";  // --on-collision report|stop
+  std::string physics = "single";       // --physics auto|islands|single
+  int threads = 0;                      // --threads N; 0: every core
 };
 
-// The scenario's flags, --duration and --on-collision (each command adds --telemetry-rate if it has one).
+// The scenario's flags, --duration, --on-collision, --physics and --threads (each command adds
+// --telemetry-rate if it has one).
 void AddFlightFlags(CLI::App& app, FlightFlags& flags);
 // Parses the scenario's flags (InputError naming the flag) into a flight's options.
 SimulationOptions ToSimulationOptions(const FlightFlags& flags);

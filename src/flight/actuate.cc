@@ -4,9 +4,10 @@
 
 namespace formation {
 
-void Actuate(const Fleet& fleet, FlightFrame& frame, mjData* d) {
+void Actuate(const Fleet& fleet, std::span<const DroneSlot> slots, FlightFrame& frame) {
   for (int i = 0; i < fleet.size(); ++i) {
-    const Drone& drone = fleet.drones[i];
+    const Drone& drone = *slots[i].drone;
+    mjData* d = slots[i].data;
     const Measured& s = frame.measured[i];
     const ActuatorCommand command = MapToActuators(frame.u[i], s.body, s.heading, drone.mass,
                                                    drone.yaw_inertia, fleet.min_speed);

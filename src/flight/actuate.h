@@ -3,7 +3,8 @@
 // the unicycle model), written into MuJoCo's ctrl.
 //
 // Reads: frame.u (after the safety stage) and frame.measured.
-// Writes: frame.commands and mjData::ctrl at each drone's torque and thrust-rate actuators.
+// Writes: frame.commands and mjData::ctrl at each drone's torque and thrust-rate actuators,
+// through its slot (physics.h).
 #ifndef FORMATION_SRC_FLIGHT_ACTUATE_H_
 #define FORMATION_SRC_FLIGHT_ACTUATE_H_
 
@@ -11,10 +12,11 @@
 
 #include "fleet/model.h"
 #include "flight/frame.h"
+#include "flight/physics.h"
 
 namespace formation {
 
-void Actuate(const Fleet& fleet, FlightFrame& frame, mjData* d);
+void Actuate(const Fleet& fleet, std::span<const DroneSlot> slots, FlightFrame& frame);
 
 }  // namespace formation
 

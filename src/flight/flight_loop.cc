@@ -8,6 +8,7 @@
 #include "flight/communicate.h"
 #include "flight/frame.h"
 #include "flight/health_monitors.h"
+#include "flight/island_physics.h"
 #include "flight/metric_monitors.h"
 #include "flight/physics.h"
 #include "flight/protocol_stage.h"
@@ -27,7 +28,13 @@ void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
       fleet, EffectiveNetwork(fleet, options), options.delay.value_or(fleet.delay), steps * dt,
       options.delay ? "--delay" : fleet.source + ": formation/delay");
   SafetyFilter safety(fleet, options.safety_filter.value_or(fleet.safety.filter));
-  SingleModelPhysics physics(fleet);
+  std::unique_ptr<Physics> physics;
+  if (FliesIslands(fleet, options)) {
+    physics = std::make_unique<IslandPhysics>(fleet, options.threads);
+  } else {
+    physics = std::make_unique<SingleModelPhysics>(fleet);
+  }
+  const std::span<const DroneSlot> slots = physics->slots();
   std::vector<std::unique_ptr<Monitor>> monitors;
   monitors.push_back(std::make_unique<FiniteCheck>());
   monitors.push_back(std::make_unique<SideslipMonitor>());
@@ -39,20 +46,19 @@ void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   Recorder record(fleet, stride, communicate->packets(), sink);
 
   FlightFrame frame(fleet.size());
-  const auto active = physics.Activate();
-  physics.Reset();
+  physics->Reset();
   for (long k = 0;; ++k) {
     frame.step = k;
     frame.t = k * dt;
     frame.last = k == steps;
-    Sense(fleet, physics.data(), frame);
+    Sense(slots, frame);
     communicate->Step(frame);
     RunProtocol(fleet, summary.gains, frame);
     safety.Step(frame, summary);
-    Actuate(fleet, frame, physics.data());
+    Actuate(fleet, slots, frame);
     for (const auto& monitor : monitors) monitor->Observe(frame, summary);
     if (!frame.last) {
-      const std::string warning = physics.Step(frame);
+      const std::string warning = physics->Step(frame);
       for (const auto& monitor : monitors) monitor->AfterPhysics(frame, warning, summary);
     }
     record.Step(frame);

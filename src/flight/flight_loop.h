@@ -8,7 +8,8 @@
 //   5. actuate      flight/actuate.h         u_i -> (torque, thrust rate) into mjData::ctrl;
 //   6. monitors     flight/monitor.h         judge the state at t_k (finite, errors, divergence,
 //                                            side slip, settling); may end the flight;
-//   7. physics      flight/physics.h         mj_step to t_{k+1} (not after the last step);
+//   7. physics      flight/physics.h         mj_step to t_{k+1} (not after the last step): the
+//                                            single model or one island per drone;
 //   8. record       flight/record.h          the telemetry row at t_k, every 1/rate seconds.
 // The flight ends after `duration` seconds or when a monitor ends it; every monitor then
 // finishes the summary. A new stage is one file and one line here; a new monitor one file and

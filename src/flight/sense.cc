@@ -19,9 +19,9 @@ Measured MeasureDrone(const Drone& drone, const mjData* d) {
   return out;
 }
 
-void Sense(const Fleet& fleet, const mjData* d, FlightFrame& frame) {
-  for (int i = 0; i < fleet.size(); ++i) {
-    frame.measured[i] = MeasureDrone(fleet.drones[i], d);
+void Sense(std::span<const DroneSlot> slots, FlightFrame& frame) {
+  for (size_t i = 0; i < slots.size(); ++i) {
+    frame.measured[i] = MeasureDrone(*slots[i].drone, slots[i].data);
     frame.published[i] = frame.measured[i].published;
   }
 }

@@ -12,6 +12,7 @@
 #include "base/format.h"
 #include "fleet/gains.h"
 #include "flight/flight_loop.h"
+#include "flight/island_model.h"
 #include "network/link.h"
 #include "network/network.h"
 
@@ -20,7 +21,14 @@ namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
 
+constexpr int kMaxThreads = 1024;
+
 void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
+  if (!(options.threads >= 1 && options.threads <= kMaxThreads)) {
+    throw InputError("--threads: expected a thread count in [1, " + std::to_string(kMaxThreads) +
+                     "], got " + std::to_string(options.threads));
+  }
+  FliesIslands(fleet, options);
   if (!(options.duration_s > 0) || !(options.duration_s <= kMaxDurationS)) {
     throw InputError("--duration: expected seconds in (0, 86400], got " +
                      std::to_string(options.duration_s));
@@ -54,6 +62,23 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
 }
 
 }  // namespace
+
+PhysicsPath ParsePhysicsPath(const std::string& text, const std::string& flag) {
+  if (text == "auto") return PhysicsPath::kAuto;
+  if (text == "islands") return PhysicsPath::kIslands;
+  if (text == "single") return PhysicsPath::kSingle;
+  throw InputError(flag + ": expected auto, islands or single, got '" + text + "'");
+}
+
+bool FliesIslands(const Fleet& fleet, const SimulationOptions& options) {
+  if (options.physics == PhysicsPath::kSingle) return false;
+  const auto obstacle = IslandObstacle(fleet);
+  if (obstacle && options.physics == PhysicsPath::kIslands) {
+    throw InputError("--physics islands: " + fleet.source + " cannot fly as islands: " + *obstacle +
+                     "; fly it with --physics single (or auto)");
+  }
+  return !obstacle;
+}
 
 SimulationOptions ParseSimulationOptions(double duration_s, double telemetry_rate_hz,
                                          const std::string& gains, const std::string& delay) {

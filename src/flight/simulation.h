@@ -15,6 +15,16 @@
 
 namespace formation {
 
+// How the physics stage steps MuJoCo (flight/physics.h).
+enum class PhysicsPath {
+  kAuto,     // islands, unless the fleet's drones are coupled (IslandObstacle): the single model
+  kIslands,  // one mjData per drone (flight/island_model.h); a coupled fleet is refused
+  kSingle,   // the fleet's one mjModel and mjData
+};
+
+// "auto", "islands" or "single" (InputError naming `flag` otherwise).
+PhysicsPath ParsePhysicsPath(const std::string& text, const std::string& flag);
+
 struct SimulationOptions {
   double duration_s = 60.0;
   double telemetry_rate_hz = 100.0;
@@ -30,7 +40,15 @@ struct SimulationOptions {
   std::optional<bool> safety_filter;
   // --on-collision stop: the flight ends at the first collision (summary.safety.stopped).
   bool stop_on_collision = false;
+  // --physics: the physics stage's path; --threads: the islands' thread pool (1: the calling
+  // thread alone, as sweeps fly). The telemetry is the same for every path and thread count.
+  PhysicsPath physics = PhysicsPath::kSingle;
+  int threads = 1;
 };
+
+// Whether a flight of `fleet` with `options` steps islands (kAuto resolved). Throws InputError
+// naming --physics when islands are asked for a fleet that cannot fly them.
+bool FliesIslands(const Fleet& fleet, const SimulationOptions& options);
 
 // Checks `options` against `fleet` as Simulate does before flying (InputError naming the flag).
 void ValidateSimulationOptions(const Fleet& fleet, const SimulationOptions& options);

@@ -8,6 +8,7 @@
 #include "flight/communicate.h"
 #include "flight/frame.h"
 #include "flight/health_monitors.h"
+#include "flight/physics.h"
 #include "flight/record.h"
 #include "flight/sense.h"
 #include "flight/telemetry.h"
@@ -84,11 +85,10 @@ TEST(FlightStagesTest, PacketsHoldTheInitialStateUntilTheFirstBroadcastArrives) 
 
 TEST(FlightStagesTest, SenseMeasuresTheKeyframe) {
   const Fleet fleet = Pair();
-  DataPtr data(mj_makeData(fleet.model.get()));
-  mj_resetDataKeyframe(fleet.model.get(), data.get(), fleet.keyframe);
-  mj_forward(fleet.model.get(), data.get());
+  SingleModelPhysics physics(fleet);
+  physics.Reset();
   FlightFrame frame(fleet.size());
-  Sense(fleet, data.get(), frame);
+  Sense(physics.slots(), frame);
   // The pair's key: a at (0, 1) flying 20 m/s along x, b at (0, -1) at 21 m/s.
   EXPECT_EQ(frame.published[0].position, Eigen::Vector2d(0, 1));
   EXPECT_EQ(frame.published[1].velocity, Eigen::Vector2d(21, 0));
