@@ -37,7 +37,7 @@ struct FlightFlags {
   double duration_s = SimulationOptions{}.duration_s;
   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz;
   std::string on_collision = "report";  // --on-collision report|stop
-  std::string physics = "single";       // --physics auto|islands|single
+  std::string physics = "auto";         // --physics auto|islands|single
   int threads = 0;                      // --threads N; 0: every core
 };
 

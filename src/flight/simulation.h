@@ -42,7 +42,7 @@ struct SimulationOptions {
   bool stop_on_collision = false;
   // --physics: the physics stage's path; --threads: the islands' thread pool (1: the calling
   // thread alone, as sweeps fly). The telemetry is the same for every path and thread count.
-  PhysicsPath physics = PhysicsPath::kSingle;
+  PhysicsPath physics = PhysicsPath::kAuto;
   int threads = 1;
 };
 

@@ -66,9 +66,9 @@ std::string RunHash(const Fleet& fleet, const SimulationOptions& options) {
     }
   }
   nlohmann::json json = SummaryJson(fleet, options, result);
-  json.erase("model");    // the fleet file's path depends on where the checkout is
-  json.erase("colours");  // the model's drone colours: presentation, recorded after the goldens
-  json.erase("safety");   // separation, measured since: it judges the flight, never changes it
+  json.erase("model");      // the fleet file's path depends on where the checkout is
+  json.erase("colours");    // the model's drone colours: presentation, recorded after the goldens
+  json.erase("safety");     // separation, measured since: it judges the flight, never changes it
   json.erase("converged");  // flight/convergence.h, a verdict on the summary's other keys
   const std::string summary = json.dump();
   hash.Add(summary.data(), summary.size());
@@ -84,8 +84,12 @@ Fleet Generated50() {
   return FleetFromModel(CompileMjcfString(GenerateFleetXml(o), "polygon50.xml"), "polygon50.xml");
 }
 
-SimulationOptions Options(double duration_s, double rate_hz, const char* delay = nullptr) {
+// The goldens were recorded from the single model; islands (flight/island_physics.h) must give
+// the same bits.
+SimulationOptions Options(PhysicsPath physics, double duration_s, double rate_hz,
+                          const char* delay = nullptr) {
   SimulationOptions options;
+  options.physics = physics;
   options.duration_s = duration_s;
   options.telemetry_rate_hz = rate_hz;
   options.safety_filter = false;  // the loop as recorded: the protocol's u_i, unfiltered
@@ -103,32 +107,33 @@ std::map<std::string, std::string> Goldens() {
   return goldens;
 }
 
-std::map<std::string, std::string> Runs() {
+std::map<std::string, std::string> Runs(PhysicsPath physics) {
   std::map<std::string, std::string> runs;
   const Fleet pentagon = LoadFleet(kModels + "pentagon5.xml");
-  runs["pentagon5"] = RunHash(pentagon, Options(10, 100));
-  runs["pentagon5_random_1000hz"] = RunHash(pentagon, Options(3, 1000, "random:0.15:0.5:9"));
-  SimulationOptions papers = Options(60, 10);
+  runs["pentagon5"] = RunHash(pentagon, Options(physics, 10, 100));
+  runs["pentagon5_random_1000hz"] =
+      RunHash(pentagon, Options(physics, 3, 1000, "random:0.15:0.5:9"));
+  SimulationOptions papers = Options(physics, 60, 10);
   papers.gains = Gains{2, 2, 2.5, 4};
   runs["pentagon5_papers_gains_diverged"] = RunHash(pentagon, papers);
-  runs["hexagon6"] = RunHash(LoadFleet(kModels + "hexagon6.xml"), Options(5, 100));
-  runs["line4"] = RunHash(LoadFleet(kModels + "line4.xml"), Options(5, 100));
-  runs["ring20"] = RunHash(LoadFleet(kModels + "ring20.xml"), Options(3, 100));
-  runs["polygon50_knn4"] = RunHash(Generated50(), Options(1, 100));
+  runs["hexagon6"] = RunHash(LoadFleet(kModels + "hexagon6.xml"), Options(physics, 5, 100));
+  runs["line4"] = RunHash(LoadFleet(kModels + "line4.xml"), Options(physics, 5, 100));
+  runs["ring20"] = RunHash(LoadFleet(kModels + "ring20.xml"), Options(physics, 3, 100));
+  runs["polygon50_knn4"] = RunHash(Generated50(), Options(physics, 1, 100));
   // Packets: the lossy pentagon's own network, and one link with its own laws.
   const Fleet lossy = LoadFleet(kModels + "pentagon5_lossy.xml");
-  runs["pentagon5_lossy"] = RunHash(lossy, Options(10, 100));
-  SimulationOptions links = Options(5, 100);
+  runs["pentagon5_lossy"] = RunHash(lossy, Options(physics, 10, 100));
+  SimulationOptions links = Options(physics, 5, 100);
   links.links = "d5->d2 latency=const:0.1 loss=bernoulli:0.5:2";
   runs["pentagon5_lossy_link_laws"] = RunHash(lossy, links);
   return runs;
 }
 
-TEST(GoldenTelemetryTest, RunsMatchTheRecordedLoopBitForBit) {
+void ExpectRunsMatchTheGoldens(PhysicsPath physics) {
   const std::map<std::string, std::string> goldens = Goldens();
   ASSERT_FALSE(goldens.empty()) << "cannot read " << kGoldens;
   std::ostringstream lines;
-  const std::map<std::string, std::string> runs = Runs();
+  const std::map<std::string, std::string> runs = Runs(physics);
   for (const auto& [name, hash] : runs) lines << name << " " << hash << "\n";
   for (const auto& [name, hash] : runs) {
     ASSERT_TRUE(goldens.count(name)) << name << " has no golden; the runs give:\n" << lines.str();
@@ -137,14 +142,22 @@ TEST(GoldenTelemetryTest, RunsMatchTheRecordedLoopBitForBit) {
   EXPECT_EQ(goldens.size(), runs.size());
 }
 
+TEST(GoldenTelemetryTest, RunsMatchTheRecordedLoopBitForBit) {
+  ExpectRunsMatchTheGoldens(PhysicsPath::kSingle);
+}
+
+TEST(GoldenTelemetryTest, IslandsMatchTheRecordedLoopBitForBit) {
+  ExpectRunsMatchTheGoldens(PhysicsPath::kIslands);
+}
+
 // Twin: one ulp on one gain moves the hash, so the comparison can fail.
 TEST(GoldenTelemetryTest, OneUlpOfGainChangesTheHash) {
   const std::map<std::string, std::string> goldens = Goldens();
   ASSERT_TRUE(goldens.count("pentagon5"));
   Fleet pentagon = LoadFleet(kModels + "pentagon5.xml");
-  EXPECT_EQ(RunHash(pentagon, Options(10, 100)), goldens.at("pentagon5"));
+  EXPECT_EQ(RunHash(pentagon, Options(PhysicsPath::kSingle, 10, 100)), goldens.at("pentagon5"));
   pentagon.gains.k1 = std::nextafter(pentagon.gains.k1, INFINITY);
-  EXPECT_NE(RunHash(pentagon, Options(10, 100)), goldens.at("pentagon5"));
+  EXPECT_NE(RunHash(pentagon, Options(PhysicsPath::kSingle, 10, 100)), goldens.at("pentagon5"));
 }
 
 }  // namespace
