@@ -5,6 +5,7 @@
 //
 //   build/bench/sim_bench [--n 5,50,200,500,1000] [--repeats 5] [--drone-steps 400000]
 //                         [--safety-filter off|on] [--csv]
+//                         [--physics single,islands] [--threads 1,2] [--max-single-n 2000]
 //
 // Per fleet: start-up (MJCF text -> compiled model -> Fleet), then --repeats alternating pairs
 // of bare mj_step (constant small controls, no grip) and the closed loop (telemetry at 100 Hz into
@@ -12,6 +13,12 @@
 // file), each over about --drone-steps / n steps. Times are the calling thread's CPU time (the
 // machine is shared: wall time would show the share of the CPU this process got), reported as
 // medians; the ratio is the median of the per-pair ratios. Timing is reported, never asserted.
+//
+// Then, per --physics path and --threads count (islands only; the single model is one thread),
+// the closed loop's wall time per drone-step (wall, since the islands' workers are other threads;
+// the CPU column is the calling thread's alone), median of --repeats. The single model is skipped
+// past --max-single-n drones: its dense actuator moments alone take nu x nv doubles (10 000
+// drones: 4.8 GB).
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -77,16 +85,69 @@ double BareSeconds(const Fleet& fleet, long steps) {
   return ThreadCpuSeconds() - start;
 }
 
-double LoopSeconds(const Fleet& fleet, long steps, TelemetrySink& sink, bool safety_filter) {
+double LoopSeconds(const Fleet& fleet, long steps, TelemetrySink& sink, bool safety_filter,
+                   PhysicsPath physics = PhysicsPath::kSingle, int threads = 1,
+                   double* wall = nullptr, long* flown = nullptr) {
   SimulationOptions options;
+  options.physics = physics;
+  options.threads = threads;
   options.duration_s = steps * fleet.model->opt.timestep;
   options.safety_filter = safety_filter;
   const double start = ThreadCpuSeconds();
+  const auto wall_start = std::chrono::steady_clock::now();
   const RunSummary summary = Simulate(fleet, options, sink);
   const double seconds = ThreadCpuSeconds() - start;
+  if (wall) {
+    *wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  }
+  if (flown) *flown = std::lround(summary.end_time_s / fleet.model->opt.timestep);
   if (summary.diverged)
     std::fprintf(stderr, "  (diverged: %s)\n", summary.divergence_reason.c_str());
   return seconds;
+}
+
+// The per-path table: n, path, threads, steps, wall and CPU ns per drone-step (medians).
+int PathTable(const std::vector<double>& sizes, const std::vector<std::string>& paths,
+              const std::vector<double>& thread_counts, int repeats, double drone_steps,
+              double max_single_n, bool safety_filter) {
+  std::printf("%6s %8s %7s %9s %7s %12s %12s%s\n", "n", "physics", "threads", "startup_s", "steps",
+              "wall_ns/ds", "cpu_ns/ds", "  (ns per drone-step; medians)");
+  for (double value : sizes) {
+    const int n = static_cast<int>(value);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Fleet fleet = FleetFromModel(CompileMjcfString(FleetText(n), "bench.xml"), "bench.xml");
+    const double startup =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const long steps = std::max(200L, std::lround(drone_steps / n));
+    for (const std::string& path : paths) {
+      const bool islands = path == "islands";
+      if (!islands && n > max_single_n) {
+        std::printf("%6d %8s %7s %9s  (skipped: past --max-single-n)\n", n, path.c_str(), "-", "-");
+        continue;
+      }
+      for (double threads : islands ? thread_counts : std::vector<double>{1}) {
+        std::vector<double> wall, cpu;
+        long flown = steps;
+        for (int r = 0; r < repeats; ++r) {
+          DropSink drop;
+          double w = 0;
+          // Per step flown: a flight that diverges ends early.
+          const double c = LoopSeconds(fleet, steps, drop, safety_filter,
+                                       islands ? PhysicsPath::kIslands : PhysicsPath::kSingle,
+                                       static_cast<int>(threads), &w, &flown);
+          const double per = 1e9 / (static_cast<double>(std::max(1L, flown)) * n);
+          cpu.push_back(c * per);
+          wall.push_back(w * per);
+        }
+        const double per = 1;
+        std::printf("%6d %8s %7d %9.3f %7ld %12.1f %12.1f\n", n, path.c_str(),
+                    static_cast<int>(threads), startup, flown, Median(wall) * per,
+                    Median(cpu) * per);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -111,7 +172,34 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"off", "on"}))
       ->capture_default_str();
   app.add_flag("--csv", csv, "Also time the loop with the telemetry streamed to a CSV file");
+  std::string physics_text = "";
+  std::string threads_text = "1,2";
+  double max_single_n = 2000;
+  app.add_option("--physics", physics_text,
+                 "Physics paths to time per drone-step, e.g. single,islands (empty: none; the "
+                 "bare/loop table alone)")
+      ->capture_default_str();
+  app.add_option("--threads", threads_text, "Thread counts for the islands")->capture_default_str();
+  app.add_option("--max-single-n", max_single_n, "Largest fleet the single model flies")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  std::vector<std::string> physics_paths;
+  {
+    std::stringstream list(physics_text);
+    for (std::string p; std::getline(list, p, ',');) {
+      if (p.empty()) continue;
+      if (p != "single" && p != "islands") {
+        std::fprintf(stderr, "--physics: expected single and/or islands, got '%s'\n", p.c_str());
+        return 2;
+      }
+      physics_paths.push_back(p);
+    }
+  }
+  const std::vector<double> thread_counts = ParseNumberList(threads_text, ',', "--threads");
+  if (!physics_paths.empty()) {
+    return PathTable(ParseNumberList(n_text, ',', "--n"), physics_paths, thread_counts, repeats,
+                     drone_steps, max_single_n, safety_filter == "on");
+  }
 
   std::printf("%6s %9s %7s %11s %11s %11s %7s %12s %12s%s\n", "n", "startup_s", "steps", "bare_us",
               "loop_us", "csv_us", "ratio", "bare_ns/ds", "loop_ns/ds",
