@@ -1,4 +1,4 @@
-<!-- 500 drones in a grid (10 m), topology knn:4, flown at 50 m/s, heading 45 degrees. Made by
+<!-- 500 drones in a grid (20 m), topology knn:4, flown at 50 m/s, heading 45 degrees. Made by
     formation generate (seed 500); the formation/* custom fields are documented in
     models/README.md. The exact command that wrote this file is the custom text generator/command
     below (an XML comment cannot hold its double dashes). -->
@@ -536,506 +536,506 @@
     <text name="formation/neighbours" data="d1: d2 d3 d24 d25; d2: d1 d3 d24 d25; d3: d2 d4 d25 d26; d4: d3 d5 d27 d28; d5: d4 d6 d27 d28; d6: d5 d7 d28 d29; d7: d6 d8 d29 d30; d8: d7 d9 d30 d31; d9: d8 d10 d31 d32; d10: d9 d11 d32 d33; d11: d10 d12 d33 d34; d12: d11 d13 d34 d35; d13: d12 d14 d35 d36; d14: d13 d15 d36 d37; d15: d14 d16 d37 d38; d16: d15 d17 d38 d39; d17: d16 d18 d39 d40; d18: d17 d19 d40 d41; d19: d18 d20 d41 d42; d20: d19 d21 d42 d43; d21: d20 d22 d43 d44; d22: d21 d23 d44 d45; d23: d21 d22 d45 d46; d24: d1 d2 d25 d47; d25: d2 d24 d26 d48; d26: d3 d25 d27 d49; d27: d4 d26 d28 d50; d28: d5 d27 d29 d51; d29: d6 d28 d30 d52; d30: d7 d29 d31 d53; d31: d8 d30 d32 d54; d32: d9 d31 d33 d55; d33: d10 d32 d34 d56; d34: d11 d33 d35 d57; d35: d12 d34 d36 d58; d36: d13 d35 d37 d59; d37: d14 d36 d38 d60; d38: d15 d37 d39 d61; d39: d16 d38 d40 d62; d40: d17 d39 d41 d63; d41: d18 d40 d42 d64; d42: d19 d41 d43 d65; d43: d20 d42 d44 d66; d44: d21 d43 d45 d67; d45: d22 d44 d46 d68; d46: d22 d23 d45 d69; d47: d24 d25 d48 d70; d48: d25 d47 d49 d71; d49: d26 d48 d50 d72; d50: d27 d49 d51 d73; d51: d28 d50 d52 d74; d52: d29 d51 d53 d75; d53: d30 d52 d54 d76; d54: d31 d53 d55 d77; d55: d32 d54 d56 d78; d56: d33 d55 d57 d79; d57: d34 d56 d58 d80; d58: d35 d57 d59 d81; d59: d36 d58 d60 d82; d60: d37 d59 d61 d83; d61: d38 d60 d62 d84; d62: d39 d61 d63 d85; d63: d40 d62 d64 d86; d64: d41 d63 d65 d87; d65: d42 d64 d66 d88; d66: d43 d65 d67 d89; d67: d44 d66 d68 d90; d68: d45 d67 d69 d91; d69: d45 d46 d68 d92; d70: d47 d48 d71 d93; d71: d48 d70 d72 d94; d72: d49 d71 d73 d95; d73: d50 d72 d74 d96; d74: d51 d73 d75 d97; d75: d52 d74 d76 d98; d76: d53 d75 d77 d99; d77: d54 d76 d78 d100; d78: d55 d77 d79 d101; d79: d56 d78 d80 d102; d80: d57 d79 d81 d103; d81: d58 d80 d82 d104; d82: d59 d81 d83 d105; d83: d60 d82 d84 d106; d84: d61 d83 d85 d107; d85: d62 d84 d86 d108; d86: d63 d85 d87 d109; d87: d64 d86 d88 d110; d88: d65 d87 d89 d111; d89: d66 d88 d90 d112; d90: d67 d89 d91 d113; d91: d68 d90 d92 d114; d92: d68 d69 d91 d115; d93: d70 d71 d94 d116; d94: d71 d93 d95 d117; d95: d72 d94 d96 d118; d96: d73 d95 d97 d119; d97: d74 d96 d98 d120; d98: d75 d97 d99 d121; d99: d76 d98 d100 d122; d100: d77 d99 d101 d123; d101: d78 d100 d102 d124; d102: d79 d101 d103 d125; d103: d80 d102 d104 d126; d104: d81 d103 d105 d127; d105: d82 d104 d106 d128; d106: d83 d105 d107 d129; d107: d84 d106 d108 d130; d108: d85 d107 d109 d131; d109: d86 d108 d110 d132; d110: d87 d109 d111 d133; d111: d88 d110 d112 d134; d112: d89 d111 d113 d135; d113: d90 d112 d114 d136; d114: d91 d113 d115 d137; d115: d91 d92 d114 d138; d116: d93 d94 d117 d139; d117: d94 d116 d118 d140; d118: d95 d117 d119 d141; d119: d96 d118 d120 d142; d120: d97 d119 d121 d143; d121: d98 d120 d122 d144; d122: d99 d121 d123 d145; d123: d100 d122 d124 d146; d124: d101 d123 d125 d147; d125: d102 d124 d126 d148; d126: d103 d125 d127 d149; d127: d104 d126 d128 d150; d128: d105 d127 d129 d151; d129: d106 d128 d130 d152; d130: d107 d129 d131 d153; d131: d108 d130 d132 d154; d132: d109 d131 d133 d155; d133: d110 d132 d134 d156; d134: d111 d133 d135 d157; d135: d112 d134 d136 d158; d136: d113 d135 d137 d159; d137: d114 d136 d138 d160; d138: d114 d115 d137 d161; d139: d116 d117 d140 d162; d140: d117 d139 d141 d163; d141: d118 d140 d142 d164; d142: d119 d141 d143 d165; d143: d120 d142 d144 d166; d144: d121 d143 d145 d167; d145: d122 d144 d146 d168; d146: d123 d145 d147 d169; d147: d124 d146 d148 d170; d148: d125 d147 d149 d171; d149: d126 d148 d150 d172; d150: d127 d149 d151 d173; d151: d128 d150 d152 d174; d152: d129 d151 d153 d175; d153: d130 d152 d154 d176; d154: d131 d153 d155 d177; d155: d132 d154 d156 d178; d156: d133 d155 d157 d179; d157: d134 d156 d158 d180; d158: d135 d157 d159 d181; d159: d136 d158 d160 d182; d160: d137 d159 d161 d183; d161: d137 d138 d160 d184; d162: d139 d140 d163 d185; d163: d140 d162 d164 d186; d164: d141 d163 d165 d187; d165: d142 d164 d166 d188; d166: d143 d165 d167 d189; d167: d144 d166 d168 d190; d168: d145 d167 d169 d191; d169: d146 d168 d170 d192; d170: d147 d169 d171 d193; d171: d148 d170 d172 d194; d172: d149 d171 d173 d195; d173: d150 d172 d174 d196; d174: d151 d173 d175 d197; d175: d152 d174 d176 d198; d176: d153 d175 d177 d199; d177: d154 d176 d178 d200; d178: d155 d177 d179 d201; d179: d156 d178 d180 d202; d180: d157 d179 d181 d203; d181: d158 d180 d182 d204; d182: d159 d181 d183 d205; d183: d160 d182 d184 d206; d184: d160 d161 d183 d207; d185: d162 d186 d208 d209; d186: d163 d185 d187 d209; d187: d164 d186 d188 d210; d188: d165 d187 d189 d211; d189: d166 d188 d190 d212; d190: d167 d189 d191 d213; d191: d168 d190 d192 d214; d192: d169 d191 d193 d215; d193: d170 d192 d194 d216; d194: d171 d193 d195 d217; d195: d172 d194 d196 d218; d196: d173 d195 d197 d219; d197: d174 d196 d198 d220; d198: d175 d197 d199 d221; d199: d176 d198 d200 d222; d200: d177 d199 d201 d223; d201: d178 d200 d202 d224; d202: d179 d201 d203 d225; d203: d180 d202 d204 d226; d204: d181 d203 d205 d227; d205: d182 d204 d206 d228; d206: d183 d205 d207 d229; d207: d183 d184 d206 d230; d208: d185 d209 d231 d232; d209: d186 d208 d210 d232; d210: d187 d209 d211 d233; d211: d188 d210 d212 d234; d212: d189 d211 d213 d235; d213: d190 d212 d214 d236; d214: d191 d213 d215 d237; d215: d192 d214 d216 d238; d216: d193 d215 d217 d239; d217: d194 d216 d218 d240; d218: d195 d217 d219 d241; d219: d196 d218 d220 d242; d220: d197 d219 d221 d243; d221: d198 d220 d222 d244; d222: d199 d221 d223 d245; d223: d200 d222 d224 d246; d224: d201 d223 d225 d247; d225: d202 d224 d226 d248; d226: d203 d225 d227 d249; d227: d204 d226 d228 d250; d228: d205 d227 d229 d251; d229: d206 d228 d230 d252; d230: d206 d207 d229 d253; d231: d208 d209 d232 d254; d232: d209 d231 d233 d255; d233: d210 d232 d234 d256; d234: d211 d233 d235 d257; d235: d212 d234 d236 d258; d236: d213 d235 d237 d259; d237: d214 d236 d238 d260; d238: d215 d237 d239 d261; d239: d216 d238 d240 d262; d240: d217 d239 d241 d263; d241: d218 d240 d242 d264; d242: d219 d241 d243 d265; d243: d220 d242 d244 d266; d244: d221 d243 d245 d267; d245: d222 d244 d246 d268; d246: d223 d245 d247 d269; d247: d224 d246 d248 d270; d248: d225 d247 d249 d271; d249: d226 d248 d250 d272; d250: d227 d249 d251 d273; d251: d228 d250 d252 d274; d252: d229 d251 d253 d275; d253: d229 d230 d252 d276; d254: d231 d232 d255 d277; d255: d232 d254 d256 d278; d256: d233 d255 d257 d279; d257: d234 d256 d258 d280; d258: d235 d257 d259 d281; d259: d236 d258 d260 d282; d260: d237 d259 d261 d283; d261: d238 d260 d262 d284; d262: d239 d261 d263 d285; d263: d240 d262 d264 d286; d264: d241 d263 d265 d287; d265: d242 d264 d266 d288; d266: d243 d265 d267 d289; d267: d244 d266 d268 d290; d268: d245 d267 d269 d291; d269: d246 d268 d270 d292; d270: d247 d269 d271 d293; d271: d248 d270 d272 d294; d272: d249 d271 d273 d295; d273: d250 d272 d274 d296; d274: d251 d273 d275 d297; d275: d252 d274 d276 d298; d276: d252 d253 d275 d299; d277: d254 d255 d278 d300; d278: d255 d277 d279 d301; d279: d256 d278 d280 d302; d280: d257 d279 d281 d303; d281: d258 d280 d282 d304; d282: d259 d281 d283 d305; d283: d260 d282 d284 d306; d284: d261 d283 d285 d307; d285: d262 d284 d286 d308; d286: d263 d285 d287 d309; d287: d264 d286 d288 d310; d288: d265 d287 d289 d311; d289: d266 d288 d290 d312; d290: d267 d289 d291 d313; d291: d268 d290 d292 d314; d292: d269 d291 d293 d315; d293: d270 d292 d294 d316; d294: d271 d293 d295 d317; d295: d272 d294 d296 d318; d296: d273 d295 d297 d319; d297: d274 d296 d298 d320; d298: d275 d297 d299 d321; d299: d275 d276 d298 d322; d300: d277 d278 d301 d323; d301: d278 d300 d302 d324; d302: d279 d301 d303 d325; d303: d280 d302 d304 d326; d304: d281 d303 d305 d327; d305: d282 d304 d306 d328; d306: d283 d305 d307 d329; d307: d284 d306 d308 d330; d308: d285 d307 d309 d331; d309: d286 d308 d310 d332; d310: d287 d309 d311 d333; d311: d288 d310 d312 d334; d312: d289 d311 d313 d335; d313: d290 d312 d314 d336; d314: d291 d313 d315 d337; d315: d292 d314 d316 d338; d316: d293 d315 d317 d339; d317: d294 d316 d318 d340; d318: d295 d317 d319 d341; d319: d296 d318 d320 d342; d320: d297 d319 d321 d343; d321: d298 d320 d322 d344; d322: d298 d299 d321 d345; d323: d300 d301 d324 d346; d324: d301 d323 d325 d347; d325: d302 d324 d326 d348; d326: d303 d325 d327 d349; d327: d304 d326 d328 d350; d328: d305 d327 d329 d351; d329: d306 d328 d330 d352; d330: d307 d329 d331 d353; d331: d308 d330 d332 d354; d332: d309 d331 d333 d355; d333: d310 d332 d334 d356; d334: d311 d333 d335 d357; d335: d312 d334 d336 d358; d336: d313 d335 d337 d359; d337: d314 d336 d338 d360; d338: d315 d337 d339 d361; d339: d316 d338 d340 d362; d340: d317 d339 d341 d363; d341: d318 d340 d342 d364; d342: d319 d341 d343 d365; d343: d320 d342 d344 d366; d344: d321 d343 d345 d367; d345: d321 d322 d344 d368; d346: d323 d324 d347 d369; d347: d324 d346 d348 d370; d348: d325 d347 d349 d371; d349: d326 d348 d350 d372; d350: d327 d349 d351 d373; d351: d328 d350 d352 d374; d352: d329 d351 d353 d375; d353: d330 d352 d354 d376; d354: d331 d353 d355 d377; d355: d332 d354 d356 d378; d356: d333 d355 d357 d379; d357: d334 d356 d358 d380; d358: d335 d357 d359 d381; d359: d336 d358 d360 d382; d360: d337 d359 d361 d383; d361: d338 d360 d362 d384; d362: d339 d361 d363 d385; d363: d340 d362 d364 d386; d364: d341 d363 d365 d387; d365: d342 d364 d366 d388; d366: d343 d365 d367 d389; d367: d344 d366 d368 d390; d368: d344 d345 d367 d391; d369: d346 d347 d370 d392; d370: d347 d369 d371 d393; d371: d348 d370 d372 d394; d372: d349 d371 d373 d395; d373: d350 d372 d374 d396; d374: d351 d373 d375 d397; d375: d352 d374 d376 d398; d376: d353 d375 d377 d399; d377: d354 d376 d378 d400; d378: d355 d377 d379 d401; d379: d356 d378 d380 d402; d380: d357 d379 d381 d403; d381: d358 d380 d382 d404; d382: d359 d381 d383 d405; d383: d360 d382 d384 d406; d384: d361 d383 d385 d407; d385: d362 d384 d386 d408; d386: d363 d385 d387 d409; d387: d364 d386 d388 d410; d388: d365 d387 d389 d411; d389: d366 d388 d390 d412; d390: d367 d389 d391 d413; d391: d367 d368 d390 d414; d392: d369 d370 d393 d415; d393: d370 d392 d394 d416; d394: d371 d393 d395 d417; d395: d372 d394 d396 d418; d396: d373 d395 d397 d419; d397: d374 d396 d398 d420; d398: d375 d397 d399 d421; d399: d376 d398 d400 d422; d400: d377 d399 d401 d423; d401: d378 d400 d402 d424; d402: d379 d401 d403 d425; d403: d380 d402 d404 d426; d404: d381 d403 d405 d427; d405: d382 d404 d406 d428; d406: d383 d405 d407 d429; d407: d384 d406 d408 d430; d408: d385 d407 d409 d431; d409: d386 d408 d410 d432; d410: d387 d409 d411 d433; d411: d388 d410 d412 d434; d412: d389 d411 d413 d435; d413: d390 d412 d414 d436; d414: d390 d391 d413 d437; d415: d392 d416 d438 d439; d416: d393 d415 d417 d439; d417: d394 d416 d418 d440; d418: d395 d417 d419 d441; d419: d396 d418 d420 d442; d420: d397 d419 d421 d443; d421: d398 d420 d422 d444; d422: d399 d421 d423 d445; d423: d400 d422 d424 d446; d424: d401 d423 d425 d447; d425: d402 d424 d426 d448; d426: d403 d425 d427 d449; d427: d404 d426 d428 d450; d428: d405 d427 d429 d451; d429: d406 d428 d430 d452; d430: d407 d429 d431 d453; d431: d408 d430 d432 d454; d432: d409 d431 d433 d455; d433: d410 d432 d434 d456; d434: d411 d433 d435 d457; d435: d412 d434 d436 d458; d436: d413 d435 d437 d459; d437: d413 d414 d436 d460; d438: d415 d439 d461 d462; d439: d416 d438 d440 d462; d440: d417 d439 d441 d463; d441: d418 d440 d442 d464; d442: d419 d441 d443 d465; d443: d420 d442 d444 d466; d444: d421 d443 d445 d467; d445: d422 d444 d446 d468; d446: d423 d445 d447 d469; d447: d424 d446 d448 d470; d448: d425 d447 d449 d471; d449: d426 d448 d450 d472; d450: d427 d449 d451 d473; d451: d428 d450 d452 d474; d452: d429 d451 d453 d475; d453: d430 d452 d454 d476; d454: d431 d453 d455 d477; d455: d432 d454 d456 d478; d456: d433 d455 d457 d479; d457: d434 d456 d458 d480; d458: d435 d457 d459 d481; d459: d436 d458 d460 d482; d460: d436 d437 d459 d483; d461: d438 d439 d462 d484; d462: d439 d461 d463 d485; d463: d440 d462 d464 d486; d464: d441 d463 d465 d487; d465: d442 d464 d466 d488; d466: d443 d465 d467 d489; d467: d444 d466 d468 d490; d468: d445 d467 d469 d491; d469: d446 d468 d470 d492; d470: d447 d469 d471 d493; d471: d448 d470 d472 d494; d472: d449 d471 d473 d495; d473: d450 d472 d474 d496; d474: d451 d473 d475 d497; d475: d452 d474 d476 d498; d476: d453 d475 d477 d499; d477: d454 d476 d478 d500; d478: d454 d455 d477 d479; d479: d455 d456 d478 d480; d480: d456 d457 d479 d481; d481: d458 d459 d480 d482; d482: d458 d459 d481 d483; d483: d437 d459 d460 d482; d484: d438 d461 d462 d485; d485: d461 d462 d484 d486; d486: d462 d463 d485 d487; d487: d463 d464 d486 d488; d488: d464 d465 d487 d489; d489: d465 d466 d488 d490; d490: d466 d467 d489 d491; d491: d467 d468 d490 d492; d492: d468 d469 d491 d493; d493: d469 d470 d492 d494; d494: d470 d471 d493 d495; d495: d471 d472 d494 d496; d496: d472 d473 d495 d497; d497: d473 d474 d496 d498; d498: d474 d475 d497 d499; d499: d475 d476 d498 d500; d500: d476 d477 d478 d499"/>
     <text name="formation/informed" data="d1 d21 d41 d61 d81 d101 d121 d141 d161 d181 d201 d221 d241 d261 d281 d301 d321 d341 d361 d381 d401 d421 d441 d461 d481"/>
     <!-- Delta_i per drone: MuJoCo 2.2 holds at most 500 numbers in one field. -->
-    <numeric name="formation/offset/d1" size="2" data="-3.70523953 150.415754"/>
-    <numeric name="formation/offset/d2" size="2" data="3.36582828 143.344687"/>
-    <numeric name="formation/offset/d3" size="2" data="10.4368961 136.273619"/>
-    <numeric name="formation/offset/d4" size="2" data="17.5079639 129.202551"/>
-    <numeric name="formation/offset/d5" size="2" data="24.5790317 122.131483"/>
-    <numeric name="formation/offset/d6" size="2" data="31.6500995 115.060415"/>
-    <numeric name="formation/offset/d7" size="2" data="38.7211673 107.989348"/>
-    <numeric name="formation/offset/d8" size="2" data="45.7922351 100.91828"/>
-    <numeric name="formation/offset/d9" size="2" data="52.863303 93.847212"/>
-    <numeric name="formation/offset/d10" size="2" data="59.9343708 86.7761442"/>
-    <numeric name="formation/offset/d11" size="2" data="67.0054386 79.7050764"/>
-    <numeric name="formation/offset/d12" size="2" data="74.0765064 72.6340086"/>
-    <numeric name="formation/offset/d13" size="2" data="81.1475742 65.5629408"/>
-    <numeric name="formation/offset/d14" size="2" data="88.218642 58.4918729"/>
-    <numeric name="formation/offset/d15" size="2" data="95.2897098 51.4208051"/>
-    <numeric name="formation/offset/d16" size="2" data="102.360778 44.3497373"/>
-    <numeric name="formation/offset/d17" size="2" data="109.431845 37.2786695"/>
-    <numeric name="formation/offset/d18" size="2" data="116.502913 30.2076017"/>
-    <numeric name="formation/offset/d19" size="2" data="123.573981 23.1365339"/>
-    <numeric name="formation/offset/d20" size="2" data="130.645049 16.0654661"/>
-    <numeric name="formation/offset/d21" size="2" data="137.716117 8.99439826"/>
-    <numeric name="formation/offset/d22" size="2" data="144.787185 1.92333044"/>
-    <numeric name="formation/offset/d23" size="2" data="151.858252 -5.14773737"/>
-    <numeric name="formation/offset/d24" size="2" data="-10.7763073 143.344687"/>
-    <numeric name="formation/offset/d25" size="2" data="-3.70523953 136.273619"/>
-    <numeric name="formation/offset/d26" size="2" data="3.36582828 129.202551"/>
-    <numeric name="formation/offset/d27" size="2" data="10.4368961 122.131483"/>
-    <numeric name="formation/offset/d28" size="2" data="17.5079639 115.060415"/>
-    <numeric name="formation/offset/d29" size="2" data="24.5790317 107.989348"/>
-    <numeric name="formation/offset/d30" size="2" data="31.6500995 100.91828"/>
-    <numeric name="formation/offset/d31" size="2" data="38.7211673 93.847212"/>
-    <numeric name="formation/offset/d32" size="2" data="45.7922351 86.7761442"/>
-    <numeric name="formation/offset/d33" size="2" data="52.863303 79.7050764"/>
-    <numeric name="formation/offset/d34" size="2" data="59.9343708 72.6340086"/>
-    <numeric name="formation/offset/d35" size="2" data="67.0054386 65.5629408"/>
-    <numeric name="formation/offset/d36" size="2" data="74.0765064 58.4918729"/>
-    <numeric name="formation/offset/d37" size="2" data="81.1475742 51.4208051"/>
-    <numeric name="formation/offset/d38" size="2" data="88.218642 44.3497373"/>
-    <numeric name="formation/offset/d39" size="2" data="95.2897098 37.2786695"/>
-    <numeric name="formation/offset/d40" size="2" data="102.360778 30.2076017"/>
-    <numeric name="formation/offset/d41" size="2" data="109.431845 23.1365339"/>
-    <numeric name="formation/offset/d42" size="2" data="116.502913 16.0654661"/>
-    <numeric name="formation/offset/d43" size="2" data="123.573981 8.99439826"/>
-    <numeric name="formation/offset/d44" size="2" data="130.645049 1.92333044"/>
-    <numeric name="formation/offset/d45" size="2" data="137.716117 -5.14773737"/>
-    <numeric name="formation/offset/d46" size="2" data="144.787185 -12.2188052"/>
-    <numeric name="formation/offset/d47" size="2" data="-17.8473752 136.273619"/>
-    <numeric name="formation/offset/d48" size="2" data="-10.7763073 129.202551"/>
-    <numeric name="formation/offset/d49" size="2" data="-3.70523953 122.131483"/>
-    <numeric name="formation/offset/d50" size="2" data="3.36582828 115.060415"/>
-    <numeric name="formation/offset/d51" size="2" data="10.4368961 107.989348"/>
-    <numeric name="formation/offset/d52" size="2" data="17.5079639 100.91828"/>
-    <numeric name="formation/offset/d53" size="2" data="24.5790317 93.847212"/>
-    <numeric name="formation/offset/d54" size="2" data="31.6500995 86.7761442"/>
-    <numeric name="formation/offset/d55" size="2" data="38.7211673 79.7050764"/>
-    <numeric name="formation/offset/d56" size="2" data="45.7922351 72.6340086"/>
-    <numeric name="formation/offset/d57" size="2" data="52.863303 65.5629408"/>
-    <numeric name="formation/offset/d58" size="2" data="59.9343708 58.4918729"/>
-    <numeric name="formation/offset/d59" size="2" data="67.0054386 51.4208051"/>
-    <numeric name="formation/offset/d60" size="2" data="74.0765064 44.3497373"/>
-    <numeric name="formation/offset/d61" size="2" data="81.1475742 37.2786695"/>
-    <numeric name="formation/offset/d62" size="2" data="88.218642 30.2076017"/>
-    <numeric name="formation/offset/d63" size="2" data="95.2897098 23.1365339"/>
-    <numeric name="formation/offset/d64" size="2" data="102.360778 16.0654661"/>
-    <numeric name="formation/offset/d65" size="2" data="109.431845 8.99439826"/>
-    <numeric name="formation/offset/d66" size="2" data="116.502913 1.92333044"/>
-    <numeric name="formation/offset/d67" size="2" data="123.573981 -5.14773737"/>
-    <numeric name="formation/offset/d68" size="2" data="130.645049 -12.2188052"/>
-    <numeric name="formation/offset/d69" size="2" data="137.716117 -19.289873"/>
-    <numeric name="formation/offset/d70" size="2" data="-24.918443 129.202551"/>
-    <numeric name="formation/offset/d71" size="2" data="-17.8473752 122.131483"/>
-    <numeric name="formation/offset/d72" size="2" data="-10.7763073 115.060415"/>
-    <numeric name="formation/offset/d73" size="2" data="-3.70523953 107.989348"/>
-    <numeric name="formation/offset/d74" size="2" data="3.36582828 100.91828"/>
-    <numeric name="formation/offset/d75" size="2" data="10.4368961 93.847212"/>
-    <numeric name="formation/offset/d76" size="2" data="17.5079639 86.7761442"/>
-    <numeric name="formation/offset/d77" size="2" data="24.5790317 79.7050764"/>
-    <numeric name="formation/offset/d78" size="2" data="31.6500995 72.6340086"/>
-    <numeric name="formation/offset/d79" size="2" data="38.7211673 65.5629408"/>
-    <numeric name="formation/offset/d80" size="2" data="45.7922351 58.4918729"/>
-    <numeric name="formation/offset/d81" size="2" data="52.863303 51.4208051"/>
-    <numeric name="formation/offset/d82" size="2" data="59.9343708 44.3497373"/>
-    <numeric name="formation/offset/d83" size="2" data="67.0054386 37.2786695"/>
-    <numeric name="formation/offset/d84" size="2" data="74.0765064 30.2076017"/>
-    <numeric name="formation/offset/d85" size="2" data="81.1475742 23.1365339"/>
-    <numeric name="formation/offset/d86" size="2" data="88.218642 16.0654661"/>
-    <numeric name="formation/offset/d87" size="2" data="95.2897098 8.99439826"/>
-    <numeric name="formation/offset/d88" size="2" data="102.360778 1.92333044"/>
-    <numeric name="formation/offset/d89" size="2" data="109.431845 -5.14773737"/>
-    <numeric name="formation/offset/d90" size="2" data="116.502913 -12.2188052"/>
-    <numeric name="formation/offset/d91" size="2" data="123.573981 -19.289873"/>
-    <numeric name="formation/offset/d92" size="2" data="130.645049 -26.3609408"/>
-    <numeric name="formation/offset/d93" size="2" data="-31.9895108 122.131483"/>
-    <numeric name="formation/offset/d94" size="2" data="-24.918443 115.060415"/>
-    <numeric name="formation/offset/d95" size="2" data="-17.8473752 107.989348"/>
-    <numeric name="formation/offset/d96" size="2" data="-10.7763073 100.91828"/>
-    <numeric name="formation/offset/d97" size="2" data="-3.70523953 93.847212"/>
-    <numeric name="formation/offset/d98" size="2" data="3.36582828 86.7761442"/>
-    <numeric name="formation/offset/d99" size="2" data="10.4368961 79.7050764"/>
-    <numeric name="formation/offset/d100" size="2" data="17.5079639 72.6340086"/>
-    <numeric name="formation/offset/d101" size="2" data="24.5790317 65.5629408"/>
-    <numeric name="formation/offset/d102" size="2" data="31.6500995 58.4918729"/>
-    <numeric name="formation/offset/d103" size="2" data="38.7211673 51.4208051"/>
-    <numeric name="formation/offset/d104" size="2" data="45.7922351 44.3497373"/>
-    <numeric name="formation/offset/d105" size="2" data="52.863303 37.2786695"/>
-    <numeric name="formation/offset/d106" size="2" data="59.9343708 30.2076017"/>
-    <numeric name="formation/offset/d107" size="2" data="67.0054386 23.1365339"/>
-    <numeric name="formation/offset/d108" size="2" data="74.0765064 16.0654661"/>
-    <numeric name="formation/offset/d109" size="2" data="81.1475742 8.99439826"/>
-    <numeric name="formation/offset/d110" size="2" data="88.218642 1.92333044"/>
-    <numeric name="formation/offset/d111" size="2" data="95.2897098 -5.14773737"/>
-    <numeric name="formation/offset/d112" size="2" data="102.360778 -12.2188052"/>
-    <numeric name="formation/offset/d113" size="2" data="109.431845 -19.289873"/>
-    <numeric name="formation/offset/d114" size="2" data="116.502913 -26.3609408"/>
-    <numeric name="formation/offset/d115" size="2" data="123.573981 -33.4320086"/>
-    <numeric name="formation/offset/d116" size="2" data="-39.0605786 115.060415"/>
-    <numeric name="formation/offset/d117" size="2" data="-31.9895108 107.989348"/>
-    <numeric name="formation/offset/d118" size="2" data="-24.918443 100.91828"/>
-    <numeric name="formation/offset/d119" size="2" data="-17.8473752 93.847212"/>
-    <numeric name="formation/offset/d120" size="2" data="-10.7763073 86.7761442"/>
-    <numeric name="formation/offset/d121" size="2" data="-3.70523953 79.7050764"/>
-    <numeric name="formation/offset/d122" size="2" data="3.36582828 72.6340086"/>
-    <numeric name="formation/offset/d123" size="2" data="10.4368961 65.5629408"/>
-    <numeric name="formation/offset/d124" size="2" data="17.5079639 58.4918729"/>
-    <numeric name="formation/offset/d125" size="2" data="24.5790317 51.4208051"/>
-    <numeric name="formation/offset/d126" size="2" data="31.6500995 44.3497373"/>
-    <numeric name="formation/offset/d127" size="2" data="38.7211673 37.2786695"/>
-    <numeric name="formation/offset/d128" size="2" data="45.7922351 30.2076017"/>
-    <numeric name="formation/offset/d129" size="2" data="52.863303 23.1365339"/>
-    <numeric name="formation/offset/d130" size="2" data="59.9343708 16.0654661"/>
-    <numeric name="formation/offset/d131" size="2" data="67.0054386 8.99439826"/>
-    <numeric name="formation/offset/d132" size="2" data="74.0765064 1.92333044"/>
-    <numeric name="formation/offset/d133" size="2" data="81.1475742 -5.14773737"/>
-    <numeric name="formation/offset/d134" size="2" data="88.218642 -12.2188052"/>
-    <numeric name="formation/offset/d135" size="2" data="95.2897098 -19.289873"/>
-    <numeric name="formation/offset/d136" size="2" data="102.360778 -26.3609408"/>
-    <numeric name="formation/offset/d137" size="2" data="109.431845 -33.4320086"/>
-    <numeric name="formation/offset/d138" size="2" data="116.502913 -40.5030764"/>
-    <numeric name="formation/offset/d139" size="2" data="-46.1316464 107.989348"/>
-    <numeric name="formation/offset/d140" size="2" data="-39.0605786 100.91828"/>
-    <numeric name="formation/offset/d141" size="2" data="-31.9895108 93.847212"/>
-    <numeric name="formation/offset/d142" size="2" data="-24.918443 86.7761442"/>
-    <numeric name="formation/offset/d143" size="2" data="-17.8473752 79.7050764"/>
-    <numeric name="formation/offset/d144" size="2" data="-10.7763073 72.6340086"/>
-    <numeric name="formation/offset/d145" size="2" data="-3.70523953 65.5629408"/>
-    <numeric name="formation/offset/d146" size="2" data="3.36582828 58.4918729"/>
-    <numeric name="formation/offset/d147" size="2" data="10.4368961 51.4208051"/>
-    <numeric name="formation/offset/d148" size="2" data="17.5079639 44.3497373"/>
-    <numeric name="formation/offset/d149" size="2" data="24.5790317 37.2786695"/>
-    <numeric name="formation/offset/d150" size="2" data="31.6500995 30.2076017"/>
-    <numeric name="formation/offset/d151" size="2" data="38.7211673 23.1365339"/>
-    <numeric name="formation/offset/d152" size="2" data="45.7922351 16.0654661"/>
-    <numeric name="formation/offset/d153" size="2" data="52.863303 8.99439826"/>
-    <numeric name="formation/offset/d154" size="2" data="59.9343708 1.92333044"/>
-    <numeric name="formation/offset/d155" size="2" data="67.0054386 -5.14773737"/>
-    <numeric name="formation/offset/d156" size="2" data="74.0765064 -12.2188052"/>
-    <numeric name="formation/offset/d157" size="2" data="81.1475742 -19.289873"/>
-    <numeric name="formation/offset/d158" size="2" data="88.218642 -26.3609408"/>
-    <numeric name="formation/offset/d159" size="2" data="95.2897098 -33.4320086"/>
-    <numeric name="formation/offset/d160" size="2" data="102.360778 -40.5030764"/>
-    <numeric name="formation/offset/d161" size="2" data="109.431845 -47.5741442"/>
-    <numeric name="formation/offset/d162" size="2" data="-53.2027142 100.91828"/>
-    <numeric name="formation/offset/d163" size="2" data="-46.1316464 93.847212"/>
-    <numeric name="formation/offset/d164" size="2" data="-39.0605786 86.7761442"/>
-    <numeric name="formation/offset/d165" size="2" data="-31.9895108 79.7050764"/>
-    <numeric name="formation/offset/d166" size="2" data="-24.918443 72.6340086"/>
-    <numeric name="formation/offset/d167" size="2" data="-17.8473752 65.5629408"/>
-    <numeric name="formation/offset/d168" size="2" data="-10.7763073 58.4918729"/>
-    <numeric name="formation/offset/d169" size="2" data="-3.70523953 51.4208051"/>
-    <numeric name="formation/offset/d170" size="2" data="3.36582828 44.3497373"/>
-    <numeric name="formation/offset/d171" size="2" data="10.4368961 37.2786695"/>
-    <numeric name="formation/offset/d172" size="2" data="17.5079639 30.2076017"/>
-    <numeric name="formation/offset/d173" size="2" data="24.5790317 23.1365339"/>
-    <numeric name="formation/offset/d174" size="2" data="31.6500995 16.0654661"/>
-    <numeric name="formation/offset/d175" size="2" data="38.7211673 8.99439826"/>
-    <numeric name="formation/offset/d176" size="2" data="45.7922351 1.92333044"/>
-    <numeric name="formation/offset/d177" size="2" data="52.863303 -5.14773737"/>
-    <numeric name="formation/offset/d178" size="2" data="59.9343708 -12.2188052"/>
-    <numeric name="formation/offset/d179" size="2" data="67.0054386 -19.289873"/>
-    <numeric name="formation/offset/d180" size="2" data="74.0765064 -26.3609408"/>
-    <numeric name="formation/offset/d181" size="2" data="81.1475742 -33.4320086"/>
-    <numeric name="formation/offset/d182" size="2" data="88.218642 -40.5030764"/>
-    <numeric name="formation/offset/d183" size="2" data="95.2897098 -47.5741442"/>
-    <numeric name="formation/offset/d184" size="2" data="102.360778 -54.6452121"/>
-    <numeric name="formation/offset/d185" size="2" data="-60.273782 93.847212"/>
-    <numeric name="formation/offset/d186" size="2" data="-53.2027142 86.7761442"/>
-    <numeric name="formation/offset/d187" size="2" data="-46.1316464 79.7050764"/>
-    <numeric name="formation/offset/d188" size="2" data="-39.0605786 72.6340086"/>
-    <numeric name="formation/offset/d189" size="2" data="-31.9895108 65.5629408"/>
-    <numeric name="formation/offset/d190" size="2" data="-24.918443 58.4918729"/>
-    <numeric name="formation/offset/d191" size="2" data="-17.8473752 51.4208051"/>
-    <numeric name="formation/offset/d192" size="2" data="-10.7763073 44.3497373"/>
-    <numeric name="formation/offset/d193" size="2" data="-3.70523953 37.2786695"/>
-    <numeric name="formation/offset/d194" size="2" data="3.36582828 30.2076017"/>
-    <numeric name="formation/offset/d195" size="2" data="10.4368961 23.1365339"/>
-    <numeric name="formation/offset/d196" size="2" data="17.5079639 16.0654661"/>
-    <numeric name="formation/offset/d197" size="2" data="24.5790317 8.99439826"/>
-    <numeric name="formation/offset/d198" size="2" data="31.6500995 1.92333044"/>
-    <numeric name="formation/offset/d199" size="2" data="38.7211673 -5.14773737"/>
-    <numeric name="formation/offset/d200" size="2" data="45.7922351 -12.2188052"/>
-    <numeric name="formation/offset/d201" size="2" data="52.863303 -19.289873"/>
-    <numeric name="formation/offset/d202" size="2" data="59.9343708 -26.3609408"/>
-    <numeric name="formation/offset/d203" size="2" data="67.0054386 -33.4320086"/>
-    <numeric name="formation/offset/d204" size="2" data="74.0765064 -40.5030764"/>
-    <numeric name="formation/offset/d205" size="2" data="81.1475742 -47.5741442"/>
-    <numeric name="formation/offset/d206" size="2" data="88.218642 -54.6452121"/>
-    <numeric name="formation/offset/d207" size="2" data="95.2897098 -61.7162799"/>
-    <numeric name="formation/offset/d208" size="2" data="-67.3448498 86.7761442"/>
-    <numeric name="formation/offset/d209" size="2" data="-60.273782 79.7050764"/>
-    <numeric name="formation/offset/d210" size="2" data="-53.2027142 72.6340086"/>
-    <numeric name="formation/offset/d211" size="2" data="-46.1316464 65.5629408"/>
-    <numeric name="formation/offset/d212" size="2" data="-39.0605786 58.4918729"/>
-    <numeric name="formation/offset/d213" size="2" data="-31.9895108 51.4208051"/>
-    <numeric name="formation/offset/d214" size="2" data="-24.918443 44.3497373"/>
-    <numeric name="formation/offset/d215" size="2" data="-17.8473752 37.2786695"/>
-    <numeric name="formation/offset/d216" size="2" data="-10.7763073 30.2076017"/>
-    <numeric name="formation/offset/d217" size="2" data="-3.70523953 23.1365339"/>
-    <numeric name="formation/offset/d218" size="2" data="3.36582828 16.0654661"/>
-    <numeric name="formation/offset/d219" size="2" data="10.4368961 8.99439826"/>
-    <numeric name="formation/offset/d220" size="2" data="17.5079639 1.92333044"/>
-    <numeric name="formation/offset/d221" size="2" data="24.5790317 -5.14773737"/>
-    <numeric name="formation/offset/d222" size="2" data="31.6500995 -12.2188052"/>
-    <numeric name="formation/offset/d223" size="2" data="38.7211673 -19.289873"/>
-    <numeric name="formation/offset/d224" size="2" data="45.7922351 -26.3609408"/>
-    <numeric name="formation/offset/d225" size="2" data="52.863303 -33.4320086"/>
-    <numeric name="formation/offset/d226" size="2" data="59.9343708 -40.5030764"/>
-    <numeric name="formation/offset/d227" size="2" data="67.0054386 -47.5741442"/>
-    <numeric name="formation/offset/d228" size="2" data="74.0765064 -54.6452121"/>
-    <numeric name="formation/offset/d229" size="2" data="81.1475742 -61.7162799"/>
-    <numeric name="formation/offset/d230" size="2" data="88.218642 -68.7873477"/>
-    <numeric name="formation/offset/d231" size="2" data="-74.4159177 79.7050764"/>
-    <numeric name="formation/offset/d232" size="2" data="-67.3448498 72.6340086"/>
-    <numeric name="formation/offset/d233" size="2" data="-60.273782 65.5629408"/>
-    <numeric name="formation/offset/d234" size="2" data="-53.2027142 58.4918729"/>
-    <numeric name="formation/offset/d235" size="2" data="-46.1316464 51.4208051"/>
-    <numeric name="formation/offset/d236" size="2" data="-39.0605786 44.3497373"/>
-    <numeric name="formation/offset/d237" size="2" data="-31.9895108 37.2786695"/>
-    <numeric name="formation/offset/d238" size="2" data="-24.918443 30.2076017"/>
-    <numeric name="formation/offset/d239" size="2" data="-17.8473752 23.1365339"/>
-    <numeric name="formation/offset/d240" size="2" data="-10.7763073 16.0654661"/>
-    <numeric name="formation/offset/d241" size="2" data="-3.70523953 8.99439826"/>
-    <numeric name="formation/offset/d242" size="2" data="3.36582828 1.92333044"/>
-    <numeric name="formation/offset/d243" size="2" data="10.4368961 -5.14773737"/>
-    <numeric name="formation/offset/d244" size="2" data="17.5079639 -12.2188052"/>
-    <numeric name="formation/offset/d245" size="2" data="24.5790317 -19.289873"/>
-    <numeric name="formation/offset/d246" size="2" data="31.6500995 -26.3609408"/>
-    <numeric name="formation/offset/d247" size="2" data="38.7211673 -33.4320086"/>
-    <numeric name="formation/offset/d248" size="2" data="45.7922351 -40.5030764"/>
-    <numeric name="formation/offset/d249" size="2" data="52.863303 -47.5741442"/>
-    <numeric name="formation/offset/d250" size="2" data="59.9343708 -54.6452121"/>
-    <numeric name="formation/offset/d251" size="2" data="67.0054386 -61.7162799"/>
-    <numeric name="formation/offset/d252" size="2" data="74.0765064 -68.7873477"/>
-    <numeric name="formation/offset/d253" size="2" data="81.1475742 -75.8584155"/>
-    <numeric name="formation/offset/d254" size="2" data="-81.4869855 72.6340086"/>
-    <numeric name="formation/offset/d255" size="2" data="-74.4159177 65.5629408"/>
-    <numeric name="formation/offset/d256" size="2" data="-67.3448498 58.4918729"/>
-    <numeric name="formation/offset/d257" size="2" data="-60.273782 51.4208051"/>
-    <numeric name="formation/offset/d258" size="2" data="-53.2027142 44.3497373"/>
-    <numeric name="formation/offset/d259" size="2" data="-46.1316464 37.2786695"/>
-    <numeric name="formation/offset/d260" size="2" data="-39.0605786 30.2076017"/>
-    <numeric name="formation/offset/d261" size="2" data="-31.9895108 23.1365339"/>
-    <numeric name="formation/offset/d262" size="2" data="-24.918443 16.0654661"/>
-    <numeric name="formation/offset/d263" size="2" data="-17.8473752 8.99439826"/>
-    <numeric name="formation/offset/d264" size="2" data="-10.7763073 1.92333044"/>
-    <numeric name="formation/offset/d265" size="2" data="-3.70523953 -5.14773737"/>
-    <numeric name="formation/offset/d266" size="2" data="3.36582828 -12.2188052"/>
-    <numeric name="formation/offset/d267" size="2" data="10.4368961 -19.289873"/>
-    <numeric name="formation/offset/d268" size="2" data="17.5079639 -26.3609408"/>
-    <numeric name="formation/offset/d269" size="2" data="24.5790317 -33.4320086"/>
-    <numeric name="formation/offset/d270" size="2" data="31.6500995 -40.5030764"/>
-    <numeric name="formation/offset/d271" size="2" data="38.7211673 -47.5741442"/>
-    <numeric name="formation/offset/d272" size="2" data="45.7922351 -54.6452121"/>
-    <numeric name="formation/offset/d273" size="2" data="52.863303 -61.7162799"/>
-    <numeric name="formation/offset/d274" size="2" data="59.9343708 -68.7873477"/>
-    <numeric name="formation/offset/d275" size="2" data="67.0054386 -75.8584155"/>
-    <numeric name="formation/offset/d276" size="2" data="74.0765064 -82.9294833"/>
-    <numeric name="formation/offset/d277" size="2" data="-88.5580533 65.5629408"/>
-    <numeric name="formation/offset/d278" size="2" data="-81.4869855 58.4918729"/>
-    <numeric name="formation/offset/d279" size="2" data="-74.4159177 51.4208051"/>
-    <numeric name="formation/offset/d280" size="2" data="-67.3448498 44.3497373"/>
-    <numeric name="formation/offset/d281" size="2" data="-60.273782 37.2786695"/>
-    <numeric name="formation/offset/d282" size="2" data="-53.2027142 30.2076017"/>
-    <numeric name="formation/offset/d283" size="2" data="-46.1316464 23.1365339"/>
-    <numeric name="formation/offset/d284" size="2" data="-39.0605786 16.0654661"/>
-    <numeric name="formation/offset/d285" size="2" data="-31.9895108 8.99439826"/>
-    <numeric name="formation/offset/d286" size="2" data="-24.918443 1.92333044"/>
-    <numeric name="formation/offset/d287" size="2" data="-17.8473752 -5.14773737"/>
-    <numeric name="formation/offset/d288" size="2" data="-10.7763073 -12.2188052"/>
-    <numeric name="formation/offset/d289" size="2" data="-3.70523953 -19.289873"/>
-    <numeric name="formation/offset/d290" size="2" data="3.36582828 -26.3609408"/>
-    <numeric name="formation/offset/d291" size="2" data="10.4368961 -33.4320086"/>
-    <numeric name="formation/offset/d292" size="2" data="17.5079639 -40.5030764"/>
-    <numeric name="formation/offset/d293" size="2" data="24.5790317 -47.5741442"/>
-    <numeric name="formation/offset/d294" size="2" data="31.6500995 -54.6452121"/>
-    <numeric name="formation/offset/d295" size="2" data="38.7211673 -61.7162799"/>
-    <numeric name="formation/offset/d296" size="2" data="45.7922351 -68.7873477"/>
-    <numeric name="formation/offset/d297" size="2" data="52.863303 -75.8584155"/>
-    <numeric name="formation/offset/d298" size="2" data="59.9343708 -82.9294833"/>
-    <numeric name="formation/offset/d299" size="2" data="67.0054386 -90.0005511"/>
-    <numeric name="formation/offset/d300" size="2" data="-95.6291211 58.4918729"/>
-    <numeric name="formation/offset/d301" size="2" data="-88.5580533 51.4208051"/>
-    <numeric name="formation/offset/d302" size="2" data="-81.4869855 44.3497373"/>
-    <numeric name="formation/offset/d303" size="2" data="-74.4159177 37.2786695"/>
-    <numeric name="formation/offset/d304" size="2" data="-67.3448498 30.2076017"/>
-    <numeric name="formation/offset/d305" size="2" data="-60.273782 23.1365339"/>
-    <numeric name="formation/offset/d306" size="2" data="-53.2027142 16.0654661"/>
-    <numeric name="formation/offset/d307" size="2" data="-46.1316464 8.99439826"/>
-    <numeric name="formation/offset/d308" size="2" data="-39.0605786 1.92333044"/>
-    <numeric name="formation/offset/d309" size="2" data="-31.9895108 -5.14773737"/>
-    <numeric name="formation/offset/d310" size="2" data="-24.918443 -12.2188052"/>
-    <numeric name="formation/offset/d311" size="2" data="-17.8473752 -19.289873"/>
-    <numeric name="formation/offset/d312" size="2" data="-10.7763073 -26.3609408"/>
-    <numeric name="formation/offset/d313" size="2" data="-3.70523953 -33.4320086"/>
-    <numeric name="formation/offset/d314" size="2" data="3.36582828 -40.5030764"/>
-    <numeric name="formation/offset/d315" size="2" data="10.4368961 -47.5741442"/>
-    <numeric name="formation/offset/d316" size="2" data="17.5079639 -54.6452121"/>
-    <numeric name="formation/offset/d317" size="2" data="24.5790317 -61.7162799"/>
-    <numeric name="formation/offset/d318" size="2" data="31.6500995 -68.7873477"/>
-    <numeric name="formation/offset/d319" size="2" data="38.7211673 -75.8584155"/>
-    <numeric name="formation/offset/d320" size="2" data="45.7922351 -82.9294833"/>
-    <numeric name="formation/offset/d321" size="2" data="52.863303 -90.0005511"/>
-    <numeric name="formation/offset/d322" size="2" data="59.9343708 -97.0716189"/>
-    <numeric name="formation/offset/d323" size="2" data="-102.700189 51.4208051"/>
-    <numeric name="formation/offset/d324" size="2" data="-95.6291211 44.3497373"/>
-    <numeric name="formation/offset/d325" size="2" data="-88.5580533 37.2786695"/>
-    <numeric name="formation/offset/d326" size="2" data="-81.4869855 30.2076017"/>
-    <numeric name="formation/offset/d327" size="2" data="-74.4159177 23.1365339"/>
-    <numeric name="formation/offset/d328" size="2" data="-67.3448498 16.0654661"/>
-    <numeric name="formation/offset/d329" size="2" data="-60.273782 8.99439826"/>
-    <numeric name="formation/offset/d330" size="2" data="-53.2027142 1.92333044"/>
-    <numeric name="formation/offset/d331" size="2" data="-46.1316464 -5.14773737"/>
-    <numeric name="formation/offset/d332" size="2" data="-39.0605786 -12.2188052"/>
-    <numeric name="formation/offset/d333" size="2" data="-31.9895108 -19.289873"/>
-    <numeric name="formation/offset/d334" size="2" data="-24.918443 -26.3609408"/>
-    <numeric name="formation/offset/d335" size="2" data="-17.8473752 -33.4320086"/>
-    <numeric name="formation/offset/d336" size="2" data="-10.7763073 -40.5030764"/>
-    <numeric name="formation/offset/d337" size="2" data="-3.70523953 -47.5741442"/>
-    <numeric name="formation/offset/d338" size="2" data="3.36582828 -54.6452121"/>
-    <numeric name="formation/offset/d339" size="2" data="10.4368961 -61.7162799"/>
-    <numeric name="formation/offset/d340" size="2" data="17.5079639 -68.7873477"/>
-    <numeric name="formation/offset/d341" size="2" data="24.5790317 -75.8584155"/>
-    <numeric name="formation/offset/d342" size="2" data="31.6500995 -82.9294833"/>
-    <numeric name="formation/offset/d343" size="2" data="38.7211673 -90.0005511"/>
-    <numeric name="formation/offset/d344" size="2" data="45.7922351 -97.0716189"/>
-    <numeric name="formation/offset/d345" size="2" data="52.863303 -104.142687"/>
-    <numeric name="formation/offset/d346" size="2" data="-109.771257 44.3497373"/>
-    <numeric name="formation/offset/d347" size="2" data="-102.700189 37.2786695"/>
-    <numeric name="formation/offset/d348" size="2" data="-95.6291211 30.2076017"/>
-    <numeric name="formation/offset/d349" size="2" data="-88.5580533 23.1365339"/>
-    <numeric name="formation/offset/d350" size="2" data="-81.4869855 16.0654661"/>
-    <numeric name="formation/offset/d351" size="2" data="-74.4159177 8.99439826"/>
-    <numeric name="formation/offset/d352" size="2" data="-67.3448498 1.92333044"/>
-    <numeric name="formation/offset/d353" size="2" data="-60.273782 -5.14773737"/>
-    <numeric name="formation/offset/d354" size="2" data="-53.2027142 -12.2188052"/>
-    <numeric name="formation/offset/d355" size="2" data="-46.1316464 -19.289873"/>
-    <numeric name="formation/offset/d356" size="2" data="-39.0605786 -26.3609408"/>
-    <numeric name="formation/offset/d357" size="2" data="-31.9895108 -33.4320086"/>
-    <numeric name="formation/offset/d358" size="2" data="-24.918443 -40.5030764"/>
-    <numeric name="formation/offset/d359" size="2" data="-17.8473752 -47.5741442"/>
-    <numeric name="formation/offset/d360" size="2" data="-10.7763073 -54.6452121"/>
-    <numeric name="formation/offset/d361" size="2" data="-3.70523953 -61.7162799"/>
-    <numeric name="formation/offset/d362" size="2" data="3.36582828 -68.7873477"/>
-    <numeric name="formation/offset/d363" size="2" data="10.4368961 -75.8584155"/>
-    <numeric name="formation/offset/d364" size="2" data="17.5079639 -82.9294833"/>
-    <numeric name="formation/offset/d365" size="2" data="24.5790317 -90.0005511"/>
-    <numeric name="formation/offset/d366" size="2" data="31.6500995 -97.0716189"/>
-    <numeric name="formation/offset/d367" size="2" data="38.7211673 -104.142687"/>
-    <numeric name="formation/offset/d368" size="2" data="45.7922351 -111.213755"/>
-    <numeric name="formation/offset/d369" size="2" data="-116.842325 37.2786695"/>
-    <numeric name="formation/offset/d370" size="2" data="-109.771257 30.2076017"/>
-    <numeric name="formation/offset/d371" size="2" data="-102.700189 23.1365339"/>
-    <numeric name="formation/offset/d372" size="2" data="-95.6291211 16.0654661"/>
-    <numeric name="formation/offset/d373" size="2" data="-88.5580533 8.99439826"/>
-    <numeric name="formation/offset/d374" size="2" data="-81.4869855 1.92333044"/>
-    <numeric name="formation/offset/d375" size="2" data="-74.4159177 -5.14773737"/>
-    <numeric name="formation/offset/d376" size="2" data="-67.3448498 -12.2188052"/>
-    <numeric name="formation/offset/d377" size="2" data="-60.273782 -19.289873"/>
-    <numeric name="formation/offset/d378" size="2" data="-53.2027142 -26.3609408"/>
-    <numeric name="formation/offset/d379" size="2" data="-46.1316464 -33.4320086"/>
-    <numeric name="formation/offset/d380" size="2" data="-39.0605786 -40.5030764"/>
-    <numeric name="formation/offset/d381" size="2" data="-31.9895108 -47.5741442"/>
-    <numeric name="formation/offset/d382" size="2" data="-24.918443 -54.6452121"/>
-    <numeric name="formation/offset/d383" size="2" data="-17.8473752 -61.7162799"/>
-    <numeric name="formation/offset/d384" size="2" data="-10.7763073 -68.7873477"/>
-    <numeric name="formation/offset/d385" size="2" data="-3.70523953 -75.8584155"/>
-    <numeric name="formation/offset/d386" size="2" data="3.36582828 -82.9294833"/>
-    <numeric name="formation/offset/d387" size="2" data="10.4368961 -90.0005511"/>
-    <numeric name="formation/offset/d388" size="2" data="17.5079639 -97.0716189"/>
-    <numeric name="formation/offset/d389" size="2" data="24.5790317 -104.142687"/>
-    <numeric name="formation/offset/d390" size="2" data="31.6500995 -111.213755"/>
-    <numeric name="formation/offset/d391" size="2" data="38.7211673 -118.284822"/>
-    <numeric name="formation/offset/d392" size="2" data="-123.913392 30.2076017"/>
-    <numeric name="formation/offset/d393" size="2" data="-116.842325 23.1365339"/>
-    <numeric name="formation/offset/d394" size="2" data="-109.771257 16.0654661"/>
-    <numeric name="formation/offset/d395" size="2" data="-102.700189 8.99439826"/>
-    <numeric name="formation/offset/d396" size="2" data="-95.6291211 1.92333044"/>
-    <numeric name="formation/offset/d397" size="2" data="-88.5580533 -5.14773737"/>
-    <numeric name="formation/offset/d398" size="2" data="-81.4869855 -12.2188052"/>
-    <numeric name="formation/offset/d399" size="2" data="-74.4159177 -19.289873"/>
-    <numeric name="formation/offset/d400" size="2" data="-67.3448498 -26.3609408"/>
-    <numeric name="formation/offset/d401" size="2" data="-60.273782 -33.4320086"/>
-    <numeric name="formation/offset/d402" size="2" data="-53.2027142 -40.5030764"/>
-    <numeric name="formation/offset/d403" size="2" data="-46.1316464 -47.5741442"/>
-    <numeric name="formation/offset/d404" size="2" data="-39.0605786 -54.6452121"/>
-    <numeric name="formation/offset/d405" size="2" data="-31.9895108 -61.7162799"/>
-    <numeric name="formation/offset/d406" size="2" data="-24.918443 -68.7873477"/>
-    <numeric name="formation/offset/d407" size="2" data="-17.8473752 -75.8584155"/>
-    <numeric name="formation/offset/d408" size="2" data="-10.7763073 -82.9294833"/>
-    <numeric name="formation/offset/d409" size="2" data="-3.70523953 -90.0005511"/>
-    <numeric name="formation/offset/d410" size="2" data="3.36582828 -97.0716189"/>
-    <numeric name="formation/offset/d411" size="2" data="10.4368961 -104.142687"/>
-    <numeric name="formation/offset/d412" size="2" data="17.5079639 -111.213755"/>
-    <numeric name="formation/offset/d413" size="2" data="24.5790317 -118.284822"/>
-    <numeric name="formation/offset/d414" size="2" data="31.6500995 -125.35589"/>
-    <numeric name="formation/offset/d415" size="2" data="-130.98446 23.1365339"/>
-    <numeric name="formation/offset/d416" size="2" data="-123.913392 16.0654661"/>
-    <numeric name="formation/offset/d417" size="2" data="-116.842325 8.99439826"/>
-    <numeric name="formation/offset/d418" size="2" data="-109.771257 1.92333044"/>
-    <numeric name="formation/offset/d419" size="2" data="-102.700189 -5.14773737"/>
-    <numeric name="formation/offset/d420" size="2" data="-95.6291211 -12.2188052"/>
-    <numeric name="formation/offset/d421" size="2" data="-88.5580533 -19.289873"/>
-    <numeric name="formation/offset/d422" size="2" data="-81.4869855 -26.3609408"/>
-    <numeric name="formation/offset/d423" size="2" data="-74.4159177 -33.4320086"/>
-    <numeric name="formation/offset/d424" size="2" data="-67.3448498 -40.5030764"/>
-    <numeric name="formation/offset/d425" size="2" data="-60.273782 -47.5741442"/>
-    <numeric name="formation/offset/d426" size="2" data="-53.2027142 -54.6452121"/>
-    <numeric name="formation/offset/d427" size="2" data="-46.1316464 -61.7162799"/>
-    <numeric name="formation/offset/d428" size="2" data="-39.0605786 -68.7873477"/>
-    <numeric name="formation/offset/d429" size="2" data="-31.9895108 -75.8584155"/>
-    <numeric name="formation/offset/d430" size="2" data="-24.918443 -82.9294833"/>
-    <numeric name="formation/offset/d431" size="2" data="-17.8473752 -90.0005511"/>
-    <numeric name="formation/offset/d432" size="2" data="-10.7763073 -97.0716189"/>
-    <numeric name="formation/offset/d433" size="2" data="-3.70523953 -104.142687"/>
-    <numeric name="formation/offset/d434" size="2" data="3.36582828 -111.213755"/>
-    <numeric name="formation/offset/d435" size="2" data="10.4368961 -118.284822"/>
-    <numeric name="formation/offset/d436" size="2" data="17.5079639 -125.35589"/>
-    <numeric name="formation/offset/d437" size="2" data="24.5790317 -132.426958"/>
-    <numeric name="formation/offset/d438" size="2" data="-138.055528 16.0654661"/>
-    <numeric name="formation/offset/d439" size="2" data="-130.98446 8.99439826"/>
-    <numeric name="formation/offset/d440" size="2" data="-123.913392 1.92333044"/>
-    <numeric name="formation/offset/d441" size="2" data="-116.842325 -5.14773737"/>
-    <numeric name="formation/offset/d442" size="2" data="-109.771257 -12.2188052"/>
-    <numeric name="formation/offset/d443" size="2" data="-102.700189 -19.289873"/>
-    <numeric name="formation/offset/d444" size="2" data="-95.6291211 -26.3609408"/>
-    <numeric name="formation/offset/d445" size="2" data="-88.5580533 -33.4320086"/>
-    <numeric name="formation/offset/d446" size="2" data="-81.4869855 -40.5030764"/>
-    <numeric name="formation/offset/d447" size="2" data="-74.4159177 -47.5741442"/>
-    <numeric name="formation/offset/d448" size="2" data="-67.3448498 -54.6452121"/>
-    <numeric name="formation/offset/d449" size="2" data="-60.273782 -61.7162799"/>
-    <numeric name="formation/offset/d450" size="2" data="-53.2027142 -68.7873477"/>
-    <numeric name="formation/offset/d451" size="2" data="-46.1316464 -75.8584155"/>
-    <numeric name="formation/offset/d452" size="2" data="-39.0605786 -82.9294833"/>
-    <numeric name="formation/offset/d453" size="2" data="-31.9895108 -90.0005511"/>
-    <numeric name="formation/offset/d454" size="2" data="-24.918443 -97.0716189"/>
-    <numeric name="formation/offset/d455" size="2" data="-17.8473752 -104.142687"/>
-    <numeric name="formation/offset/d456" size="2" data="-10.7763073 -111.213755"/>
-    <numeric name="formation/offset/d457" size="2" data="-3.70523953 -118.284822"/>
-    <numeric name="formation/offset/d458" size="2" data="3.36582828 -125.35589"/>
-    <numeric name="formation/offset/d459" size="2" data="10.4368961 -132.426958"/>
-    <numeric name="formation/offset/d460" size="2" data="17.5079639 -139.498026"/>
-    <numeric name="formation/offset/d461" size="2" data="-145.126596 8.99439826"/>
-    <numeric name="formation/offset/d462" size="2" data="-138.055528 1.92333044"/>
-    <numeric name="formation/offset/d463" size="2" data="-130.98446 -5.14773737"/>
-    <numeric name="formation/offset/d464" size="2" data="-123.913392 -12.2188052"/>
-    <numeric name="formation/offset/d465" size="2" data="-116.842325 -19.289873"/>
-    <numeric name="formation/offset/d466" size="2" data="-109.771257 -26.3609408"/>
-    <numeric name="formation/offset/d467" size="2" data="-102.700189 -33.4320086"/>
-    <numeric name="formation/offset/d468" size="2" data="-95.6291211 -40.5030764"/>
-    <numeric name="formation/offset/d469" size="2" data="-88.5580533 -47.5741442"/>
-    <numeric name="formation/offset/d470" size="2" data="-81.4869855 -54.6452121"/>
-    <numeric name="formation/offset/d471" size="2" data="-74.4159177 -61.7162799"/>
-    <numeric name="formation/offset/d472" size="2" data="-67.3448498 -68.7873477"/>
-    <numeric name="formation/offset/d473" size="2" data="-60.273782 -75.8584155"/>
-    <numeric name="formation/offset/d474" size="2" data="-53.2027142 -82.9294833"/>
-    <numeric name="formation/offset/d475" size="2" data="-46.1316464 -90.0005511"/>
-    <numeric name="formation/offset/d476" size="2" data="-39.0605786 -97.0716189"/>
-    <numeric name="formation/offset/d477" size="2" data="-31.9895108 -104.142687"/>
-    <numeric name="formation/offset/d478" size="2" data="-24.918443 -111.213755"/>
-    <numeric name="formation/offset/d479" size="2" data="-17.8473752 -118.284822"/>
-    <numeric name="formation/offset/d480" size="2" data="-10.7763073 -125.35589"/>
-    <numeric name="formation/offset/d481" size="2" data="-3.70523953 -132.426958"/>
-    <numeric name="formation/offset/d482" size="2" data="3.36582828 -139.498026"/>
-    <numeric name="formation/offset/d483" size="2" data="10.4368961 -146.569094"/>
-    <numeric name="formation/offset/d484" size="2" data="-152.197664 1.92333044"/>
-    <numeric name="formation/offset/d485" size="2" data="-145.126596 -5.14773737"/>
-    <numeric name="formation/offset/d486" size="2" data="-138.055528 -12.2188052"/>
-    <numeric name="formation/offset/d487" size="2" data="-130.98446 -19.289873"/>
-    <numeric name="formation/offset/d488" size="2" data="-123.913392 -26.3609408"/>
-    <numeric name="formation/offset/d489" size="2" data="-116.842325 -33.4320086"/>
-    <numeric name="formation/offset/d490" size="2" data="-109.771257 -40.5030764"/>
-    <numeric name="formation/offset/d491" size="2" data="-102.700189 -47.5741442"/>
-    <numeric name="formation/offset/d492" size="2" data="-95.6291211 -54.6452121"/>
-    <numeric name="formation/offset/d493" size="2" data="-88.5580533 -61.7162799"/>
-    <numeric name="formation/offset/d494" size="2" data="-81.4869855 -68.7873477"/>
-    <numeric name="formation/offset/d495" size="2" data="-74.4159177 -75.8584155"/>
-    <numeric name="formation/offset/d496" size="2" data="-67.3448498 -82.9294833"/>
-    <numeric name="formation/offset/d497" size="2" data="-60.273782 -90.0005511"/>
-    <numeric name="formation/offset/d498" size="2" data="-53.2027142 -97.0716189"/>
-    <numeric name="formation/offset/d499" size="2" data="-46.1316464 -104.142687"/>
-    <numeric name="formation/offset/d500" size="2" data="-39.0605786 -111.213755"/>
+    <numeric name="formation/offset/d1" size="2" data="-7.41047907 300.831509"/>
+    <numeric name="formation/offset/d2" size="2" data="6.73165656 286.689373"/>
+    <numeric name="formation/offset/d3" size="2" data="20.8737922 272.547238"/>
+    <numeric name="formation/offset/d4" size="2" data="35.0159278 258.405102"/>
+    <numeric name="formation/offset/d5" size="2" data="49.1580634 244.262966"/>
+    <numeric name="formation/offset/d6" size="2" data="63.3001991 230.120831"/>
+    <numeric name="formation/offset/d7" size="2" data="77.4423347 215.978695"/>
+    <numeric name="formation/offset/d8" size="2" data="91.5844703 201.83656"/>
+    <numeric name="formation/offset/d9" size="2" data="105.726606 187.694424"/>
+    <numeric name="formation/offset/d10" size="2" data="119.868742 173.552288"/>
+    <numeric name="formation/offset/d11" size="2" data="134.010877 159.410153"/>
+    <numeric name="formation/offset/d12" size="2" data="148.153013 145.268017"/>
+    <numeric name="formation/offset/d13" size="2" data="162.295148 131.125882"/>
+    <numeric name="formation/offset/d14" size="2" data="176.437284 116.983746"/>
+    <numeric name="formation/offset/d15" size="2" data="190.57942 102.84161"/>
+    <numeric name="formation/offset/d16" size="2" data="204.721555 88.6994746"/>
+    <numeric name="formation/offset/d17" size="2" data="218.863691 74.557339"/>
+    <numeric name="formation/offset/d18" size="2" data="233.005827 60.4152034"/>
+    <numeric name="formation/offset/d19" size="2" data="247.147962 46.2730678"/>
+    <numeric name="formation/offset/d20" size="2" data="261.290098 32.1309321"/>
+    <numeric name="formation/offset/d21" size="2" data="275.432233 17.9887965"/>
+    <numeric name="formation/offset/d22" size="2" data="289.574369 3.84666089"/>
+    <numeric name="formation/offset/d23" size="2" data="303.716505 -10.2954747"/>
+    <numeric name="formation/offset/d24" size="2" data="-21.5526147 286.689373"/>
+    <numeric name="formation/offset/d25" size="2" data="-7.41047907 272.547238"/>
+    <numeric name="formation/offset/d26" size="2" data="6.73165656 258.405102"/>
+    <numeric name="formation/offset/d27" size="2" data="20.8737922 244.262966"/>
+    <numeric name="formation/offset/d28" size="2" data="35.0159278 230.120831"/>
+    <numeric name="formation/offset/d29" size="2" data="49.1580634 215.978695"/>
+    <numeric name="formation/offset/d30" size="2" data="63.3001991 201.83656"/>
+    <numeric name="formation/offset/d31" size="2" data="77.4423347 187.694424"/>
+    <numeric name="formation/offset/d32" size="2" data="91.5844703 173.552288"/>
+    <numeric name="formation/offset/d33" size="2" data="105.726606 159.410153"/>
+    <numeric name="formation/offset/d34" size="2" data="119.868742 145.268017"/>
+    <numeric name="formation/offset/d35" size="2" data="134.010877 131.125882"/>
+    <numeric name="formation/offset/d36" size="2" data="148.153013 116.983746"/>
+    <numeric name="formation/offset/d37" size="2" data="162.295148 102.84161"/>
+    <numeric name="formation/offset/d38" size="2" data="176.437284 88.6994746"/>
+    <numeric name="formation/offset/d39" size="2" data="190.57942 74.557339"/>
+    <numeric name="formation/offset/d40" size="2" data="204.721555 60.4152034"/>
+    <numeric name="formation/offset/d41" size="2" data="218.863691 46.2730678"/>
+    <numeric name="formation/offset/d42" size="2" data="233.005827 32.1309321"/>
+    <numeric name="formation/offset/d43" size="2" data="247.147962 17.9887965"/>
+    <numeric name="formation/offset/d44" size="2" data="261.290098 3.84666089"/>
+    <numeric name="formation/offset/d45" size="2" data="275.432233 -10.2954747"/>
+    <numeric name="formation/offset/d46" size="2" data="289.574369 -24.4376104"/>
+    <numeric name="formation/offset/d47" size="2" data="-35.6947503 272.547238"/>
+    <numeric name="formation/offset/d48" size="2" data="-21.5526147 258.405102"/>
+    <numeric name="formation/offset/d49" size="2" data="-7.41047907 244.262966"/>
+    <numeric name="formation/offset/d50" size="2" data="6.73165656 230.120831"/>
+    <numeric name="formation/offset/d51" size="2" data="20.8737922 215.978695"/>
+    <numeric name="formation/offset/d52" size="2" data="35.0159278 201.83656"/>
+    <numeric name="formation/offset/d53" size="2" data="49.1580634 187.694424"/>
+    <numeric name="formation/offset/d54" size="2" data="63.3001991 173.552288"/>
+    <numeric name="formation/offset/d55" size="2" data="77.4423347 159.410153"/>
+    <numeric name="formation/offset/d56" size="2" data="91.5844703 145.268017"/>
+    <numeric name="formation/offset/d57" size="2" data="105.726606 131.125882"/>
+    <numeric name="formation/offset/d58" size="2" data="119.868742 116.983746"/>
+    <numeric name="formation/offset/d59" size="2" data="134.010877 102.84161"/>
+    <numeric name="formation/offset/d60" size="2" data="148.153013 88.6994746"/>
+    <numeric name="formation/offset/d61" size="2" data="162.295148 74.557339"/>
+    <numeric name="formation/offset/d62" size="2" data="176.437284 60.4152034"/>
+    <numeric name="formation/offset/d63" size="2" data="190.57942 46.2730678"/>
+    <numeric name="formation/offset/d64" size="2" data="204.721555 32.1309321"/>
+    <numeric name="formation/offset/d65" size="2" data="218.863691 17.9887965"/>
+    <numeric name="formation/offset/d66" size="2" data="233.005827 3.84666089"/>
+    <numeric name="formation/offset/d67" size="2" data="247.147962 -10.2954747"/>
+    <numeric name="formation/offset/d68" size="2" data="261.290098 -24.4376104"/>
+    <numeric name="formation/offset/d69" size="2" data="275.432233 -38.579746"/>
+    <numeric name="formation/offset/d70" size="2" data="-49.8368859 258.405102"/>
+    <numeric name="formation/offset/d71" size="2" data="-35.6947503 244.262966"/>
+    <numeric name="formation/offset/d72" size="2" data="-21.5526147 230.120831"/>
+    <numeric name="formation/offset/d73" size="2" data="-7.41047907 215.978695"/>
+    <numeric name="formation/offset/d74" size="2" data="6.73165656 201.83656"/>
+    <numeric name="formation/offset/d75" size="2" data="20.8737922 187.694424"/>
+    <numeric name="formation/offset/d76" size="2" data="35.0159278 173.552288"/>
+    <numeric name="formation/offset/d77" size="2" data="49.1580634 159.410153"/>
+    <numeric name="formation/offset/d78" size="2" data="63.3001991 145.268017"/>
+    <numeric name="formation/offset/d79" size="2" data="77.4423347 131.125882"/>
+    <numeric name="formation/offset/d80" size="2" data="91.5844703 116.983746"/>
+    <numeric name="formation/offset/d81" size="2" data="105.726606 102.84161"/>
+    <numeric name="formation/offset/d82" size="2" data="119.868742 88.6994746"/>
+    <numeric name="formation/offset/d83" size="2" data="134.010877 74.557339"/>
+    <numeric name="formation/offset/d84" size="2" data="148.153013 60.4152034"/>
+    <numeric name="formation/offset/d85" size="2" data="162.295148 46.2730678"/>
+    <numeric name="formation/offset/d86" size="2" data="176.437284 32.1309321"/>
+    <numeric name="formation/offset/d87" size="2" data="190.57942 17.9887965"/>
+    <numeric name="formation/offset/d88" size="2" data="204.721555 3.84666089"/>
+    <numeric name="formation/offset/d89" size="2" data="218.863691 -10.2954747"/>
+    <numeric name="formation/offset/d90" size="2" data="233.005827 -24.4376104"/>
+    <numeric name="formation/offset/d91" size="2" data="247.147962 -38.579746"/>
+    <numeric name="formation/offset/d92" size="2" data="261.290098 -52.7218816"/>
+    <numeric name="formation/offset/d93" size="2" data="-63.9790216 244.262966"/>
+    <numeric name="formation/offset/d94" size="2" data="-49.8368859 230.120831"/>
+    <numeric name="formation/offset/d95" size="2" data="-35.6947503 215.978695"/>
+    <numeric name="formation/offset/d96" size="2" data="-21.5526147 201.83656"/>
+    <numeric name="formation/offset/d97" size="2" data="-7.41047907 187.694424"/>
+    <numeric name="formation/offset/d98" size="2" data="6.73165656 173.552288"/>
+    <numeric name="formation/offset/d99" size="2" data="20.8737922 159.410153"/>
+    <numeric name="formation/offset/d100" size="2" data="35.0159278 145.268017"/>
+    <numeric name="formation/offset/d101" size="2" data="49.1580634 131.125882"/>
+    <numeric name="formation/offset/d102" size="2" data="63.3001991 116.983746"/>
+    <numeric name="formation/offset/d103" size="2" data="77.4423347 102.84161"/>
+    <numeric name="formation/offset/d104" size="2" data="91.5844703 88.6994746"/>
+    <numeric name="formation/offset/d105" size="2" data="105.726606 74.557339"/>
+    <numeric name="formation/offset/d106" size="2" data="119.868742 60.4152034"/>
+    <numeric name="formation/offset/d107" size="2" data="134.010877 46.2730678"/>
+    <numeric name="formation/offset/d108" size="2" data="148.153013 32.1309321"/>
+    <numeric name="formation/offset/d109" size="2" data="162.295148 17.9887965"/>
+    <numeric name="formation/offset/d110" size="2" data="176.437284 3.84666089"/>
+    <numeric name="formation/offset/d111" size="2" data="190.57942 -10.2954747"/>
+    <numeric name="formation/offset/d112" size="2" data="204.721555 -24.4376104"/>
+    <numeric name="formation/offset/d113" size="2" data="218.863691 -38.579746"/>
+    <numeric name="formation/offset/d114" size="2" data="233.005827 -52.7218816"/>
+    <numeric name="formation/offset/d115" size="2" data="247.147962 -66.8640172"/>
+    <numeric name="formation/offset/d116" size="2" data="-78.1211572 230.120831"/>
+    <numeric name="formation/offset/d117" size="2" data="-63.9790216 215.978695"/>
+    <numeric name="formation/offset/d118" size="2" data="-49.8368859 201.83656"/>
+    <numeric name="formation/offset/d119" size="2" data="-35.6947503 187.694424"/>
+    <numeric name="formation/offset/d120" size="2" data="-21.5526147 173.552288"/>
+    <numeric name="formation/offset/d121" size="2" data="-7.41047907 159.410153"/>
+    <numeric name="formation/offset/d122" size="2" data="6.73165656 145.268017"/>
+    <numeric name="formation/offset/d123" size="2" data="20.8737922 131.125882"/>
+    <numeric name="formation/offset/d124" size="2" data="35.0159278 116.983746"/>
+    <numeric name="formation/offset/d125" size="2" data="49.1580634 102.84161"/>
+    <numeric name="formation/offset/d126" size="2" data="63.3001991 88.6994746"/>
+    <numeric name="formation/offset/d127" size="2" data="77.4423347 74.557339"/>
+    <numeric name="formation/offset/d128" size="2" data="91.5844703 60.4152034"/>
+    <numeric name="formation/offset/d129" size="2" data="105.726606 46.2730678"/>
+    <numeric name="formation/offset/d130" size="2" data="119.868742 32.1309321"/>
+    <numeric name="formation/offset/d131" size="2" data="134.010877 17.9887965"/>
+    <numeric name="formation/offset/d132" size="2" data="148.153013 3.84666089"/>
+    <numeric name="formation/offset/d133" size="2" data="162.295148 -10.2954747"/>
+    <numeric name="formation/offset/d134" size="2" data="176.437284 -24.4376104"/>
+    <numeric name="formation/offset/d135" size="2" data="190.57942 -38.579746"/>
+    <numeric name="formation/offset/d136" size="2" data="204.721555 -52.7218816"/>
+    <numeric name="formation/offset/d137" size="2" data="218.863691 -66.8640172"/>
+    <numeric name="formation/offset/d138" size="2" data="233.005827 -81.0061529"/>
+    <numeric name="formation/offset/d139" size="2" data="-92.2632928 215.978695"/>
+    <numeric name="formation/offset/d140" size="2" data="-78.1211572 201.83656"/>
+    <numeric name="formation/offset/d141" size="2" data="-63.9790216 187.694424"/>
+    <numeric name="formation/offset/d142" size="2" data="-49.8368859 173.552288"/>
+    <numeric name="formation/offset/d143" size="2" data="-35.6947503 159.410153"/>
+    <numeric name="formation/offset/d144" size="2" data="-21.5526147 145.268017"/>
+    <numeric name="formation/offset/d145" size="2" data="-7.41047907 131.125882"/>
+    <numeric name="formation/offset/d146" size="2" data="6.73165656 116.983746"/>
+    <numeric name="formation/offset/d147" size="2" data="20.8737922 102.84161"/>
+    <numeric name="formation/offset/d148" size="2" data="35.0159278 88.6994746"/>
+    <numeric name="formation/offset/d149" size="2" data="49.1580634 74.557339"/>
+    <numeric name="formation/offset/d150" size="2" data="63.3001991 60.4152034"/>
+    <numeric name="formation/offset/d151" size="2" data="77.4423347 46.2730678"/>
+    <numeric name="formation/offset/d152" size="2" data="91.5844703 32.1309321"/>
+    <numeric name="formation/offset/d153" size="2" data="105.726606 17.9887965"/>
+    <numeric name="formation/offset/d154" size="2" data="119.868742 3.84666089"/>
+    <numeric name="formation/offset/d155" size="2" data="134.010877 -10.2954747"/>
+    <numeric name="formation/offset/d156" size="2" data="148.153013 -24.4376104"/>
+    <numeric name="formation/offset/d157" size="2" data="162.295148 -38.579746"/>
+    <numeric name="formation/offset/d158" size="2" data="176.437284 -52.7218816"/>
+    <numeric name="formation/offset/d159" size="2" data="190.57942 -66.8640172"/>
+    <numeric name="formation/offset/d160" size="2" data="204.721555 -81.0061529"/>
+    <numeric name="formation/offset/d161" size="2" data="218.863691 -95.1482885"/>
+    <numeric name="formation/offset/d162" size="2" data="-106.405428 201.83656"/>
+    <numeric name="formation/offset/d163" size="2" data="-92.2632928 187.694424"/>
+    <numeric name="formation/offset/d164" size="2" data="-78.1211572 173.552288"/>
+    <numeric name="formation/offset/d165" size="2" data="-63.9790216 159.410153"/>
+    <numeric name="formation/offset/d166" size="2" data="-49.8368859 145.268017"/>
+    <numeric name="formation/offset/d167" size="2" data="-35.6947503 131.125882"/>
+    <numeric name="formation/offset/d168" size="2" data="-21.5526147 116.983746"/>
+    <numeric name="formation/offset/d169" size="2" data="-7.41047907 102.84161"/>
+    <numeric name="formation/offset/d170" size="2" data="6.73165656 88.6994746"/>
+    <numeric name="formation/offset/d171" size="2" data="20.8737922 74.557339"/>
+    <numeric name="formation/offset/d172" size="2" data="35.0159278 60.4152034"/>
+    <numeric name="formation/offset/d173" size="2" data="49.1580634 46.2730678"/>
+    <numeric name="formation/offset/d174" size="2" data="63.3001991 32.1309321"/>
+    <numeric name="formation/offset/d175" size="2" data="77.4423347 17.9887965"/>
+    <numeric name="formation/offset/d176" size="2" data="91.5844703 3.84666089"/>
+    <numeric name="formation/offset/d177" size="2" data="105.726606 -10.2954747"/>
+    <numeric name="formation/offset/d178" size="2" data="119.868742 -24.4376104"/>
+    <numeric name="formation/offset/d179" size="2" data="134.010877 -38.579746"/>
+    <numeric name="formation/offset/d180" size="2" data="148.153013 -52.7218816"/>
+    <numeric name="formation/offset/d181" size="2" data="162.295148 -66.8640172"/>
+    <numeric name="formation/offset/d182" size="2" data="176.437284 -81.0061529"/>
+    <numeric name="formation/offset/d183" size="2" data="190.57942 -95.1482885"/>
+    <numeric name="formation/offset/d184" size="2" data="204.721555 -109.290424"/>
+    <numeric name="formation/offset/d185" size="2" data="-120.547564 187.694424"/>
+    <numeric name="formation/offset/d186" size="2" data="-106.405428 173.552288"/>
+    <numeric name="formation/offset/d187" size="2" data="-92.2632928 159.410153"/>
+    <numeric name="formation/offset/d188" size="2" data="-78.1211572 145.268017"/>
+    <numeric name="formation/offset/d189" size="2" data="-63.9790216 131.125882"/>
+    <numeric name="formation/offset/d190" size="2" data="-49.8368859 116.983746"/>
+    <numeric name="formation/offset/d191" size="2" data="-35.6947503 102.84161"/>
+    <numeric name="formation/offset/d192" size="2" data="-21.5526147 88.6994746"/>
+    <numeric name="formation/offset/d193" size="2" data="-7.41047907 74.557339"/>
+    <numeric name="formation/offset/d194" size="2" data="6.73165656 60.4152034"/>
+    <numeric name="formation/offset/d195" size="2" data="20.8737922 46.2730678"/>
+    <numeric name="formation/offset/d196" size="2" data="35.0159278 32.1309321"/>
+    <numeric name="formation/offset/d197" size="2" data="49.1580634 17.9887965"/>
+    <numeric name="formation/offset/d198" size="2" data="63.3001991 3.84666089"/>
+    <numeric name="formation/offset/d199" size="2" data="77.4423347 -10.2954747"/>
+    <numeric name="formation/offset/d200" size="2" data="91.5844703 -24.4376104"/>
+    <numeric name="formation/offset/d201" size="2" data="105.726606 -38.579746"/>
+    <numeric name="formation/offset/d202" size="2" data="119.868742 -52.7218816"/>
+    <numeric name="formation/offset/d203" size="2" data="134.010877 -66.8640172"/>
+    <numeric name="formation/offset/d204" size="2" data="148.153013 -81.0061529"/>
+    <numeric name="formation/offset/d205" size="2" data="162.295148 -95.1482885"/>
+    <numeric name="formation/offset/d206" size="2" data="176.437284 -109.290424"/>
+    <numeric name="formation/offset/d207" size="2" data="190.57942 -123.43256"/>
+    <numeric name="formation/offset/d208" size="2" data="-134.6897 173.552288"/>
+    <numeric name="formation/offset/d209" size="2" data="-120.547564 159.410153"/>
+    <numeric name="formation/offset/d210" size="2" data="-106.405428 145.268017"/>
+    <numeric name="formation/offset/d211" size="2" data="-92.2632928 131.125882"/>
+    <numeric name="formation/offset/d212" size="2" data="-78.1211572 116.983746"/>
+    <numeric name="formation/offset/d213" size="2" data="-63.9790216 102.84161"/>
+    <numeric name="formation/offset/d214" size="2" data="-49.8368859 88.6994746"/>
+    <numeric name="formation/offset/d215" size="2" data="-35.6947503 74.557339"/>
+    <numeric name="formation/offset/d216" size="2" data="-21.5526147 60.4152034"/>
+    <numeric name="formation/offset/d217" size="2" data="-7.41047907 46.2730678"/>
+    <numeric name="formation/offset/d218" size="2" data="6.73165656 32.1309321"/>
+    <numeric name="formation/offset/d219" size="2" data="20.8737922 17.9887965"/>
+    <numeric name="formation/offset/d220" size="2" data="35.0159278 3.84666089"/>
+    <numeric name="formation/offset/d221" size="2" data="49.1580634 -10.2954747"/>
+    <numeric name="formation/offset/d222" size="2" data="63.3001991 -24.4376104"/>
+    <numeric name="formation/offset/d223" size="2" data="77.4423347 -38.579746"/>
+    <numeric name="formation/offset/d224" size="2" data="91.5844703 -52.7218816"/>
+    <numeric name="formation/offset/d225" size="2" data="105.726606 -66.8640172"/>
+    <numeric name="formation/offset/d226" size="2" data="119.868742 -81.0061529"/>
+    <numeric name="formation/offset/d227" size="2" data="134.010877 -95.1482885"/>
+    <numeric name="formation/offset/d228" size="2" data="148.153013 -109.290424"/>
+    <numeric name="formation/offset/d229" size="2" data="162.295148 -123.43256"/>
+    <numeric name="formation/offset/d230" size="2" data="176.437284 -137.574695"/>
+    <numeric name="formation/offset/d231" size="2" data="-148.831835 159.410153"/>
+    <numeric name="formation/offset/d232" size="2" data="-134.6897 145.268017"/>
+    <numeric name="formation/offset/d233" size="2" data="-120.547564 131.125882"/>
+    <numeric name="formation/offset/d234" size="2" data="-106.405428 116.983746"/>
+    <numeric name="formation/offset/d235" size="2" data="-92.2632928 102.84161"/>
+    <numeric name="formation/offset/d236" size="2" data="-78.1211572 88.6994746"/>
+    <numeric name="formation/offset/d237" size="2" data="-63.9790216 74.557339"/>
+    <numeric name="formation/offset/d238" size="2" data="-49.8368859 60.4152034"/>
+    <numeric name="formation/offset/d239" size="2" data="-35.6947503 46.2730678"/>
+    <numeric name="formation/offset/d240" size="2" data="-21.5526147 32.1309321"/>
+    <numeric name="formation/offset/d241" size="2" data="-7.41047907 17.9887965"/>
+    <numeric name="formation/offset/d242" size="2" data="6.73165656 3.84666089"/>
+    <numeric name="formation/offset/d243" size="2" data="20.8737922 -10.2954747"/>
+    <numeric name="formation/offset/d244" size="2" data="35.0159278 -24.4376104"/>
+    <numeric name="formation/offset/d245" size="2" data="49.1580634 -38.579746"/>
+    <numeric name="formation/offset/d246" size="2" data="63.3001991 -52.7218816"/>
+    <numeric name="formation/offset/d247" size="2" data="77.4423347 -66.8640172"/>
+    <numeric name="formation/offset/d248" size="2" data="91.5844703 -81.0061529"/>
+    <numeric name="formation/offset/d249" size="2" data="105.726606 -95.1482885"/>
+    <numeric name="formation/offset/d250" size="2" data="119.868742 -109.290424"/>
+    <numeric name="formation/offset/d251" size="2" data="134.010877 -123.43256"/>
+    <numeric name="formation/offset/d252" size="2" data="148.153013 -137.574695"/>
+    <numeric name="formation/offset/d253" size="2" data="162.295148 -151.716831"/>
+    <numeric name="formation/offset/d254" size="2" data="-162.973971 145.268017"/>
+    <numeric name="formation/offset/d255" size="2" data="-148.831835 131.125882"/>
+    <numeric name="formation/offset/d256" size="2" data="-134.6897 116.983746"/>
+    <numeric name="formation/offset/d257" size="2" data="-120.547564 102.84161"/>
+    <numeric name="formation/offset/d258" size="2" data="-106.405428 88.6994746"/>
+    <numeric name="formation/offset/d259" size="2" data="-92.2632928 74.557339"/>
+    <numeric name="formation/offset/d260" size="2" data="-78.1211572 60.4152034"/>
+    <numeric name="formation/offset/d261" size="2" data="-63.9790216 46.2730678"/>
+    <numeric name="formation/offset/d262" size="2" data="-49.8368859 32.1309321"/>
+    <numeric name="formation/offset/d263" size="2" data="-35.6947503 17.9887965"/>
+    <numeric name="formation/offset/d264" size="2" data="-21.5526147 3.84666089"/>
+    <numeric name="formation/offset/d265" size="2" data="-7.41047907 -10.2954747"/>
+    <numeric name="formation/offset/d266" size="2" data="6.73165656 -24.4376104"/>
+    <numeric name="formation/offset/d267" size="2" data="20.8737922 -38.579746"/>
+    <numeric name="formation/offset/d268" size="2" data="35.0159278 -52.7218816"/>
+    <numeric name="formation/offset/d269" size="2" data="49.1580634 -66.8640172"/>
+    <numeric name="formation/offset/d270" size="2" data="63.3001991 -81.0061529"/>
+    <numeric name="formation/offset/d271" size="2" data="77.4423347 -95.1482885"/>
+    <numeric name="formation/offset/d272" size="2" data="91.5844703 -109.290424"/>
+    <numeric name="formation/offset/d273" size="2" data="105.726606 -123.43256"/>
+    <numeric name="formation/offset/d274" size="2" data="119.868742 -137.574695"/>
+    <numeric name="formation/offset/d275" size="2" data="134.010877 -151.716831"/>
+    <numeric name="formation/offset/d276" size="2" data="148.153013 -165.858967"/>
+    <numeric name="formation/offset/d277" size="2" data="-177.116107 131.125882"/>
+    <numeric name="formation/offset/d278" size="2" data="-162.973971 116.983746"/>
+    <numeric name="formation/offset/d279" size="2" data="-148.831835 102.84161"/>
+    <numeric name="formation/offset/d280" size="2" data="-134.6897 88.6994746"/>
+    <numeric name="formation/offset/d281" size="2" data="-120.547564 74.557339"/>
+    <numeric name="formation/offset/d282" size="2" data="-106.405428 60.4152034"/>
+    <numeric name="formation/offset/d283" size="2" data="-92.2632928 46.2730678"/>
+    <numeric name="formation/offset/d284" size="2" data="-78.1211572 32.1309321"/>
+    <numeric name="formation/offset/d285" size="2" data="-63.9790216 17.9887965"/>
+    <numeric name="formation/offset/d286" size="2" data="-49.8368859 3.84666089"/>
+    <numeric name="formation/offset/d287" size="2" data="-35.6947503 -10.2954747"/>
+    <numeric name="formation/offset/d288" size="2" data="-21.5526147 -24.4376104"/>
+    <numeric name="formation/offset/d289" size="2" data="-7.41047907 -38.579746"/>
+    <numeric name="formation/offset/d290" size="2" data="6.73165656 -52.7218816"/>
+    <numeric name="formation/offset/d291" size="2" data="20.8737922 -66.8640172"/>
+    <numeric name="formation/offset/d292" size="2" data="35.0159278 -81.0061529"/>
+    <numeric name="formation/offset/d293" size="2" data="49.1580634 -95.1482885"/>
+    <numeric name="formation/offset/d294" size="2" data="63.3001991 -109.290424"/>
+    <numeric name="formation/offset/d295" size="2" data="77.4423347 -123.43256"/>
+    <numeric name="formation/offset/d296" size="2" data="91.5844703 -137.574695"/>
+    <numeric name="formation/offset/d297" size="2" data="105.726606 -151.716831"/>
+    <numeric name="formation/offset/d298" size="2" data="119.868742 -165.858967"/>
+    <numeric name="formation/offset/d299" size="2" data="134.010877 -180.001102"/>
+    <numeric name="formation/offset/d300" size="2" data="-191.258242 116.983746"/>
+    <numeric name="formation/offset/d301" size="2" data="-177.116107 102.84161"/>
+    <numeric name="formation/offset/d302" size="2" data="-162.973971 88.6994746"/>
+    <numeric name="formation/offset/d303" size="2" data="-148.831835 74.557339"/>
+    <numeric name="formation/offset/d304" size="2" data="-134.6897 60.4152034"/>
+    <numeric name="formation/offset/d305" size="2" data="-120.547564 46.2730678"/>
+    <numeric name="formation/offset/d306" size="2" data="-106.405428 32.1309321"/>
+    <numeric name="formation/offset/d307" size="2" data="-92.2632928 17.9887965"/>
+    <numeric name="formation/offset/d308" size="2" data="-78.1211572 3.84666089"/>
+    <numeric name="formation/offset/d309" size="2" data="-63.9790216 -10.2954747"/>
+    <numeric name="formation/offset/d310" size="2" data="-49.8368859 -24.4376104"/>
+    <numeric name="formation/offset/d311" size="2" data="-35.6947503 -38.579746"/>
+    <numeric name="formation/offset/d312" size="2" data="-21.5526147 -52.7218816"/>
+    <numeric name="formation/offset/d313" size="2" data="-7.41047907 -66.8640172"/>
+    <numeric name="formation/offset/d314" size="2" data="6.73165656 -81.0061529"/>
+    <numeric name="formation/offset/d315" size="2" data="20.8737922 -95.1482885"/>
+    <numeric name="formation/offset/d316" size="2" data="35.0159278 -109.290424"/>
+    <numeric name="formation/offset/d317" size="2" data="49.1580634 -123.43256"/>
+    <numeric name="formation/offset/d318" size="2" data="63.3001991 -137.574695"/>
+    <numeric name="formation/offset/d319" size="2" data="77.4423347 -151.716831"/>
+    <numeric name="formation/offset/d320" size="2" data="91.5844703 -165.858967"/>
+    <numeric name="formation/offset/d321" size="2" data="105.726606 -180.001102"/>
+    <numeric name="formation/offset/d322" size="2" data="119.868742 -194.143238"/>
+    <numeric name="formation/offset/d323" size="2" data="-205.400378 102.84161"/>
+    <numeric name="formation/offset/d324" size="2" data="-191.258242 88.6994746"/>
+    <numeric name="formation/offset/d325" size="2" data="-177.116107 74.557339"/>
+    <numeric name="formation/offset/d326" size="2" data="-162.973971 60.4152034"/>
+    <numeric name="formation/offset/d327" size="2" data="-148.831835 46.2730678"/>
+    <numeric name="formation/offset/d328" size="2" data="-134.6897 32.1309321"/>
+    <numeric name="formation/offset/d329" size="2" data="-120.547564 17.9887965"/>
+    <numeric name="formation/offset/d330" size="2" data="-106.405428 3.84666089"/>
+    <numeric name="formation/offset/d331" size="2" data="-92.2632928 -10.2954747"/>
+    <numeric name="formation/offset/d332" size="2" data="-78.1211572 -24.4376104"/>
+    <numeric name="formation/offset/d333" size="2" data="-63.9790216 -38.579746"/>
+    <numeric name="formation/offset/d334" size="2" data="-49.8368859 -52.7218816"/>
+    <numeric name="formation/offset/d335" size="2" data="-35.6947503 -66.8640172"/>
+    <numeric name="formation/offset/d336" size="2" data="-21.5526147 -81.0061529"/>
+    <numeric name="formation/offset/d337" size="2" data="-7.41047907 -95.1482885"/>
+    <numeric name="formation/offset/d338" size="2" data="6.73165656 -109.290424"/>
+    <numeric name="formation/offset/d339" size="2" data="20.8737922 -123.43256"/>
+    <numeric name="formation/offset/d340" size="2" data="35.0159278 -137.574695"/>
+    <numeric name="formation/offset/d341" size="2" data="49.1580634 -151.716831"/>
+    <numeric name="formation/offset/d342" size="2" data="63.3001991 -165.858967"/>
+    <numeric name="formation/offset/d343" size="2" data="77.4423347 -180.001102"/>
+    <numeric name="formation/offset/d344" size="2" data="91.5844703 -194.143238"/>
+    <numeric name="formation/offset/d345" size="2" data="105.726606 -208.285373"/>
+    <numeric name="formation/offset/d346" size="2" data="-219.542513 88.6994746"/>
+    <numeric name="formation/offset/d347" size="2" data="-205.400378 74.557339"/>
+    <numeric name="formation/offset/d348" size="2" data="-191.258242 60.4152034"/>
+    <numeric name="formation/offset/d349" size="2" data="-177.116107 46.2730678"/>
+    <numeric name="formation/offset/d350" size="2" data="-162.973971 32.1309321"/>
+    <numeric name="formation/offset/d351" size="2" data="-148.831835 17.9887965"/>
+    <numeric name="formation/offset/d352" size="2" data="-134.6897 3.84666089"/>
+    <numeric name="formation/offset/d353" size="2" data="-120.547564 -10.2954747"/>
+    <numeric name="formation/offset/d354" size="2" data="-106.405428 -24.4376104"/>
+    <numeric name="formation/offset/d355" size="2" data="-92.2632928 -38.579746"/>
+    <numeric name="formation/offset/d356" size="2" data="-78.1211572 -52.7218816"/>
+    <numeric name="formation/offset/d357" size="2" data="-63.9790216 -66.8640172"/>
+    <numeric name="formation/offset/d358" size="2" data="-49.8368859 -81.0061529"/>
+    <numeric name="formation/offset/d359" size="2" data="-35.6947503 -95.1482885"/>
+    <numeric name="formation/offset/d360" size="2" data="-21.5526147 -109.290424"/>
+    <numeric name="formation/offset/d361" size="2" data="-7.41047907 -123.43256"/>
+    <numeric name="formation/offset/d362" size="2" data="6.73165656 -137.574695"/>
+    <numeric name="formation/offset/d363" size="2" data="20.8737922 -151.716831"/>
+    <numeric name="formation/offset/d364" size="2" data="35.0159278 -165.858967"/>
+    <numeric name="formation/offset/d365" size="2" data="49.1580634 -180.001102"/>
+    <numeric name="formation/offset/d366" size="2" data="63.3001991 -194.143238"/>
+    <numeric name="formation/offset/d367" size="2" data="77.4423347 -208.285373"/>
+    <numeric name="formation/offset/d368" size="2" data="91.5844703 -222.427509"/>
+    <numeric name="formation/offset/d369" size="2" data="-233.684649 74.557339"/>
+    <numeric name="formation/offset/d370" size="2" data="-219.542513 60.4152034"/>
+    <numeric name="formation/offset/d371" size="2" data="-205.400378 46.2730678"/>
+    <numeric name="formation/offset/d372" size="2" data="-191.258242 32.1309321"/>
+    <numeric name="formation/offset/d373" size="2" data="-177.116107 17.9887965"/>
+    <numeric name="formation/offset/d374" size="2" data="-162.973971 3.84666089"/>
+    <numeric name="formation/offset/d375" size="2" data="-148.831835 -10.2954747"/>
+    <numeric name="formation/offset/d376" size="2" data="-134.6897 -24.4376104"/>
+    <numeric name="formation/offset/d377" size="2" data="-120.547564 -38.579746"/>
+    <numeric name="formation/offset/d378" size="2" data="-106.405428 -52.7218816"/>
+    <numeric name="formation/offset/d379" size="2" data="-92.2632928 -66.8640172"/>
+    <numeric name="formation/offset/d380" size="2" data="-78.1211572 -81.0061529"/>
+    <numeric name="formation/offset/d381" size="2" data="-63.9790216 -95.1482885"/>
+    <numeric name="formation/offset/d382" size="2" data="-49.8368859 -109.290424"/>
+    <numeric name="formation/offset/d383" size="2" data="-35.6947503 -123.43256"/>
+    <numeric name="formation/offset/d384" size="2" data="-21.5526147 -137.574695"/>
+    <numeric name="formation/offset/d385" size="2" data="-7.41047907 -151.716831"/>
+    <numeric name="formation/offset/d386" size="2" data="6.73165656 -165.858967"/>
+    <numeric name="formation/offset/d387" size="2" data="20.8737922 -180.001102"/>
+    <numeric name="formation/offset/d388" size="2" data="35.0159278 -194.143238"/>
+    <numeric name="formation/offset/d389" size="2" data="49.1580634 -208.285373"/>
+    <numeric name="formation/offset/d390" size="2" data="63.3001991 -222.427509"/>
+    <numeric name="formation/offset/d391" size="2" data="77.4423347 -236.569645"/>
+    <numeric name="formation/offset/d392" size="2" data="-247.826785 60.4152034"/>
+    <numeric name="formation/offset/d393" size="2" data="-233.684649 46.2730678"/>
+    <numeric name="formation/offset/d394" size="2" data="-219.542513 32.1309321"/>
+    <numeric name="formation/offset/d395" size="2" data="-205.400378 17.9887965"/>
+    <numeric name="formation/offset/d396" size="2" data="-191.258242 3.84666089"/>
+    <numeric name="formation/offset/d397" size="2" data="-177.116107 -10.2954747"/>
+    <numeric name="formation/offset/d398" size="2" data="-162.973971 -24.4376104"/>
+    <numeric name="formation/offset/d399" size="2" data="-148.831835 -38.579746"/>
+    <numeric name="formation/offset/d400" size="2" data="-134.6897 -52.7218816"/>
+    <numeric name="formation/offset/d401" size="2" data="-120.547564 -66.8640172"/>
+    <numeric name="formation/offset/d402" size="2" data="-106.405428 -81.0061529"/>
+    <numeric name="formation/offset/d403" size="2" data="-92.2632928 -95.1482885"/>
+    <numeric name="formation/offset/d404" size="2" data="-78.1211572 -109.290424"/>
+    <numeric name="formation/offset/d405" size="2" data="-63.9790216 -123.43256"/>
+    <numeric name="formation/offset/d406" size="2" data="-49.8368859 -137.574695"/>
+    <numeric name="formation/offset/d407" size="2" data="-35.6947503 -151.716831"/>
+    <numeric name="formation/offset/d408" size="2" data="-21.5526147 -165.858967"/>
+    <numeric name="formation/offset/d409" size="2" data="-7.41047907 -180.001102"/>
+    <numeric name="formation/offset/d410" size="2" data="6.73165656 -194.143238"/>
+    <numeric name="formation/offset/d411" size="2" data="20.8737922 -208.285373"/>
+    <numeric name="formation/offset/d412" size="2" data="35.0159278 -222.427509"/>
+    <numeric name="formation/offset/d413" size="2" data="49.1580634 -236.569645"/>
+    <numeric name="formation/offset/d414" size="2" data="63.3001991 -250.71178"/>
+    <numeric name="formation/offset/d415" size="2" data="-261.96892 46.2730678"/>
+    <numeric name="formation/offset/d416" size="2" data="-247.826785 32.1309321"/>
+    <numeric name="formation/offset/d417" size="2" data="-233.684649 17.9887965"/>
+    <numeric name="formation/offset/d418" size="2" data="-219.542513 3.84666089"/>
+    <numeric name="formation/offset/d419" size="2" data="-205.400378 -10.2954747"/>
+    <numeric name="formation/offset/d420" size="2" data="-191.258242 -24.4376104"/>
+    <numeric name="formation/offset/d421" size="2" data="-177.116107 -38.579746"/>
+    <numeric name="formation/offset/d422" size="2" data="-162.973971 -52.7218816"/>
+    <numeric name="formation/offset/d423" size="2" data="-148.831835 -66.8640172"/>
+    <numeric name="formation/offset/d424" size="2" data="-134.6897 -81.0061529"/>
+    <numeric name="formation/offset/d425" size="2" data="-120.547564 -95.1482885"/>
+    <numeric name="formation/offset/d426" size="2" data="-106.405428 -109.290424"/>
+    <numeric name="formation/offset/d427" size="2" data="-92.2632928 -123.43256"/>
+    <numeric name="formation/offset/d428" size="2" data="-78.1211572 -137.574695"/>
+    <numeric name="formation/offset/d429" size="2" data="-63.9790216 -151.716831"/>
+    <numeric name="formation/offset/d430" size="2" data="-49.8368859 -165.858967"/>
+    <numeric name="formation/offset/d431" size="2" data="-35.6947503 -180.001102"/>
+    <numeric name="formation/offset/d432" size="2" data="-21.5526147 -194.143238"/>
+    <numeric name="formation/offset/d433" size="2" data="-7.41047907 -208.285373"/>
+    <numeric name="formation/offset/d434" size="2" data="6.73165656 -222.427509"/>
+    <numeric name="formation/offset/d435" size="2" data="20.8737922 -236.569645"/>
+    <numeric name="formation/offset/d436" size="2" data="35.0159278 -250.71178"/>
+    <numeric name="formation/offset/d437" size="2" data="49.1580634 -264.853916"/>
+    <numeric name="formation/offset/d438" size="2" data="-276.111056 32.1309321"/>
+    <numeric name="formation/offset/d439" size="2" data="-261.96892 17.9887965"/>
+    <numeric name="formation/offset/d440" size="2" data="-247.826785 3.84666089"/>
+    <numeric name="formation/offset/d441" size="2" data="-233.684649 -10.2954747"/>
+    <numeric name="formation/offset/d442" size="2" data="-219.542513 -24.4376104"/>
+    <numeric name="formation/offset/d443" size="2" data="-205.400378 -38.579746"/>
+    <numeric name="formation/offset/d444" size="2" data="-191.258242 -52.7218816"/>
+    <numeric name="formation/offset/d445" size="2" data="-177.116107 -66.8640172"/>
+    <numeric name="formation/offset/d446" size="2" data="-162.973971 -81.0061529"/>
+    <numeric name="formation/offset/d447" size="2" data="-148.831835 -95.1482885"/>
+    <numeric name="formation/offset/d448" size="2" data="-134.6897 -109.290424"/>
+    <numeric name="formation/offset/d449" size="2" data="-120.547564 -123.43256"/>
+    <numeric name="formation/offset/d450" size="2" data="-106.405428 -137.574695"/>
+    <numeric name="formation/offset/d451" size="2" data="-92.2632928 -151.716831"/>
+    <numeric name="formation/offset/d452" size="2" data="-78.1211572 -165.858967"/>
+    <numeric name="formation/offset/d453" size="2" data="-63.9790216 -180.001102"/>
+    <numeric name="formation/offset/d454" size="2" data="-49.8368859 -194.143238"/>
+    <numeric name="formation/offset/d455" size="2" data="-35.6947503 -208.285373"/>
+    <numeric name="formation/offset/d456" size="2" data="-21.5526147 -222.427509"/>
+    <numeric name="formation/offset/d457" size="2" data="-7.41047907 -236.569645"/>
+    <numeric name="formation/offset/d458" size="2" data="6.73165656 -250.71178"/>
+    <numeric name="formation/offset/d459" size="2" data="20.8737922 -264.853916"/>
+    <numeric name="formation/offset/d460" size="2" data="35.0159278 -278.996052"/>
+    <numeric name="formation/offset/d461" size="2" data="-290.253192 17.9887965"/>
+    <numeric name="formation/offset/d462" size="2" data="-276.111056 3.84666089"/>
+    <numeric name="formation/offset/d463" size="2" data="-261.96892 -10.2954747"/>
+    <numeric name="formation/offset/d464" size="2" data="-247.826785 -24.4376104"/>
+    <numeric name="formation/offset/d465" size="2" data="-233.684649 -38.579746"/>
+    <numeric name="formation/offset/d466" size="2" data="-219.542513 -52.7218816"/>
+    <numeric name="formation/offset/d467" size="2" data="-205.400378 -66.8640172"/>
+    <numeric name="formation/offset/d468" size="2" data="-191.258242 -81.0061529"/>
+    <numeric name="formation/offset/d469" size="2" data="-177.116107 -95.1482885"/>
+    <numeric name="formation/offset/d470" size="2" data="-162.973971 -109.290424"/>
+    <numeric name="formation/offset/d471" size="2" data="-148.831835 -123.43256"/>
+    <numeric name="formation/offset/d472" size="2" data="-134.6897 -137.574695"/>
+    <numeric name="formation/offset/d473" size="2" data="-120.547564 -151.716831"/>
+    <numeric name="formation/offset/d474" size="2" data="-106.405428 -165.858967"/>
+    <numeric name="formation/offset/d475" size="2" data="-92.2632928 -180.001102"/>
+    <numeric name="formation/offset/d476" size="2" data="-78.1211572 -194.143238"/>
+    <numeric name="formation/offset/d477" size="2" data="-63.9790216 -208.285373"/>
+    <numeric name="formation/offset/d478" size="2" data="-49.8368859 -222.427509"/>
+    <numeric name="formation/offset/d479" size="2" data="-35.6947503 -236.569645"/>
+    <numeric name="formation/offset/d480" size="2" data="-21.5526147 -250.71178"/>
+    <numeric name="formation/offset/d481" size="2" data="-7.41047907 -264.853916"/>
+    <numeric name="formation/offset/d482" size="2" data="6.73165656 -278.996052"/>
+    <numeric name="formation/offset/d483" size="2" data="20.8737922 -293.138187"/>
+    <numeric name="formation/offset/d484" size="2" data="-304.395327 3.84666089"/>
+    <numeric name="formation/offset/d485" size="2" data="-290.253192 -10.2954747"/>
+    <numeric name="formation/offset/d486" size="2" data="-276.111056 -24.4376104"/>
+    <numeric name="formation/offset/d487" size="2" data="-261.96892 -38.579746"/>
+    <numeric name="formation/offset/d488" size="2" data="-247.826785 -52.7218816"/>
+    <numeric name="formation/offset/d489" size="2" data="-233.684649 -66.8640172"/>
+    <numeric name="formation/offset/d490" size="2" data="-219.542513 -81.0061529"/>
+    <numeric name="formation/offset/d491" size="2" data="-205.400378 -95.1482885"/>
+    <numeric name="formation/offset/d492" size="2" data="-191.258242 -109.290424"/>
+    <numeric name="formation/offset/d493" size="2" data="-177.116107 -123.43256"/>
+    <numeric name="formation/offset/d494" size="2" data="-162.973971 -137.574695"/>
+    <numeric name="formation/offset/d495" size="2" data="-148.831835 -151.716831"/>
+    <numeric name="formation/offset/d496" size="2" data="-134.6897 -165.858967"/>
+    <numeric name="formation/offset/d497" size="2" data="-120.547564 -180.001102"/>
+    <numeric name="formation/offset/d498" size="2" data="-106.405428 -194.143238"/>
+    <numeric name="formation/offset/d499" size="2" data="-92.2632928 -208.285373"/>
+    <numeric name="formation/offset/d500" size="2" data="-78.1211572 -222.427509"/>
     <numeric name="formation/target_speed" size="1" data="50"/>
     <numeric name="formation/target_heading" size="1" data="45"/>
     <numeric name="formation/gains" size="4" data="1.5 6 5 10"/>
@@ -1043,515 +1043,515 @@
     <numeric name="formation/delay_rate_bound" size="1" data="0.5"/>
     <numeric name="formation/sideslip_damping" size="1" data="400"/>
     <!-- Initial state per drone: x y heading, vx vy omega, thrust (the key). -->
-    <numeric name="formation/initial/d1" size="7" data="-132.43 612.75 1.26274571 30.2746789 95.1497048 0 0"/>
-    <numeric name="formation/initial/d2" size="7" data="46.87 578.88 1.03498025 39.1024821 65.8560855 0 0"/>
-    <numeric name="formation/initial/d3" size="7" data="122.64 538.8 0.221831348 91.9795328 20.7453524 0 0"/>
-    <numeric name="formation/initial/d4" size="7" data="121.48 607.54 1.12852989 33.2846989 70.2872799 0 0"/>
-    <numeric name="formation/initial/d5" size="7" data="98.54 572.3 0.958360292 51.6858828 73.5688631 0 0"/>
-    <numeric name="formation/initial/d6" size="7" data="61.64 649.13 1.2822934 27.8713189 93.9114007 0 0"/>
-    <numeric name="formation/initial/d7" size="7" data="-105.82 652.78 0.226194671 85.3977899 19.6528468 0 0"/>
-    <numeric name="formation/initial/d8" size="7" data="61.47 471.89 0.366868209 92.0573593 35.3743834 0 0"/>
-    <numeric name="formation/initial/d9" size="7" data="94.4 521.84 1.24616509 30.8720715 91.7345044 0 0"/>
-    <numeric name="formation/initial/d10" size="7" data="1.48 729.2 0.407010782 75.8155294 32.6827033 0 0"/>
-    <numeric name="formation/initial/d11" size="7" data="1.71 516.52 1.11875605 39.2815848 80.8972311 0 0"/>
-    <numeric name="formation/initial/d12" size="7" data="-90.28 684.65 0.561821486 68.9723219 43.4173792 0 0"/>
-    <numeric name="formation/initial/d13" size="7" data="-52.47 565.59 1.10950581 35.2655988 70.9487875 0 0"/>
-    <numeric name="formation/initial/d14" size="7" data="-95.54 661.27 0.41765729 81.5416599 36.185381 0 0"/>
-    <numeric name="formation/initial/d15" size="7" data="-119.15 642.21 0.626224136 74.0646119 53.574447 0 0"/>
-    <numeric name="formation/initial/d16" size="7" data="-140.28 501.78 0.226543737 89.7954319 20.6978964 0 0"/>
-    <numeric name="formation/initial/d17" size="7" data="148.12 739.22 0.743161195 62.3968852 57.3366925 0 0"/>
-    <numeric name="formation/initial/d18" size="7" data="9.41 562.41 0.750317045 64.0916399 59.7455111 0 0"/>
-    <numeric name="formation/initial/d19" size="7" data="-7.85 493.45 1.09501957 40.192051 78.0042405 0 0"/>
-    <numeric name="formation/initial/d20" size="7" data="-14.84 686.56 0.581369174 63.1714343 41.5116609 0 0"/>
-    <numeric name="formation/initial/d21" size="7" data="-82.31 745 0.282743339 83.3534919 24.216428 0 0"/>
-    <numeric name="formation/initial/d22" size="7" data="-88.29 523.36 1.1990412 33.2229575 85.2124797 0 0"/>
-    <numeric name="formation/initial/d23" size="7" data="-7.73 647.68 0.701796892 58.8188926 49.7234177 0 0"/>
-    <numeric name="formation/initial/d24" size="7" data="-111.58 651.37 0.456403599 79.6568677 39.1097305 0 0"/>
-    <numeric name="formation/initial/d25" size="7" data="-110.56 542.48 0.758171027 64.0851285 60.6870983 0 0"/>
-    <numeric name="formation/initial/d26" size="7" data="-71.41 703.62 1.16186568 32.0886096 74.0460069 0 0"/>
-    <numeric name="formation/initial/d27" size="7" data="-28.16 662.5 1.17076686 37.1141543 87.7760192 0 0"/>
-    <numeric name="formation/initial/d28" size="7" data="-50.85 730.91 0.74996798 61.097843 56.9148801 0 0"/>
-    <numeric name="formation/initial/d29" size="7" data="-134.68 644.65 0.78819069 53.0962447 53.3936213 0 0"/>
-    <numeric name="formation/initial/d30" size="7" data="91.99 546.56 0.804247719 59.0853886 61.3559227 0 0"/>
-    <numeric name="formation/initial/d31" size="7" data="51.5 494.06 0.325329373 94.4323849 31.8534188 0 0"/>
-    <numeric name="formation/initial/d32" size="7" data="129.68 621.99 1.18298417 28.524907 69.8284654 0 0"/>
-    <numeric name="formation/initial/d33" size="7" data="-51.88 598.33 0.586779695 81.1576728 53.961873 0 0"/>
-    <numeric name="formation/initial/d34" size="7" data="-10.51 635.5 0.190764487 82.8002174 15.989775 0 0"/>
-    <numeric name="formation/initial/d35" size="7" data="-81.51 646.13 0.376816586 92.4819582 36.5975274 0 0"/>
-    <numeric name="formation/initial/d36" size="7" data="-52.24 710.45 1.15785143 30.623846 69.895609 0 0"/>
-    <numeric name="formation/initial/d37" size="7" data="-53.32 466.46 0.834790981 64.6627573 71.3881658 0 0"/>
-    <numeric name="formation/initial/d38" size="7" data="-39.12 699.81 1.10514248 44.6402884 88.8345712 0 0"/>
-    <numeric name="formation/initial/d39" size="7" data="54.33 673.13 1.29538337 21.067529 74.5503865 0 0"/>
-    <numeric name="formation/initial/d40" size="7" data="-138.64 709.79 0.891165116 52.838518 65.3900292 0 0"/>
-    <numeric name="formation/initial/d41" size="7" data="56.18 725.82 0.987332758 54.3590583 82.3459876 0 0"/>
-    <numeric name="formation/initial/d42" size="7" data="39.22 737.45 1.19380521 31.470968 79.4865918 0 0"/>
-    <numeric name="formation/initial/d43" size="7" data="-51.84 638.51 0.89081605 56.1184086 69.399472 0 0"/>
-    <numeric name="formation/initial/d44" size="7" data="-130.5 563.13 0.258832328 87.5820692 23.1892467 0 0"/>
-    <numeric name="formation/initial/d45" size="7" data="-82.66 566.69 1.01909775 46.8681117 76.1532436 0 0"/>
-    <numeric name="formation/initial/d46" size="7" data="-59.04 655.79 0.973544657 56.1922152 82.6222812 0 0"/>
-    <numeric name="formation/initial/d47" size="7" data="85.32 487.63 0.41643556 73.4464323 32.4856535 0 0"/>
-    <numeric name="formation/initial/d48" size="7" data="-109.21 590.75 0.480663676 75.9891835 39.6249163 0 0"/>
-    <numeric name="formation/initial/d49" size="7" data="6.44 475.15 0.507890812 66.4940662 37.0101225 0 0"/>
-    <numeric name="formation/initial/d50" size="7" data="-34.57 674.37 1.14528506 34.0259925 75.079536 0 0"/>
-    <numeric name="formation/initial/d51" size="7" data="90.51 640.5 0.505098286 72.6792906 40.1873514 0 0"/>
-    <numeric name="formation/initial/d52" size="7" data="-9.11 526.63 1.14476146 35.705955 78.6768376 0 0"/>
-    <numeric name="formation/initial/d53" size="7" data="-21.01 607.26 0.360410491 92.5833167 34.8920202 0 0"/>
-    <numeric name="formation/initial/d54" size="7" data="-140.57 487.29 0.351160246 73.0615852 26.7656658 0 0"/>
-    <numeric name="formation/initial/d55" size="7" data="-27.78 566.99 1.15942222 30.5060191 69.9252951 0 0"/>
-    <numeric name="formation/initial/d56" size="7" data="66.82 488.51 0.223576677 83.6254912 19.0145948 0 0"/>
-    <numeric name="formation/initial/d57" size="7" data="48.37 596.55 1.25227374 28.6012504 86.7360212 0 0"/>
-    <numeric name="formation/initial/d58" size="7" data="141.92 480.19 0.97075213 49.1609494 71.8515459 0 0"/>
-    <numeric name="formation/initial/d59" size="7" data="46.69 607.29 1.24825948 29.7321246 88.9631427 0 0"/>
-    <numeric name="formation/initial/d60" size="7" data="105.06 690.76 0.817512222 67.3298626 71.7994046 0 0"/>
-    <numeric name="formation/initial/d61" size="7" data="-94.84 504.4 0.833220185 50.5044488 55.5815675 0 0"/>
-    <numeric name="formation/initial/d62" size="7" data="126.23 728.24 0.537212344 78.8861045 46.9882423 0 0"/>
-    <numeric name="formation/initial/d63" size="7" data="55.11 597.91 0.296356907 78.9035573 24.0931246 0 0"/>
-    <numeric name="formation/initial/d64" size="7" data="113.66 579.97 1.21160757 26.4409493 70.4196322 0 0"/>
-    <numeric name="formation/initial/d65" size="7" data="-44.21 562.92 1.02381014 46.5087289 76.373258 0 0"/>
-    <numeric name="formation/initial/d66" size="7" data="138.61 706.1 0.37472219 76.924168 30.2547181 0 0"/>
-    <numeric name="formation/initial/d67" size="7" data="-1.12 716.37 0.529358362 72.5548139 42.4485875 0 0"/>
-    <numeric name="formation/initial/d68" size="7" data="7.96 497.62 0.523075177 70.7669919 40.8079521 0 0"/>
-    <numeric name="formation/initial/d69" size="7" data="-32.91 707.8 0.622558944 79.2160472 56.8596339 0 0"/>
-    <numeric name="formation/initial/d70" size="7" data="100.2 515.41 0.867603171 54.9334832 64.7982633 0 0"/>
-    <numeric name="formation/initial/d71" size="7" data="-19.71 545.5 1.00897484 47.4661164 75.4040967 0 0"/>
-    <numeric name="formation/initial/d72" size="7" data="-113.73 741.21 0.396538806 88.2555503 36.9542994 0 0"/>
-    <numeric name="formation/initial/d73" size="7" data="31.39 699.02 0.933576617 44.6460293 60.3136275 0 0"/>
-    <numeric name="formation/initial/d74" size="7" data="-71.92 542.66 0.915425193 59.8178638 77.8154591 0 0"/>
-    <numeric name="formation/initial/d75" size="7" data="30.65 679.8 1.09467051 36.9054837 71.5643464 0 0"/>
-    <numeric name="formation/initial/d76" size="7" data="49.98 455.2 0.267209908 75.5791093 20.6902836 0 0"/>
-    <numeric name="formation/initial/d77" size="7" data="-13.44 477.75 0.656592865 77.8215274 59.9739308 0 0"/>
-    <numeric name="formation/initial/d78" size="7" data="-43.86 686.83 1.13690747 38.6686196 83.4569246 0 0"/>
-    <numeric name="formation/initial/d79" size="7" data="-101.49 712.18 0.701971425 62.620431 52.9558469 0 0"/>
-    <numeric name="formation/initial/d80" size="7" data="63.64 561.24 1.04335783 43.6983817 75.0210893 0 0"/>
-    <numeric name="formation/initial/d81" size="7" data="29.77 529.05 1.30044483 21.3762977 77.1327135 0 0"/>
-    <numeric name="formation/initial/d82" size="7" data="53.84 532.56 0.692895713 65.9606239 54.761565 0 0"/>
-    <numeric name="formation/initial/d83" size="7" data="13.57 496.79 0.429700062 74.445441 34.1152225 0 0"/>
-    <numeric name="formation/initial/d84" size="7" data="31.99 550.73 0.840899634 65.1256381 72.7879122 0 0"/>
-    <numeric name="formation/initial/d85" size="7" data="103.1 503.45 0.592713814 62.8374472 42.3205959 0 0"/>
-    <numeric name="formation/initial/d86" size="7" data="50.71 749.89 0.571246264 83.735815 53.8193728 0 0"/>
-    <numeric name="formation/initial/d87" size="7" data="53.57 459.63 1.03829637 43.0012361 72.9724859 0 0"/>
-    <numeric name="formation/initial/d88" size="7" data="114.71 560.65 1.10863314 40.7405485 81.7843787 0 0"/>
-    <numeric name="formation/initial/d89" size="7" data="79.18 701.03 1.04073983 38.1360566 65.079383 0 0"/>
-    <numeric name="formation/initial/d90" size="7" data="-72.74 488 0.543320996 64.5506969 38.9855823 0 0"/>
-    <numeric name="formation/initial/d91" size="7" data="76.3 679.85 0.71418873 58.7120528 50.8938587 0 0"/>
-    <numeric name="formation/initial/d92" size="7" data="-87 639.07 0.269478837 93.5088874 25.8268868 0 0"/>
-    <numeric name="formation/initial/d93" size="7" data="-68.75 452.4 0.685739863 61.1730668 50.0517482 0 0"/>
-    <numeric name="formation/initial/d94" size="7" data="-136.73 698.04 0.63006386 78.0114233 56.8869083 0 0"/>
-    <numeric name="formation/initial/d95" size="7" data="130.41 457.23 0.332834288 84.9757494 29.3756721 0 0"/>
-    <numeric name="formation/initial/d96" size="7" data="-103.92 493.94 0.618893753 62.4248685 44.4615046 0 0"/>
-    <numeric name="formation/initial/d97" size="7" data="32.55 511.79 0.266162711 94.8385939 25.8559684 0 0"/>
-    <numeric name="formation/initial/d98" size="7" data="59.77 700.46 0.476823952 70.0814944 36.2027421 0 0"/>
-    <numeric name="formation/initial/d99" size="7" data="-136.77 684.94 1.09397238 36.5607307 70.774491 0 0"/>
-    <numeric name="formation/initial/d100" size="7" data="-102.61 512.58 0.77562432 62.3450871 61.1381429 0 0"/>
-    <numeric name="formation/initial/d101" size="7" data="-121.87 610.58 0.979304243 42.52817 63.3124605 0 0"/>
-    <numeric name="formation/initial/d102" size="7" data="-62.02 632.77 0.636696111 63.4889285 46.9450483 0 0"/>
-    <numeric name="formation/initial/d103" size="7" data="-39.77 658.83 0.458148929 75.4090601 37.1876331 0 0"/>
-    <numeric name="formation/initial/d104" size="7" data="-138.12 557.24 1.08367493 45.0998985 85.1429483 0 0"/>
-    <numeric name="formation/initial/d105" size="7" data="117.67 542.98 0.467922772 69.9993328 35.3745432 0 0"/>
-    <numeric name="formation/initial/d106" size="7" data="-54.45 495.51 1.11491633 40.2170763 82.0207856 0 0"/>
-    <numeric name="formation/initial/d107" size="7" data="103.34 713.84 0.614181364 62.2168993 43.872934 0 0"/>
-    <numeric name="formation/initial/d108" size="7" data="2.08 485.13 0.564264947 83.7208097 52.9874742 0 0"/>
-    <numeric name="formation/initial/d109" size="7" data="20.63 469.14 0.815243294 58.4963267 62.0965044 0 0"/>
-    <numeric name="formation/initial/d110" size="7" data="54.54 630.22 1.01490896 50.753923 81.6984192 0 0"/>
-    <numeric name="formation/initial/d111" size="7" data="-93.23 591.68 0.683121869 61.3892088 49.9608601 0 0"/>
-    <numeric name="formation/initial/d112" size="7" data="48.65 710.08 0.357268898 75.416862 28.1522099 0 0"/>
-    <numeric name="formation/initial/d113" size="7" data="132.81 741.17 0.438601241 75.5964381 35.4602389 0 0"/>
-    <numeric name="formation/initial/d114" size="7" data="19.92 451.72 0.443837229 82.5443069 39.2478967 0 0"/>
-    <numeric name="formation/initial/d115" size="7" data="69.7 523.64 0.969181334 47.0721115 68.5672314 0 0"/>
-    <numeric name="formation/initial/d116" size="7" data="-149.46 737.13 1.0416125 39.5382053 67.6073422 0 0"/>
-    <numeric name="formation/initial/d117" size="7" data="-105.9 460.8 1.03498025 46.9546322 79.0806134 0 0"/>
-    <numeric name="formation/initial/d118" size="7" data="5.41 637.31 0.386590429 83.4598784 33.9744138 0 0"/>
-    <numeric name="formation/initial/d119" size="7" data="108.3 560.5 1.22626833 28.9453847 80.6638377 0 0"/>
-    <numeric name="formation/initial/d120" size="7" data="-102.66 475.11 1.14004907 31.4916149 68.5306836 0 0"/>
-    <numeric name="formation/initial/d121" size="7" data="96.7 533.9 0.881914871 57.8209172 70.2172567 0 0"/>
-    <numeric name="formation/initial/d122" size="7" data="87.04 472.35 0.17959438 76.7553051 13.9349647 0 0"/>
-    <numeric name="formation/initial/d123" size="7" data="-26.73 644.55 0.47612582 87.8822972 45.320594 0 0"/>
-    <numeric name="formation/initial/d124" size="7" data="-71.02 627.44 0.466526509 70.4952247 35.5016646 0 0"/>
-    <numeric name="formation/initial/d125" size="7" data="-23.36 457.45 0.667413906 74.827437 58.9680216 0 0"/>
-    <numeric name="formation/initial/d126" size="7" data="2.97 571.46 0.801804258 68.5049652 70.7904643 0 0"/>
-    <numeric name="formation/initial/d127" size="7" data="25.17 578.18 0.851371609 65.0253895 74.2256096 0 0"/>
-    <numeric name="formation/initial/d128" size="7" data="70.32 544.93 1.23167885 28.7314086 81.4511084 0 0"/>
-    <numeric name="formation/initial/d129" size="7" data="147.96 563.43 0.47734755 79.4598612 41.1001466 0 0"/>
-    <numeric name="formation/initial/d130" size="7" data="73.86 643.41 0.76846847 55.8284848 53.9694616 0 0"/>
-    <numeric name="formation/initial/d131" size="7" data="-37.78 741.77 0.816465024 61.193864 65.1192798 0 0"/>
-    <numeric name="formation/initial/d132" size="7" data="-135.78 532.67 0.643502895 66.7199106 50.0401192 0 0"/>
-    <numeric name="formation/initial/d133" size="7" data="-96.51 462.21 0.308050613 77.2728048 24.586617 0 0"/>
-    <numeric name="formation/initial/d134" size="7" data="-128.11 584.46 1.26518917 26.7355081 84.7426233 0 0"/>
-    <numeric name="formation/initial/d135" size="7" data="99.46 539.65 0.894481242 56.3644087 70.2285977 0 0"/>
-    <numeric name="formation/initial/d136" size="7" data="85.77 562.56 1.04789568 48.4563239 84.0642943 0 0"/>
-    <numeric name="formation/initial/d137" size="7" data="-41.14 476.64 1.28857659 24.2953157 83.7887536 0 0"/>
-    <numeric name="formation/initial/d138" size="7" data="130.97 497.01 1.22993352 29.1643651 82.2207845 0 0"/>
-    <numeric name="formation/initial/d139" size="7" data="-22.74 580.08 1.06098565 41.0418097 73.4055847 0 0"/>
-    <numeric name="formation/initial/d140" size="7" data="129.31 716.57 0.522900644 65.9050898 37.9889988 0 0"/>
-    <numeric name="formation/initial/d141" size="7" data="-104.78 694.16 0.66287605 61.1741897 47.7601362 0 0"/>
-    <numeric name="formation/initial/d142" size="7" data="-22.98 481.98 0.757996494 71.6991885 67.8737009 0 0"/>
-    <numeric name="formation/initial/d143" size="7" data="-22.39 504.48 0.91647239 52.950197 69.0309832 0 0"/>
-    <numeric name="formation/initial/d144" size="7" data="-32.76 614.57 0.532499955 77.116496 45.4432189 0 0"/>
-    <numeric name="formation/initial/d145" size="7" data="106.67 659.55 0.475078622 73.0079801 37.5532267 0 0"/>
-    <numeric name="formation/initial/d146" size="7" data="8.25 735.15 0.72431164 57.6621009 51.0151175 0 0"/>
-    <numeric name="formation/initial/d147" size="7" data="-23.6 722.1 0.478918347 72.5348755 37.6627765 0 0"/>
-    <numeric name="formation/initial/d148" size="7" data="-114.92 503.55 0.831649389 53.535578 58.7317869 0 0"/>
-    <numeric name="formation/initial/d149" size="7" data="-104.28 624.34 0.946666586 43.9754456 61.0632679 0 0"/>
-    <numeric name="formation/initial/d150" size="7" data="-54.6 522.76 0.88959432 49.420992 60.9645466 0 0"/>
-    <numeric name="formation/initial/d151" size="7" data="-145.65 749.81 1.18193697 34.3835878 83.9192766 0 0"/>
-    <numeric name="formation/initial/d152" size="7" data="-1.08 681.77 0.808087444 65.9239997 68.9855251 0 0"/>
-    <numeric name="formation/initial/d153" size="7" data="-95.73 560.24 1.19991386 28.0672017 72.1746894 0 0"/>
-    <numeric name="formation/initial/d154" size="7" data="-34.04 491.79 0.927293432 49.542118 66.0559115 0 0"/>
-    <numeric name="formation/initial/d155" size="7" data="118.37 572.84 0.736528944 73.7545056 66.8765019 0 0"/>
-    <numeric name="formation/initial/d156" size="7" data="-137.27 454.98 0.214675498 93.7572933 20.4423959 0 0"/>
-    <numeric name="formation/initial/d157" size="7" data="147.15 555.72 0.63844144 62.8447794 46.6386246 0 0"/>
-    <numeric name="formation/initial/d158" size="7" data="78.79 511.67 0.786096295 66.2308323 66.3233726 0 0"/>
-    <numeric name="formation/initial/d159" size="7" data="45.32 496.49 0.416784625 72.1275029 31.9323931 0 0"/>
-    <numeric name="formation/initial/d160" size="7" data="121.96 748.59 0.798837199 64.8503292 66.6172328 0 0"/>
-    <numeric name="formation/initial/d161" size="7" data="88.36 494.13 0.929213294 46.9196118 62.8101109 0 0"/>
-    <numeric name="formation/initial/d162" size="7" data="77.56 669.93 0.695513707 65.8170325 54.9340616 0 0"/>
-    <numeric name="formation/initial/d163" size="7" data="87.47 615.33 1.28857659 25.4092688 87.6305122 0 0"/>
-    <numeric name="formation/initial/d164" size="7" data="-23.07 521.81 0.770039266 60.4027038 58.5751908 0 0"/>
-    <numeric name="formation/initial/d165" size="7" data="-96.34 675.53 1.10880767 34.8471062 69.9842239 0 0"/>
-    <numeric name="formation/initial/d166" size="7" data="-12.44 513.52 0.81681409 59.8704899 63.7555962 0 0"/>
-    <numeric name="formation/initial/d167" size="7" data="-134.24 738.3 1.04196156 48.3892444 82.8082673 0 0"/>
-    <numeric name="formation/initial/d168" size="7" data="43.57 539.36 0.908618409 50.4657335 64.7328057 0 0"/>
-    <numeric name="formation/initial/d169" size="7" data="-145.36 670.02 0.518711854 78.3523271 44.7276339 0 0"/>
-    <numeric name="formation/initial/d170" size="7" data="-55.76 746.32 0.642979296 75.4294982 56.5106477 0 0"/>
-    <numeric name="formation/initial/d171" size="7" data="-96.15 682.79 0.783129235 64.6342913 64.3416536 0 0"/>
-    <numeric name="formation/initial/d172" size="7" data="-75.96 580.8 0.930260491 52.8659205 70.9250735 0 0"/>
-    <numeric name="formation/initial/d173" size="7" data="-25.31 450.54 0.370707933 73.8013907 28.6849635 0 0"/>
-    <numeric name="formation/initial/d174" size="7" data="-65.89 745.99 1.13132242 41.2529333 87.7464363 0 0"/>
-    <numeric name="formation/initial/d175" size="7" data="84.4 479.29 0.424464074 89.7317304 40.5531436 0 0"/>
-    <numeric name="formation/initial/d176" size="7" data="-50.86 530.01 0.947713784 57.8581111 80.5180817 0 0"/>
-    <numeric name="formation/initial/d177" size="7" data="28.65 692.31 0.818384886 55.2939911 59.0677801 0 0"/>
-    <numeric name="formation/initial/d178" size="7" data="87.58 732.92 0.46774824 86.0006436 43.442051 0 0"/>
-    <numeric name="formation/initial/d179" size="7" data="48.69 734.82 0.865334243 58.0694223 68.1831049 0 0"/>
-    <numeric name="formation/initial/d180" size="7" data="-133.31 723.44 0.97371919 53.5297014 78.737 0 0"/>
-    <numeric name="formation/initial/d181" size="7" data="-148.55 521.82 1.09816117 40.7343505 79.6704656 0 0"/>
-    <numeric name="formation/initial/d182" size="7" data="148.44 452.38 0.585383431 80.1827283 53.152329 0 0"/>
-    <numeric name="formation/initial/d183" size="7" data="22.07 699.46 0.907047612 49.3844912 63.141093 0 0"/>
-    <numeric name="formation/initial/d184" size="7" data="-19.73 622.8 0.399331333 71.9183313 30.3499132 0 0"/>
-    <numeric name="formation/initial/d185" size="7" data="-80.28 696.82 0.807912911 56.5521424 59.1577619 0 0"/>
-    <numeric name="formation/initial/d186" size="7" data="-41.23 616.79 0.438601241 76.3297689 35.8042244 0 0"/>
-    <numeric name="formation/initial/d187" size="7" data="-130.45 596.83 1.25541533 28.2417705 86.5592566 0 0"/>
-    <numeric name="formation/initial/d188" size="7" data="80.37 694.81 0.861843585 56.5036933 65.8774373 0 0"/>
-    <numeric name="formation/initial/d189" size="7" data="21.67 656.83 1.23604218 27.284996 78.4399866 0 0"/>
-    <numeric name="formation/initial/d190" size="7" data="142.58 686.17 0.276634686 93.5236973 26.5527105 0 0"/>
-    <numeric name="formation/initial/d191" size="7" data="-147.01 489.99 1.21614542 29.8229478 80.5354964 0 0"/>
-    <numeric name="formation/initial/d192" size="7" data="101.25 719.55 0.643677428 65.1433833 48.8754868 0 0"/>
-    <numeric name="formation/initial/d193" size="7" data="-114.9 724.09 1.23028259 29.6266008 83.6165571 0 0"/>
-    <numeric name="formation/initial/d194" size="7" data="67.68 747.63 0.65275314 73.7772858 56.4069942 0 0"/>
-    <numeric name="formation/initial/d195" size="7" data="-77.01 502.12 1.12311937 40.6770365 84.7097374 0 0"/>
-    <numeric name="formation/initial/d196" size="7" data="-84 487.87 0.662701517 68.7741714 53.6743044 0 0"/>
-    <numeric name="formation/initial/d197" size="7" data="36.5 459.22 0.991521548 43.6291486 66.6977315 0 0"/>
-    <numeric name="formation/initial/d198" size="7" data="71.47 516.33 0.696735437 65.21301 54.5652291 0 0"/>
-    <numeric name="formation/initial/d199" size="7" data="-125.12 628.15 0.844041226 56.0860652 63.0824967 0 0"/>
-    <numeric name="formation/initial/d200" size="7" data="115.04 592.58 0.840550568 60.5150253 67.5873517 0 0"/>
-    <numeric name="formation/initial/d201" size="7" data="-64.11 461.65 1.00426245 46.5972212 73.2557942 0 0"/>
-    <numeric name="formation/initial/d202" size="7" data="16.65 459.95 0.523075177 74.6566209 43.0509158 0 0"/>
-    <numeric name="formation/initial/d203" size="7" data="-120.97 573.24 1.25855692 25.3094276 78.4062815 0 0"/>
-    <numeric name="formation/initial/d204" size="7" data="111.67 546.24 0.786096295 67.8701744 67.9650052 0 0"/>
-    <numeric name="formation/initial/d205" size="7" data="-32.05 723.13 0.815941425 53.9170495 57.3155116 0 0"/>
-    <numeric name="formation/initial/d206" size="7" data="-2.77 661.85 1.13708201 32.0646254 69.2354663 0 0"/>
-    <numeric name="formation/initial/d207" size="7" data="145.99 717.98 0.175580123 82.4229896 14.6224101 0 0"/>
-    <numeric name="formation/initial/d208" size="7" data="33.18 489.7 0.906000415 51.6344061 65.8754742 0 0"/>
-    <numeric name="formation/initial/d209" size="7" data="50.88 653.42 1.1709414 31.4035985 74.3065468 0 0"/>
-    <numeric name="formation/initial/d210" size="7" data="-12.61 564.55 1.28752939 24.2656583 83.3600037 0 0"/>
-    <numeric name="formation/initial/d211" size="7" data="100.23 746.25 0.737576142 66.0687954 60.033717 0 0"/>
-    <numeric name="formation/initial/d212" size="7" data="-73.56 616.99 0.483107137 67.1694099 35.2348248 0 0"/>
-    <numeric name="formation/initial/d213" size="7" data="-91.94 671.97 0.678234947 66.4370936 53.5314393 0 0"/>
-    <numeric name="formation/initial/d214" size="7" data="-54.62 615.56 0.671428163 67.7785962 53.8556107 0 0"/>
-    <numeric name="formation/initial/d215" size="7" data="-4.58 731.07 1.07058496 46.2009293 84.5277649 0 0"/>
-    <numeric name="formation/initial/d216" size="7" data="-35.15 528.03 0.989427153 43.790711 66.6396371 0 0"/>
-    <numeric name="formation/initial/d217" size="7" data="70.86 659.65 0.793950277 60.3099326 61.350411 0 0"/>
-    <numeric name="formation/initial/d218" size="7" data="131.5 532.18 0.270176968 89.9828798 24.9206387 0 0"/>
-    <numeric name="formation/initial/d219" size="7" data="-73.27 686.53 0.991347015 42.6989802 65.2508812 0 0"/>
-    <numeric name="formation/initial/d220" size="7" data="-113.53 699.83 0.635648914 60.9711041 44.9846347 0 0"/>
-    <numeric name="formation/initial/d221" size="7" data="-26.75 467.91 0.900240828 49.3594941 62.2315454 0 0"/>
-    <numeric name="formation/initial/d222" size="7" data="26.65 745.7 1.09851023 44.1548565 86.4349018 0 0"/>
-    <numeric name="formation/initial/d223" size="7" data="-48.35 459.55 0.881216739 60.834676 73.7721261 0 0"/>
-    <numeric name="formation/initial/d224" size="7" data="60.42 616.58 1.00984751 43.9742812 69.9924152 0 0"/>
-    <numeric name="formation/initial/d225" size="7" data="27.34 513.21 1.04388143 38.3085676 65.8471415 0 0"/>
-    <numeric name="formation/initial/d226" size="7" data="14.14 739.1 0.513301333 72.7653318 41.0178911 0 0"/>
-    <numeric name="formation/initial/d227" size="7" data="-118.56 513.39 0.670380966 65.1080805 51.6225334 0 0"/>
-    <numeric name="formation/initial/d228" size="7" data="65.12 457.68 0.616624825 66.9066212 47.4251425 0 0"/>
-    <numeric name="formation/initial/d229" size="7" data="-22.18 664.54 0.695339174 58.6319917 48.9197214 0 0"/>
-    <numeric name="formation/initial/d230" size="7" data="99.93 687.21 0.400029465 83.3549815 35.244816 0 0"/>
-    <numeric name="formation/initial/d231" size="7" data="111.85 540.21 0.351334778 74.5967319 27.3428252 0 0"/>
-    <numeric name="formation/initial/d232" size="7" data="118.21 701.29 0.944397658 50.6913919 70.053149 0 0"/>
-    <numeric name="formation/initial/d233" size="7" data="2.82 648.23 0.907222145 50.9071522 65.1113228 0 0"/>
-    <numeric name="formation/initial/d234" size="7" data="5.67 591.38 0.609818041 74.2777507 51.8940059 0 0"/>
-    <numeric name="formation/initial/d235" size="7" data="59.8 480 0.407010782 77.2572734 33.304213 0 0"/>
-    <numeric name="formation/initial/d236" size="7" data="91.17 740.26 0.378910981 90.4169001 35.9995357 0 0"/>
-    <numeric name="formation/initial/d237" size="7" data="-3.88 711.87 0.686612528 58.8942454 48.2730812 0 0"/>
-    <numeric name="formation/initial/d238" size="7" data="115.25 749.63 0.655545667 66.6277304 51.2361986 0 0"/>
-    <numeric name="formation/initial/d239" size="7" data="139.37 716.18 0.657989128 75.482725 58.3396796 0 0"/>
-    <numeric name="formation/initial/d240" size="7" data="12.15 611.5 0.383274304 74.3625524 29.9840491 0 0"/>
-    <numeric name="formation/initial/d241" size="7" data="-10.91 536.72 1.142318 40.6845042 89.0679376 0 0"/>
-    <numeric name="formation/initial/d242" size="7" data="39.72 644.28 1.23359872 31.0563095 88.58376 0 0"/>
-    <numeric name="formation/initial/d243" size="7" data="111.77 474.6 0.492706448 67.074786 36.0104149 0 0"/>
-    <numeric name="formation/initial/d244" size="7" data="40.84 571.05 0.601789526 64.3467198 44.1912123 0 0"/>
-    <numeric name="formation/initial/d245" size="7" data="124.27 492.76 0.734609082 57.8312951 52.2362537 0 0"/>
-    <numeric name="formation/initial/d246" size="7" data="-44.86 557.75 0.873013692 57.6212089 68.7189834 0 0"/>
-    <numeric name="formation/initial/d247" size="7" data="-98.75 744.36 0.444011762 74.1572851 35.2759333 0 0"/>
-    <numeric name="formation/initial/d248" size="7" data="-45.41 504.35 1.00845124 47.2390056 74.9562296 0 0"/>
-    <numeric name="formation/initial/d249" size="7" data="12.59 672.5 1.02241388 45.5518533 74.5673726 0 0"/>
-    <numeric name="formation/initial/d250" size="7" data="-88.36 516.22 1.04196156 42.2541885 72.3093774 0 0"/>
-    <numeric name="formation/initial/d251" size="7" data="-145.01 474.45 0.495673508 71.2339414 38.5160485 0 0"/>
-    <numeric name="formation/initial/d252" size="7" data="47.33 509.61 0.382052573 80.8480436 32.4843153 0 0"/>
-    <numeric name="formation/initial/d253" size="7" data="-3.54 687.76 0.905825882 50.0909723 63.8833851 0 0"/>
-    <numeric name="formation/initial/d254" size="7" data="-138.67 515.06 0.223402144 75.1060033 17.0636653 0 0"/>
-    <numeric name="formation/initial/d255" size="7" data="21.44 707.1 0.799360797 63.8533518 65.6618426 0 0"/>
-    <numeric name="formation/initial/d256" size="7" data="-140.53 726.05 0.950855376 55.5946556 77.8833125 0 0"/>
-    <numeric name="formation/initial/d257" size="7" data="-89.18 554.42 1.23359872 33.0049796 94.1420678 0 0"/>
-    <numeric name="formation/initial/d258" size="7" data="-43.5 669.13 1.02241388 45.8907032 75.1220624 0 0"/>
-    <numeric name="formation/initial/d259" size="7" data="119.12 451.11 0.337372144 81.7181645 28.6653379 0 0"/>
-    <numeric name="formation/initial/d260" size="7" data="-147.39 461.99 0.671777229 59.6351926 47.4189826 0 0"/>
-    <numeric name="formation/initial/d261" size="7" data="-96.1 613.52 0.439299373 86.4775147 40.6379374 0 0"/>
-    <numeric name="formation/initial/d262" size="7" data="85.16 510.47 0.746128255 71.8314279 66.4002889 0 0"/>
-    <numeric name="formation/initial/d263" size="7" data="118.39 676.09 0.444011762 88.2446407 41.9771578 0 0"/>
-    <numeric name="formation/initial/d264" size="7" data="-47.09 453.54 0.441742834 82.8252082 39.1689838 0 0"/>
-    <numeric name="formation/initial/d265" size="7" data="-40.16 643.48 0.691848515 65.6020971 54.3479618 0 0"/>
-    <numeric name="formation/initial/d266" size="7" data="23.07 523.18 0.986809159 44.5494588 67.4090922 0 0"/>
-    <numeric name="formation/initial/d267" size="7" data="139.86 499.82 1.2393583 25.2317583 73.3199152 0 0"/>
-    <numeric name="formation/initial/d268" size="7" data="-25.69 603.58 0.660258056 60.9593871 47.3360911 0 0"/>
-    <numeric name="formation/initial/d269" size="7" data="95.09 650.43 0.285884931 86.2223988 25.343931 0 0"/>
-    <numeric name="formation/initial/d270" size="7" data="95.01 466.78 0.212755636 84.9895177 18.3598579 0 0"/>
-    <numeric name="formation/initial/d271" size="7" data="-44.56 519.15 0.63425265 76.2097536 56.0635849 0 0"/>
-    <numeric name="formation/initial/d272" size="7" data="76.82 713.02 0.675267888 76.8206996 61.5229754 0 0"/>
-    <numeric name="formation/initial/d273" size="7" data="122.58 680.91 0.695862773 71.9225102 60.0725947 0 0"/>
-    <numeric name="formation/initial/d274" size="7" data="-49.64 644.16 1.1397 41.0011173 89.1428224 0 0"/>
-    <numeric name="formation/initial/d275" size="7" data="80.07 654.97 0.581020108 80.6061428 52.9282027 0 0"/>
-    <numeric name="formation/initial/d276" size="7" data="-105.22 518.58 1.26396744 28.2434935 89.1427236 0 0"/>
-    <numeric name="formation/initial/d277" size="7" data="141.24 648.44 0.240157305 94.6143886 23.1694965 0 0"/>
-    <numeric name="formation/initial/d278" size="7" data="-126.41 745.01 0.815417827 64.6967002 68.7025027 0 0"/>
-    <numeric name="formation/initial/d279" size="7" data="123.06 478.25 1.01979588 45.1762555 73.5191815 0 0"/>
-    <numeric name="formation/initial/d280" size="7" data="148.62 547.21 0.285012267 92.8661244 27.2087457 0 0"/>
-    <numeric name="formation/initial/d281" size="7" data="120.8 715.58 0.910538271 51.954396 66.906837 0 0"/>
-    <numeric name="formation/initial/d282" size="7" data="-134.44 677.95 0.220260552 95.7104417 21.4288997 0 0"/>
-    <numeric name="formation/initial/d283" size="7" data="76.48 603.85 1.19659774 35.6059554 90.6693115 0 0"/>
-    <numeric name="formation/initial/d284" size="7" data="-6.6 588.26 0.684169067 59.19026 48.2743981 0 0"/>
-    <numeric name="formation/initial/d285" size="7" data="-26.76 734.42 0.60562925 73.2776984 50.7398839 0 0"/>
-    <numeric name="formation/initial/d286" size="7" data="-141.14 572.23 0.994837674 49.6547408 76.4615957 0 0"/>
-    <numeric name="formation/initial/d287" size="7" data="96.38 599.51 0.946492053 46.482058 64.5201417 0 0"/>
-    <numeric name="formation/initial/d288" size="7" data="78.94 538.26 1.12503924 38.1301202 79.7980422 0 0"/>
-    <numeric name="formation/initial/d289" size="7" data="21.1 691.3 1.19258348 28.6989038 72.2272201 0 0"/>
-    <numeric name="formation/initial/d290" size="7" data="93.76 516.06 1.04789568 47.2377994 81.9503411 0 0"/>
-    <numeric name="formation/initial/d291" size="7" data="-72.99 552.6 0.935671012 56.6758853 76.9013974 0 0"/>
-    <numeric name="formation/initial/d292" size="7" data="63.58 726.4 0.554840169 71.492209 44.3097749 0 0"/>
-    <numeric name="formation/initial/d293" size="7" data="-81.26 546.02 1.02450827 43.6032391 71.7147296 0 0"/>
-    <numeric name="formation/initial/d294" size="7" data="-67.85 492.41 1.0124655 42.4293789 67.9275784 0 0"/>
-    <numeric name="formation/initial/d295" size="7" data="105.02 674.66 0.559901624 73.9784059 46.3705895 0 0"/>
-    <numeric name="formation/initial/d296" size="7" data="-53.61 554.31 0.773355392 65.6035334 64.0421643 0 0"/>
-    <numeric name="formation/initial/d297" size="7" data="13.27 508.91 0.519933584 72.0143738 41.226331 0 0"/>
-    <numeric name="formation/initial/d298" size="7" data="-50.26 698.55 1.08751466 40.5207507 77.2133975 0 0"/>
-    <numeric name="formation/initial/d299" size="7" data="-11.52 725.84 0.835140047 64.1009751 70.8176206 0 0"/>
-    <numeric name="formation/initial/d300" size="7" data="-10.4 456.7 0.418006356 81.2731318 36.1001792 0 0"/>
-    <numeric name="formation/initial/d301" size="7" data="-34.28 631.64 0.689055989 60.3661202 49.7266089 0 0"/>
-    <numeric name="formation/initial/d302" size="7" data="-17.25 697.95 0.756600231 58.7992889 55.5066052 0 0"/>
-    <numeric name="formation/initial/d303" size="7" data="128.75 479.64 0.716457658 64.2977013 55.9917245 0 0"/>
-    <numeric name="formation/initial/d304" size="7" data="21.54 566.23 1.04475409 42.2228171 72.7211236 0 0"/>
-    <numeric name="formation/initial/d305" size="7" data="113.98 455.79 0.558330828 71.5915456 44.7179907 0 0"/>
-    <numeric name="formation/initial/d306" size="7" data="-120.07 618.75 0.531452757 75.5174847 44.3944761 0 0"/>
-    <numeric name="formation/initial/d307" size="7" data="1.74 620.53 0.315555529 87.4384066 28.545498 0 0"/>
-    <numeric name="formation/initial/d308" size="7" data="-104.49 594.69 0.647517152 71.3438824 53.9569545 0 0"/>
-    <numeric name="formation/initial/d309" size="7" data="-80.25 552.54 1.04283423 46.5033758 79.7406555 0 0"/>
-    <numeric name="formation/initial/d310" size="7" data="83.52 744.3 0.753458638 56.603065 53.0980709 0 0"/>
-    <numeric name="formation/initial/d311" size="7" data="-83.13 474.15 0.740892267 60.7116655 55.5346025 0 0"/>
-    <numeric name="formation/initial/d312" size="7" data="107.72 516.61 0.636521578 62.9181199 46.5059974 0 0"/>
-    <numeric name="formation/initial/d313" size="7" data="22.08 724.34 0.648738883 78.5451473 59.5542168 0 0"/>
-    <numeric name="formation/initial/d314" size="7" data="-26.6 527.11 1.1121238 43.810927 88.7226306 0 0"/>
-    <numeric name="formation/initial/d315" size="7" data="31.16 592.13 0.848928148 59.2066073 67.2513022 0 0"/>
-    <numeric name="formation/initial/d316" size="7" data="89.61 499.59 0.978606112 43.2365938 64.2701218 0 0"/>
-    <numeric name="formation/initial/d317" size="7" data="137.48 624.35 0.451167612 75.0008844 36.3376243 0 0"/>
-    <numeric name="formation/initial/d318" size="7" data="-34.06 690.93 0.788714289 53.5404685 53.8967451 0 0"/>
-    <numeric name="formation/initial/d319" size="7" data="96.15 475.6 0.505272818 85.3166389 47.1945031 0 0"/>
-    <numeric name="formation/initial/d320" size="7" data="91.72 656.6 0.706334748 71.3427516 60.8678913 0 0"/>
-    <numeric name="formation/initial/d321" size="7" data="-133.47 636.36 0.706509281 74.7245485 63.7756964 0 0"/>
-    <numeric name="formation/initial/d322" size="7" data="140.93 594.52 1.28019901 23.1082052 77.2685793 0 0"/>
-    <numeric name="formation/initial/d323" size="7" data="45.73 588.74 0.874235422 59.6480196 71.3129347 0 0"/>
-    <numeric name="formation/initial/d324" size="7" data="139.3 662.13 0.663225116 75.7435936 59.177381 0 0"/>
-    <numeric name="formation/initial/d325" size="7" data="62.46 512.01 0.725707903 59.5207311 52.8078353 0 0"/>
-    <numeric name="formation/initial/d326" size="7" data="-14.08 620.09 0.37350046 73.5347883 28.8179684 0 0"/>
-    <numeric name="formation/initial/d327" size="7" data="79.66 494.98 0.882089404 52.8133216 64.1588892 0 0"/>
-    <numeric name="formation/initial/d328" size="7" data="119.83 585.95 0.67299896 69.7504602 55.6013786 0 0"/>
-    <numeric name="formation/initial/d329" size="7" data="17.98 538.72 1.16256381 32.3465583 74.7842936 0 0"/>
-    <numeric name="formation/initial/d330" size="7" data="-93.41 485.1 0.701447826 71.1810099 60.1313248 0 0"/>
-    <numeric name="formation/initial/d331" size="7" data="-3.97 463.78 0.178547182 90.5177711 16.3356516 0 0"/>
-    <numeric name="formation/initial/d332" size="7" data="107.61 595 1.14842665 38.565559 85.8122605 0 0"/>
-    <numeric name="formation/initial/d333" size="7" data="-6.63 721.3 0.788888822 64.7417912 65.1953593 0 0"/>
-    <numeric name="formation/initial/d334" size="7" data="-79.78 467.17 0.73984507 60.2084724 54.9586231 0 0"/>
-    <numeric name="formation/initial/d335" size="7" data="139.3 655.37 0.545240858 70.0332466 42.4804951 0 0"/>
-    <numeric name="formation/initial/d336" size="7" data="-58.5 528.32 1.0845476 43.1049249 81.5486545 0 0"/>
-    <numeric name="formation/initial/d337" size="7" data="-148.7 695.05 1.14144533 33.743721 73.702679 0 0"/>
-    <numeric name="formation/initial/d338" size="7" data="-92.57 648.03 0.332485223 76.1669641 26.3007601 0 0"/>
-    <numeric name="formation/initial/d339" size="7" data="92.68 608.68 1.12399204 42.4394622 88.5779907 0 0"/>
-    <numeric name="formation/initial/d340" size="7" data="-113.08 710.33 0.999026464 52.2127896 81.1427427 0 0"/>
-    <numeric name="formation/initial/d341" size="7" data="-67.43 595.22 0.663923247 72.8512193 56.9995601 0 0"/>
-    <numeric name="formation/initial/d342" size="7" data="18.15 519.02 1.27513755 26.5263343 87.089811 0 0"/>
-    <numeric name="formation/initial/d343" size="7" data="139.22 571.33 0.956789496 52.221968 74.084247 0 0"/>
-    <numeric name="formation/initial/d344" size="7" data="-56.77 634.34 0.553443906 71.4774427 44.162604 0 0"/>
-    <numeric name="formation/initial/d345" size="7" data="43.73 525.51 1.15104464 31.0173904 69.5029035 0 0"/>
-    <numeric name="formation/initial/d346" size="7" data="0.07 743.79 1.22312674 26.37078 72.7691003 0 0"/>
-    <numeric name="formation/initial/d347" size="7" data="-82.18 628.29 0.279601746 74.5576018 21.4072165 0 0"/>
-    <numeric name="formation/initial/d348" size="7" data="142.63 540.16 0.538608607 72.7170306 43.451324 0 0"/>
-    <numeric name="formation/initial/d349" size="7" data="-74.43 656.85 1.00792764 52.4009455 83.0504721 0 0"/>
-    <numeric name="formation/initial/d350" size="7" data="-142.13 635.49 1.14912478 33.4550502 74.5800725 0 0"/>
-    <numeric name="formation/initial/d351" size="7" data="-134.93 470.46 0.4134685 77.9013836 34.1801015 0 0"/>
-    <numeric name="formation/initial/d352" size="7" data="148.41 494.05 0.663399649 75.9302399 59.3445496 0 0"/>
-    <numeric name="formation/initial/d353" size="7" data="-97.87 451.39 0.413293967 71.2403032 31.2426519 0 0"/>
-    <numeric name="formation/initial/d354" size="7" data="86.88 707.91 0.633903584 72.1926537 53.069584 0 0"/>
-    <numeric name="formation/initial/d355" size="7" data="28.78 559.78 1.04789568 43.4224195 75.3312418 0 0"/>
-    <numeric name="formation/initial/d356" size="7" data="-143.55 567.18 1.10304809 35.894361 71.058757 0 0"/>
-    <numeric name="formation/initial/d357" size="7" data="-4.84 639.37 0.456403599 77.3589008 37.9814805 0 0"/>
-    <numeric name="formation/initial/d358" size="7" data="-131.3 522.49 0.635125315 60.5197012 44.6026699 0 0"/>
-    <numeric name="formation/initial/d359" size="7" data="73.27 561.4 0.954520568 45.8469646 64.7280328 0 0"/>
-    <numeric name="formation/initial/d360" size="7" data="114.99 551.99 0.899717229 61.0203197 76.850618 0 0"/>
-    <numeric name="formation/initial/d361" size="7" data="30.39 482.33 0.575958653 72.6875781 47.2038652 0 0"/>
-    <numeric name="formation/initial/d362" size="7" data="-147.44 596.38 1.29835043 26.1688002 93.6629937 0 0"/>
-    <numeric name="formation/initial/d363" size="7" data="-102.05 661.59 0.759218225 68.8017591 65.2904315 0 0"/>
-    <numeric name="formation/initial/d364" size="7" data="-54.48 586.39 0.534768883 72.0401566 42.6723417 0 0"/>
-    <numeric name="formation/initial/d365" size="7" data="72.77 733.03 0.98925262 44.4615186 67.634732 0 0"/>
-    <numeric name="formation/initial/d366" size="7" data="145.43 591.88 0.806342114 66.113516 68.942537 0 0"/>
-    <numeric name="formation/initial/d367" size="7" data="-136.24 747.19 1.27531208 28.3428016 93.1118386 0 0"/>
-    <numeric name="formation/initial/d368" size="7" data="135.7 462.42 0.506843615 67.896665 37.6977251 0 0"/>
-    <numeric name="formation/initial/d369" size="7" data="123.07 742.12 0.623606142 79.5136428 57.1995027 0 0"/>
-    <numeric name="formation/initial/d370" size="7" data="120.13 660.67 0.438775774 76.1967805 35.7580695 0 0"/>
-    <numeric name="formation/initial/d371" size="7" data="-110.89 746.67 0.727278699 57.9960236 51.6181252 0 0"/>
-    <numeric name="formation/initial/d372" size="7" data="-18.99 634.14 0.596379005 65.3460591 44.3591361 0 0"/>
-    <numeric name="formation/initial/d373" size="7" data="-119.63 590.77 0.700226096 70.0003188 58.9875154 0 0"/>
-    <numeric name="formation/initial/d374" size="7" data="-77.24 532.71 1.00792764 41.0509647 65.0618413 0 0"/>
-    <numeric name="formation/initial/d375" size="7" data="30.09 630.73 0.751364243 55.0114824 51.3888627 0 0"/>
-    <numeric name="formation/initial/d376" size="7" data="124.94 458.43 0.539481272 72.0098638 43.114086 0 0"/>
-    <numeric name="formation/initial/d377" size="7" data="56.89 644.75 1.18071524 30.2347439 73.5370679 0 0"/>
-    <numeric name="formation/initial/d378" size="7" data="-59.82 735.97 0.807738378 59.3615621 62.0749309 0 0"/>
-    <numeric name="formation/initial/d379" size="7" data="64.42 667.88 0.748048117 60.5985942 56.2329021 0 0"/>
-    <numeric name="formation/initial/d380" size="7" data="-117.49 714.58 1.1990412 32.1223063 82.3894553 0 0"/>
-    <numeric name="formation/initial/d381" size="7" data="29.08 567.51 0.966388807 52.0425934 75.3555895 0 0"/>
-    <numeric name="formation/initial/d382" size="7" data="-95.57 539.77 0.967959603 50.0701316 72.7436459 0 0"/>
-    <numeric name="formation/initial/d383" size="7" data="30.32 671.28 1.22277767 27.3920045 75.5048375 0 0"/>
-    <numeric name="formation/initial/d384" size="7" data="-51.76 671.39 1.13202055 37.2789664 79.4376558 0 0"/>
-    <numeric name="formation/initial/d385" size="7" data="-96.1 606.06 0.613134166 61.6739579 43.3934444 0 0"/>
-    <numeric name="formation/initial/d386" size="7" data="70.75 454.32 0.186401164 84.2154657 15.8822332 0 0"/>
-    <numeric name="formation/initial/d387" size="7" data="81.87 680.93 0.629889327 66.0130931 48.1199297 0 0"/>
-    <numeric name="formation/initial/d388" size="7" data="100.9 582.88 1.03864544 41.2201989 70.0059483 0 0"/>
-    <numeric name="formation/initial/d389" size="7" data="-10.85 552.96 1.20846597 30.2774816 79.8739664 0 0"/>
-    <numeric name="formation/initial/d390" size="7" data="20.14 639.75 0.635474381 60.6489905 44.7306332 0 0"/>
-    <numeric name="formation/initial/d391" size="7" data="-6.22 620.84 0.286233997 88.2185131 25.9641204 0 0"/>
-    <numeric name="formation/initial/d392" size="7" data="-30.26 537.34 1.23447138 25.5072593 72.9597411 0 0"/>
-    <numeric name="formation/initial/d393" size="7" data="-127.38 685.31 0.511730537 71.7572377 40.3012262 0 0"/>
-    <numeric name="formation/initial/d394" size="7" data="86.98 696.33 0.259879526 81.8461896 21.7622917 0 0"/>
-    <numeric name="formation/initial/d395" size="7" data="39.22 661.86 1.2096877 34.0557025 90.1733953 0 0"/>
-    <numeric name="formation/initial/d396" size="7" data="-28.91 559 0.841074167 50.3996903 56.34919 0 0"/>
-    <numeric name="formation/initial/d397" size="7" data="-101.13 522.31 1.15645516 36.4864536 82.9610487 0 0"/>
-    <numeric name="formation/initial/d398" size="7" data="-18.46 475.32 0.667588439 72.6732288 57.2909541 0 0"/>
-    <numeric name="formation/initial/d399" size="7" data="-36.44 458.67 0.250105682 77.1814803 19.7163562 0 0"/>
-    <numeric name="formation/initial/d400" size="7" data="-119 454.26 0.509461609 71.0191367 39.6749887 0 0"/>
-    <numeric name="formation/initial/d401" size="7" data="113.48 642.49 0.601964059 74.3780669 51.0995182 0 0"/>
-    <numeric name="formation/initial/d402" size="7" data="-145.98 500.21 1.11299646 38.429778 77.9965042 0 0"/>
-    <numeric name="formation/initial/d403" size="7" data="-144.84 605.05 1.17286126 34.7097711 82.5712825 0 0"/>
-    <numeric name="formation/initial/d404" size="7" data="-148.68 483.11 0.66584311 60.6783352 47.6634581 0 0"/>
-    <numeric name="formation/initial/d405" size="7" data="-2.61 471.03 0.709825407 62.7107684 53.8826681 0 0"/>
-    <numeric name="formation/initial/d406" size="7" data="-37.43 482.6 1.1709414 31.8824187 75.4395213 0 0"/>
-    <numeric name="formation/initial/d407" size="7" data="-106.8 601.68 0.896924703 53.9711428 67.5842869 0 0"/>
-    <numeric name="formation/initial/d408" size="7" data="6.03 725.63 0.323584043 75.8291903 25.4309714 0 0"/>
-    <numeric name="formation/initial/d409" size="7" data="-140.63 715.93 1.11666166 42.3199283 86.6918945 0 0"/>
-    <numeric name="formation/initial/d410" size="7" data="33.96 717.17 0.245742359 90.914069 22.8023014 0 0"/>
-    <numeric name="formation/initial/d411" size="7" data="2.91 499.01 0.872141027 61.726812 73.4849752 0 0"/>
-    <numeric name="formation/initial/d412" size="7" data="-47.48 483.05 1.20794238 34.6212182 91.1889404 0 0"/>
-    <numeric name="formation/initial/d413" size="7" data="123.08 688.68 1.07721721 45.1702649 83.9604834 0 0"/>
-    <numeric name="formation/initial/d414" size="7" data="52.23 488.73 0.34365533 84.8788722 30.3743239 0 0"/>
-    <numeric name="formation/initial/d415" size="7" data="128.87 567.16 0.556236433 77.9524979 48.4645456 0 0"/>
-    <numeric name="formation/initial/d416" size="7" data="-24.35 674.69 1.02974426 47.2804953 78.6879582 0 0"/>
-    <numeric name="formation/initial/d417" size="7" data="12.92 552.39 0.778416846 70.091844 69.1199465 0 0"/>
-    <numeric name="formation/initial/d418" size="7" data="72.9 691.9 0.646993554 62.3638373 47.1140892 0 0"/>
-    <numeric name="formation/initial/d419" size="7" data="128.06 450.97 0.275587489 73.9116131 20.9009461 0 0"/>
-    <numeric name="formation/initial/d420" size="7" data="50.84 502.96 0.31206487 85.8339703 27.6905333 0 0"/>
-    <numeric name="formation/initial/d421" size="7" data="49.81 528.19 0.950157245 46.6000163 65.1863128 0 0"/>
-    <numeric name="formation/initial/d422" size="7" data="-149.87 566.06 1.14703038 34.2238592 75.8680457 0 0"/>
-    <numeric name="formation/initial/d423" size="7" data="76.97 585.63 0.849451747 62.4799651 71.044395 0 0"/>
-    <numeric name="formation/initial/d424" size="7" data="149 611.52 0.676664151 69.5851858 55.8879631 0 0"/>
-    <numeric name="formation/initial/d425" size="7" data="77.47 720.94 0.751713309 66.6818599 62.3343241 0 0"/>
-    <numeric name="formation/initial/d426" size="7" data="66.91 480.82 0.237190245 95.8005197 23.1588867 0 0"/>
-    <numeric name="formation/initial/d427" size="7" data="140.67 457.91 0.488168592 79.990816 42.4781622 0 0"/>
-    <numeric name="formation/initial/d428" size="7" data="-62.38 729.8 0.743684794 67.3935914 61.9932959 0 0"/>
-    <numeric name="formation/initial/d429" size="7" data="-101.08 728.62 0.526216769 75.5240719 43.8678717 0 0"/>
-    <numeric name="formation/initial/d430" size="7" data="-79.3 604.94 0.580671042 73.3255065 48.1109146 0 0"/>
-    <numeric name="formation/initial/d431" size="7" data="57.47 590.99 0.34487706 87.3827156 31.3908189 0 0"/>
-    <numeric name="formation/initial/d432" size="7" data="122.48 547.36 0.724137107 65.6860674 58.0936885 0 0"/>
-    <numeric name="formation/initial/d433" size="7" data="118.8 725.81 0.867254105 49.1790774 57.9694639 0 0"/>
-    <numeric name="formation/initial/d434" size="7" data="4.36 747.38 1.15872409 36.1259084 82.6496143 0 0"/>
-    <numeric name="formation/initial/d435" size="7" data="-143.93 554.51 0.764628745 61.6929536 59.1820883 0 0"/>
-    <numeric name="formation/initial/d436" size="7" data="-15.31 587.22 0.669333768 61.8291042 48.9173536 0 0"/>
-    <numeric name="formation/initial/d437" size="7" data="43.41 722.82 0.73268922 67.1196313 60.392377 0 0"/>
-    <numeric name="formation/initial/d438" size="7" data="-20.9 538.58 1.14057267 37.2947653 81.271378 0 0"/>
-    <numeric name="formation/initial/d439" size="7" data="59.42 601.7 1.01892322 46.5353753 75.5830434 0 0"/>
-    <numeric name="formation/initial/d440" size="7" data="145.89 659.83 0.552047642 69.8872178 43.0453619 0 0"/>
-    <numeric name="formation/initial/d441" size="7" data="-3.59 695.38 0.871617428 54.7179756 65.0718337 0 0"/>
-    <numeric name="formation/initial/d442" size="7" data="-3.94 501.96 1.0559242 40.610171 71.7782342 0 0"/>
-    <numeric name="formation/initial/d443" size="7" data="99.51 550.7 1.0262536 46.1821079 76.2557238 0 0"/>
-    <numeric name="formation/initial/d444" size="7" data="-80.38 729.69 0.504400154 72.0594852 39.778973 0 0"/>
-    <numeric name="formation/initial/d445" size="7" data="-70.05 515.44 0.907047612 46.9325167 60.0060936 0 0"/>
-    <numeric name="formation/initial/d446" size="7" data="88.1 536.91 1.13306775 38.9167252 83.153861 0 0"/>
-    <numeric name="formation/initial/d447" size="7" data="6.48 544.75 1.17111593 37.7644794 89.4010436 0 0"/>
-    <numeric name="formation/initial/d448" size="7" data="-69.28 692.44 0.688357857 63.1578974 51.9523666 0 0"/>
-    <numeric name="formation/initial/d449" size="7" data="-69.45 612.08 0.503527489 75.9393107 41.834329 0 0"/>
-    <numeric name="formation/initial/d450" size="7" data="-115.51 632.7 0.900589894 47.8718594 60.3992548 0 0"/>
-    <numeric name="formation/initial/d451" size="7" data="-87.34 479.08 0.736703477 67.0840531 60.8494431 0 0"/>
-    <numeric name="formation/initial/d452" size="7" data="-19.45 717.64 0.486597795 79.5005666 42.0578591 0 0"/>
-    <numeric name="formation/initial/d453" size="7" data="82.67 648.17 0.583289036 72.8237062 48.0548678 0 0"/>
-    <numeric name="formation/initial/d454" size="7" data="-145.01 683.3 1.12119951 36.8977482 76.4628418 0 0"/>
-    <numeric name="formation/initial/d455" size="7" data="25.51 645.2 1.03218772 45.462057 76.0820496 0 0"/>
-    <numeric name="formation/initial/d456" size="7" data="37.71 516.7 0.945968455 47.4108196 65.7367225 0 0"/>
-    <numeric name="formation/initial/d457" size="7" data="-75.83 526.61 0.820130216 61.220808 65.6283107 0 0"/>
-    <numeric name="formation/initial/d458" size="7" data="-148.64 571.65 1.18822015 32.9335525 81.8422233 0 0"/>
-    <numeric name="formation/initial/d459" size="7" data="-43.63 720.44 0.825715269 53.7882304 58.3101635 0 0"/>
-    <numeric name="formation/initial/d460" size="7" data="61.41 462.55 0.657814595 60.8216432 46.9913536 0 0"/>
-    <numeric name="formation/initial/d461" size="7" data="-65.37 500.04 1.18839469 30.5012577 75.8360131 0 0"/>
-    <numeric name="formation/initial/d462" size="7" data="-111.77 451.76 0.239110108 77.7627916 18.9565252 0 0"/>
-    <numeric name="formation/initial/d463" size="7" data="72.75 599.91 1.14249253 37.1220537 81.3064421 0 0"/>
-    <numeric name="formation/initial/d464" size="7" data="104.54 617.32 0.896575637 54.2506893 67.8857328 0 0"/>
-    <numeric name="formation/initial/d465" size="7" data="62.17 643.03 1.13533668 32.4258567 69.696203 0 0"/>
-    <numeric name="formation/initial/d466" size="7" data="-146.53 744.58 1.21789075 26.0636396 70.7626652 0 0"/>
-    <numeric name="formation/initial/d467" size="7" data="147.41 482.37 1.04999008 46.2301257 80.5918332 0 0"/>
-    <numeric name="formation/initial/d468" size="7" data="-124.98 712.12 0.881914871 48.7307774 59.178264 0 0"/>
-    <numeric name="formation/initial/d469" size="7" data="96.34 671.3 0.717679388 61.8487115 53.9921002 0 0"/>
-    <numeric name="formation/initial/d470" size="7" data="-122.79 499.25 0.596204472 68.8622848 46.7285152 0 0"/>
-    <numeric name="formation/initial/d471" size="7" data="-98.96 467.89 0.741590399 63.2537635 57.941089 0 0"/>
-    <numeric name="formation/initial/d472" size="7" data="82.36 499.65 0.985238363 45.5450796 68.6808112 0 0"/>
-    <numeric name="formation/initial/d473" size="7" data="-29.28 589.68 0.918217719 47.8077831 62.5526081 0 0"/>
-    <numeric name="formation/initial/d474" size="7" data="-5.05 536.38 0.829031395 57.8507895 63.1330584 0 0"/>
-    <numeric name="formation/initial/d475" size="7" data="95.4 589.64 0.953822436 49.6007734 69.9242174 0 0"/>
-    <numeric name="formation/initial/d476" size="7" data="-69.79 584.06 0.991347015 48.8535908 74.656112 0 0"/>
-    <numeric name="formation/initial/d477" size="7" data="-116.41 705.16 0.849102681 64.8170601 73.6499886 0 0"/>
-    <numeric name="formation/initial/d478" size="7" data="-102.9 721.59 0.821875545 51.3019504 55.1881544 0 0"/>
-    <numeric name="formation/initial/d479" size="7" data="51.73 514.3 0.711745269 61.9938549 53.4739082 0 0"/>
-    <numeric name="formation/initial/d480" size="7" data="108.44 653.33 0.438775774 70.3487206 33.0136579 0 0"/>
-    <numeric name="formation/initial/d481" size="7" data="120.17 564.6 0.484154335 81.2227719 42.7152691 0 0"/>
-    <numeric name="formation/initial/d482" size="7" data="68.75 553.29 1.19345614 30.2238783 76.2590197 0 0"/>
-    <numeric name="formation/initial/d483" size="7" data="-144.75 704.79 1.29800136 26.3927843 94.3375987 0 0"/>
-    <numeric name="formation/initial/d484" size="7" data="133.27 450.49 0.33231069 87.4583285 30.1826304 0 0"/>
-    <numeric name="formation/initial/d485" size="7" data="139.88 734.43 0.492706448 78.1760904 41.970368 0 0"/>
-    <numeric name="formation/initial/d486" size="7" data="-137.55 544.65 0.491310184 87.1487595 46.6308837 0 0"/>
-    <numeric name="formation/initial/d487" size="7" data="-83.85 457.31 0.686437995 67.3803225 55.2090956 0 0"/>
-    <numeric name="formation/initial/d488" size="7" data="-142.61 530.35 0.989950752 51.4545089 78.3916221 0 0"/>
-    <numeric name="formation/initial/d489" size="7" data="-37.76 468.79 0.809483707 54.4999105 57.1905565 0 0"/>
-    <numeric name="formation/initial/d490" size="7" data="114.27 736.27 0.73268922 63.2094612 56.8741147 0 0"/>
-    <numeric name="formation/initial/d491" size="7" data="36.26 450.64 0.615926693 80.3341866 56.8587273 0 0"/>
-    <numeric name="formation/initial/d492" size="7" data="10.57 516.33 1.0681415 37.167296 67.6070604 0 0"/>
-    <numeric name="formation/initial/d493" size="7" data="56.21 713.44 0.561821486 73.0175697 45.9638218 0 0"/>
-    <numeric name="formation/initial/d494" size="7" data="77.86 621.2 1.24791042 26.6599372 79.6781535 0 0"/>
-    <numeric name="formation/initial/d495" size="7" data="-98.55 480.15 0.657814595 75.6669987 58.4610101 0 0"/>
-    <numeric name="formation/initial/d496" size="7" data="-128.33 650.34 0.580496509 70.5661119 46.2827825 0 0"/>
-    <numeric name="formation/initial/d497" size="7" data="-42.92 623.84 0.404043722 75.2777268 32.1863442 0 0"/>
-    <numeric name="formation/initial/d498" size="7" data="-9.23 606.18 0.405789051 84.66661 36.3756464 0 0"/>
-    <numeric name="formation/initial/d499" size="7" data="-62.29 468.39 0.818733952 66.10807 70.6693426 0 0"/>
-    <numeric name="formation/initial/d500" size="7" data="13.9 662.29 1.2107349 28.7925481 76.47972 0 0"/>
+    <numeric name="formation/initial/d1" size="7" data="-1.93 848.8 0.258308729 87.0237732 22.9926727 0 0"/>
+    <numeric name="formation/initial/d2" size="7" data="44.42 842.83 1.09851023 44.1548565 86.4349018 0 0"/>
+    <numeric name="formation/initial/d3" size="7" data="84.52 849.82 0.571246264 83.735815 53.8193728 0 0"/>
+    <numeric name="formation/initial/d4" size="7" data="112.79 846.05 0.65275314 73.7772858 56.4069942 0 0"/>
+    <numeric name="formation/initial/d5" size="7" data="139.2 840.51 0.753458638 56.603065 53.0980709 0 0"/>
+    <numeric name="formation/initial/d6" size="7" data="151.94 833.76 0.378910981 90.4169001 35.9995357 0 0"/>
+    <numeric name="formation/initial/d7" size="7" data="167.05 843.76 0.737576142 66.0687954 60.033717 0 0"/>
+    <numeric name="formation/initial/d8" size="7" data="192.08 849.38 0.655545667 66.6277304 51.2361986 0 0"/>
+    <numeric name="formation/initial/d9" size="7" data="203.27 847.64 0.798837199 64.8503292 66.6172328 0 0"/>
+    <numeric name="formation/initial/d10" size="7" data="190.53 824.95 1.14528506 37.2993896 82.3024005 0 0"/>
+    <numeric name="formation/initial/d11" size="7" data="221.35 835.28 0.438601241 75.5964381 35.4602389 0 0"/>
+    <numeric name="formation/initial/d12" size="7" data="209.74 819.33 1.1397 34.4782123 74.9610097 0 0"/>
+    <numeric name="formation/initial/d13" size="7" data="210.38 813.73 0.537212344 78.8861045 46.9882423 0 0"/>
+    <numeric name="formation/initial/d14" size="7" data="246.87 832.03 0.743161195 62.3968852 57.3366925 0 0"/>
+    <numeric name="formation/initial/d15" size="7" data="221.6 801.52 0.730071226 65.5786186 58.6958676 0 0"/>
+    <numeric name="formation/initial/d16" size="7" data="232.28 793.63 0.657989128 75.482725 58.3396796 0 0"/>
+    <numeric name="formation/initial/d17" size="7" data="243.31 796.63 0.175580123 82.4229896 14.6224101 0 0"/>
+    <numeric name="formation/initial/d18" size="7" data="237.64 743.62 0.276634686 93.5236973 26.5527105 0 0"/>
+    <numeric name="formation/initial/d19" size="7" data="239.85 721.96 1.09100532 35.5150265 68.2528131 0 0"/>
+    <numeric name="formation/initial/d20" size="7" data="239.21 700.66 0.940907 58.0337309 79.6132934 0 0"/>
+    <numeric name="formation/initial/d21" size="7" data="235.4 680.74 0.240157305 94.6143886 23.1694965 0 0"/>
+    <numeric name="formation/initial/d22" size="7" data="229.13 640.58 0.451167612 75.0008844 36.3376243 0 0"/>
+    <numeric name="formation/initial/d23" size="7" data="246.6 539.05 0.47734755 79.4598612 41.1001466 0 0"/>
+    <numeric name="formation/initial/d24" size="7" data="-62.97 836.29 0.816465024 61.193864 65.1192798 0 0"/>
+    <numeric name="formation/initial/d25" size="7" data="13.75 825.24 0.72431164 57.6621009 51.0151175 0 0"/>
+    <numeric name="formation/initial/d26" size="7" data="23.57 831.83 0.513301333 72.7653318 41.0178911 0 0"/>
+    <numeric name="formation/initial/d27" size="7" data="65.37 829.08 1.19380521 31.470968 79.4865918 0 0"/>
+    <numeric name="formation/initial/d28" size="7" data="81.14 824.7 0.865334243 58.0694223 68.1831049 0 0"/>
+    <numeric name="formation/initial/d29" size="7" data="110.98 826.71 0.985412896 46.8867634 70.730835 0 0"/>
+    <numeric name="formation/initial/d30" size="7" data="127.83 820.56 0.347669587 85.2451463 30.8919719 0 0"/>
+    <numeric name="formation/initial/d31" size="7" data="145.96 821.54 0.46774824 86.0006436 43.442051 0 0"/>
+    <numeric name="formation/initial/d32" size="7" data="169.26 822.73 0.589223155 79.1882434 52.9318865 0 0"/>
+    <numeric name="formation/initial/d33" size="7" data="164.2 817.53 0.626398669 62.2838684 45.0694369 0 0"/>
+    <numeric name="formation/initial/d34" size="7" data="168.75 799.25 0.643677428 65.1433833 48.8754868 0 0"/>
+    <numeric name="formation/initial/d35" size="7" data="172.23 789.74 0.614181364 62.2168993 43.872934 0 0"/>
+    <numeric name="formation/initial/d36" size="7" data="201.33 792.63 0.910538271 51.954396 66.906837 0 0"/>
+    <numeric name="formation/initial/d37" size="7" data="215.52 794.28 0.522900644 65.9050898 37.9889988 0 0"/>
+    <numeric name="formation/initial/d38" size="7" data="206.5 775.02 0.927642497 56.0560285 74.7954716 0 0"/>
+    <numeric name="formation/initial/d39" size="7" data="231.02 776.83 0.37472219 76.924168 30.2547181 0 0"/>
+    <numeric name="formation/initial/d40" size="7" data="204.29 734.84 0.695862773 71.9225102 60.0725947 0 0"/>
+    <numeric name="formation/initial/d41" size="7" data="220.36 743.86 1.19485241 32.4597926 82.235576 0 0"/>
+    <numeric name="formation/initial/d42" size="7" data="206.8 664.16 0.6843436 58.3372644 47.5956687 0 0"/>
+    <numeric name="formation/initial/d43" size="7" data="216.13 636.65 1.18298417 28.524907 69.8284654 0 0"/>
+    <numeric name="formation/initial/d44" size="7" data="216.22 611.02 1.30411002 20.9089732 76.5352889 0 0"/>
+    <numeric name="formation/initial/d45" size="7" data="234.89 590.87 1.28019901 23.1082052 77.2685793 0 0"/>
+    <numeric name="formation/initial/d46" size="7" data="245.26 526.2 0.63844144 62.8447794 46.6386246 0 0"/>
+    <numeric name="formation/initial/d47" size="7" data="-87.31 840.53 0.454309204 85.75 41.8786629 0 0"/>
+    <numeric name="formation/initial/d48" size="7" data="-29.98 830.62 0.629016662 62.6265692 45.5677005 0 0"/>
+    <numeric name="formation/initial/d49" size="7" data="-7.63 818.46 1.07058496 46.2009293 84.5277649 0 0"/>
+    <numeric name="formation/initial/d50" size="7" data="2.47 815.33 0.407010782 75.8155294 32.6827033 0 0"/>
+    <numeric name="formation/initial/d51" size="7" data="55.96 814.97 1.05662233 41.3715465 73.2432218 0 0"/>
+    <numeric name="formation/initial/d52" size="7" data="93.63 809.7 0.987332758 54.3590583 82.3459876 0 0"/>
+    <numeric name="formation/initial/d53" size="7" data="102.6 815.41 0.291469985 90.7057903 27.2130412 0 0"/>
+    <numeric name="formation/initial/d54" size="7" data="102.28 781.89 0.464083048 68.9632005 34.519145 0 0"/>
+    <numeric name="formation/initial/d55" size="7" data="128.03 788.37 0.675267888 76.8206996 61.5229754 0 0"/>
+    <numeric name="formation/initial/d56" size="7" data="146.6 792.23 0.861145453 57.5986967 67.0593031 0 0"/>
+    <numeric name="formation/initial/d57" size="7" data="131.97 768.39 1.04073983 38.1360566 65.079383 0 0"/>
+    <numeric name="formation/initial/d58" size="7" data="163.16 779.96 0.860447321 57.8280865 67.2313529 0 0"/>
+    <numeric name="formation/initial/d59" size="7" data="166.56 745.36 0.400029465 83.3549815 35.244816 0 0"/>
+    <numeric name="formation/initial/d60" size="7" data="175.11 751.27 0.817512222 67.3298626 71.7994046 0 0"/>
+    <numeric name="formation/initial/d61" size="7" data="197.01 768.81 0.944397658 50.6913919 70.053149 0 0"/>
+    <numeric name="formation/initial/d62" size="7" data="197.32 726.82 0.444011762 88.2446407 41.9771578 0 0"/>
+    <numeric name="formation/initial/d63" size="7" data="192.04 689.43 0.226369204 81.0968677 18.6779671 0 0"/>
+    <numeric name="formation/initial/d64" size="7" data="185.78 661.6 1.08856185 37.5506461 71.7362522 0 0"/>
+    <numeric name="formation/initial/d65" size="7" data="191.28 627.56 0.760614488 60.0175789 57.1140326 0 0"/>
+    <numeric name="formation/initial/d66" size="7" data="202.47 612.56 1.12852989 33.2846989 70.2872799 0 0"/>
+    <numeric name="formation/initial/d67" size="7" data="209.54 571.85 0.812974366 55.2690972 58.4045803 0 0"/>
+    <numeric name="formation/initial/d68" size="7" data="239.43 511.7 0.793950277 66.0724299 67.212324 0 0"/>
+    <numeric name="formation/initial/d69" size="7" data="247.71 512.01 0.285012267 92.8661244 27.2087457 0 0"/>
+    <numeric name="formation/initial/d70" size="7" data="-92.94 843.87 0.642979296 75.4294982 56.5106477 0 0"/>
+    <numeric name="formation/initial/d71" size="7" data="-74.18 821.52 0.475602221 71.2813944 36.7123305 0 0"/>
+    <numeric name="formation/initial/d72" size="7" data="-46.96 823.47 0.287979327 92.9959261 27.5466483 0 0"/>
+    <numeric name="formation/initial/d73" size="7" data="-19.2 809.74 0.835140047 64.1009751 70.8176206 0 0"/>
+    <numeric name="formation/initial/d74" size="7" data="36.8 807.23 0.648738883 78.5451473 59.5542168 0 0"/>
+    <numeric name="formation/initial/d75" size="7" data="35.74 778.5 0.799360797 63.8533518 65.6618426 0 0"/>
+    <numeric name="formation/initial/d76" size="7" data="52.31 765.04 0.933576617 44.6460293 60.3136275 0 0"/>
+    <numeric name="formation/initial/d77" size="7" data="81.09 783.46 0.357268898 75.416862 28.1522099 0 0"/>
+    <numeric name="formation/initial/d78" size="7" data="99.62 767.44 0.476823952 70.0814944 36.2027421 0 0"/>
+    <numeric name="formation/initial/d79" size="7" data="117.71 753.57 0.467922772 70.27601 35.5143636 0 0"/>
+    <numeric name="formation/initial/d80" size="7" data="133.95 758.02 0.861843585 56.5036933 65.8774373 0 0"/>
+    <numeric name="formation/initial/d81" size="7" data="134.07 738.17 0.230034395 85.7890551 20.0900504 0 0"/>
+    <numeric name="formation/initial/d82" size="7" data="129.26 716.56 0.695513707 65.8170325 54.9340616 0 0"/>
+    <numeric name="formation/initial/d83" size="7" data="152.86 694.34 0.706334748 71.3427516 60.8678913 0 0"/>
+    <numeric name="formation/initial/d84" size="7" data="175.24 706.56 1.08734012 44.2576112 84.2983271 0 0"/>
+    <numeric name="formation/initial/d85" size="7" data="177.78 699.26 0.475078622 73.0079801 37.5532267 0 0"/>
+    <numeric name="formation/initial/d86" size="7" data="182.04 654.63 0.530231027 74.7866183 43.8419642 0 0"/>
+    <numeric name="formation/initial/d87" size="7" data="181.9 643.32 0.559028959 74.2986079 46.4810333 0 0"/>
+    <numeric name="formation/initial/d88" size="7" data="191.73 587.64 0.840550568 60.5150253 67.5873517 0 0"/>
+    <numeric name="formation/initial/d89" size="7" data="189.43 566.62 1.21160757 26.4409493 70.4196322 0 0"/>
+    <numeric name="formation/initial/d90" size="7" data="197.28 554.74 0.736528944 73.7545056 66.8765019 0 0"/>
+    <numeric name="formation/initial/d91" size="7" data="195.68 544.13 0.852418807 64.3552774 73.6160762 0 0"/>
+    <numeric name="formation/initial/d92" size="7" data="219.16 486.96 0.270176968 89.9828798 24.9206387 0 0"/>
+    <numeric name="formation/initial/d93" size="7" data="-109.81 843.32 1.13132242 41.2529333 87.7464363 0 0"/>
+    <numeric name="formation/initial/d94" size="7" data="-98.75 827.33 0.954346035 50.7551279 71.6310065 0 0"/>
+    <numeric name="formation/initial/d95" size="7" data="-53.42 805.21 0.815941425 53.9170495 57.3155116 0 0"/>
+    <numeric name="formation/initial/d96" size="7" data="-39.34 803.5 0.478918347 72.5348755 37.6627765 0 0"/>
+    <numeric name="formation/initial/d97" size="7" data="-6.47 786.45 0.686612528 58.8942454 48.2730812 0 0"/>
+    <numeric name="formation/initial/d98" size="7" data="18.43 770.66 1.27740648 24.6426363 81.5688947 0 0"/>
+    <numeric name="formation/initial/d99" size="7" data="30.56 774.19 1.16483274 34.6094049 80.5168224 0 0"/>
+    <numeric name="formation/initial/d100" size="7" data="40.85 764.86 0.830776724 54.2543701 59.4161167 0 0"/>
+    <numeric name="formation/initial/d101" size="7" data="47.76 753.85 0.818384886 55.2939911 59.0677801 0 0"/>
+    <numeric name="formation/initial/d102" size="7" data="94.42 755.55 1.03463118 39.0437329 65.7048843 0 0"/>
+    <numeric name="formation/initial/d103" size="7" data="91.06 736.38 0.760439955 60.9114764 57.9444298 0 0"/>
+    <numeric name="formation/initial/d104" size="7" data="127.16 733.09 0.71418873 58.7120528 50.8938587 0 0"/>
+    <numeric name="formation/initial/d105" size="7" data="118.11 699.42 0.793950277 60.3099326 61.350411 0 0"/>
+    <numeric name="formation/initial/d106" size="7" data="133.45 691.62 0.581020108 80.6061428 52.9282027 0 0"/>
+    <numeric name="formation/initial/d107" size="7" data="150.85 667.5 0.505098286 72.6792906 40.1873514 0 0"/>
+    <numeric name="formation/initial/d108" size="7" data="156.36 665.19 0.612610567 79.7695974 56.0630121 0 0"/>
+    <numeric name="formation/initial/d109" size="7" data="145.78 625.55 1.28857659 25.4092688 87.6305122 0 0"/>
+    <numeric name="formation/initial/d110" size="7" data="160.63 599.18 0.946492053 46.482058 64.5201417 0 0"/>
+    <numeric name="formation/initial/d111" size="7" data="186.38 587.04 0.910538271 48.4768676 62.4284783 0 0"/>
+    <numeric name="formation/initial/d112" size="7" data="178.9 546.92 1.15645516 38.8496389 88.3343396 0 0"/>
+    <numeric name="formation/initial/d113" size="7" data="191.19 534.41 1.10863314 40.7405485 81.7843787 0 0"/>
+    <numeric name="formation/initial/d114" size="7" data="204.41 498 0.221831348 91.9795328 20.7453524 0 0"/>
+    <numeric name="formation/initial/d115" size="7" data="234.79 440.62 0.997281135 50.0320535 77.4562955 0 0"/>
+    <numeric name="formation/initial/d116" size="7" data="-137.18 841.67 0.282743339 83.3534919 24.216428 0 0"/>
+    <numeric name="formation/initial/d117" size="7" data="-125.75 819.74 0.655022068 65.9963298 50.6956887 0 0"/>
+    <numeric name="formation/initial/d118" size="7" data="-84.74 818.19 0.74996798 61.097843 56.9148801 0 0"/>
+    <numeric name="formation/initial/d119" size="7" data="-54.85 779.67 0.622558944 79.2160472 56.8596339 0 0"/>
+    <numeric name="formation/initial/d120" size="7" data="-28.69 783.72 0.842994029 60.9284482 68.3845911 0 0"/>
+    <numeric name="formation/initial/d121" size="7" data="6.54 748.71 0.867254105 55.4671678 65.3815027 0 0"/>
+    <numeric name="formation/initial/d122" size="7" data="23.67 759.25 0.566708408 83.6838911 53.2509387 0 0"/>
+    <numeric name="formation/initial/d123" size="7" data="23.67 750.6 0.385019633 72.7809019 29.4940879 0 0"/>
+    <numeric name="formation/initial/d124" size="7" data="51.08 733.01 1.09467051 36.9054837 71.5643464 0 0"/>
+    <numeric name="formation/initial/d125" size="7" data="74.46 727.69 1.28107167 27.4489383 92.075633 0 0"/>
+    <numeric name="formation/initial/d126" size="7" data="90.55 721.89 1.29538337 21.067529 74.5503865 0 0"/>
+    <numeric name="formation/initial/d127" size="7" data="84.8 689.04 1.1709414 31.4035985 74.3065468 0 0"/>
+    <numeric name="formation/initial/d128" size="7" data="102.74 681.88 1.2822934 27.8713189 93.9114007 0 0"/>
+    <numeric name="formation/initial/d129" size="7" data="123.1 672.35 0.76846847 55.8284848 53.9694616 0 0"/>
+    <numeric name="formation/initial/d130" size="7" data="131.08 646.32 1.14458692 38.6508502 85.1263289 0 0"/>
+    <numeric name="formation/initial/d131" size="7" data="131.38 614.81 0.926769833 57.1540012 76.1219826 0 0"/>
+    <numeric name="formation/initial/d132" size="7" data="127.46 606.42 1.19659774 35.6059554 90.6693115 0 0"/>
+    <numeric name="formation/initial/d133" size="7" data="158.72 557.72 0.953996969 46.7253537 65.8949901 0 0"/>
+    <numeric name="formation/initial/d134" size="7" data="164.23 553.84 0.958360292 51.6858828 73.5688631 0 0"/>
+    <numeric name="formation/initial/d135" size="7" data="180.5 534.17 1.22626833 28.9453847 80.6638377 0 0"/>
+    <numeric name="formation/initial/d136" size="7" data="196.12 504.96 0.467922772 69.9993328 35.3745432 0 0"/>
+    <numeric name="formation/initial/d137" size="7" data="207.05 482.63 0.184655835 75.8875614 14.1745554 0 0"/>
+    <numeric name="formation/initial/d138" size="7" data="233.09 433.03 1.2393583 25.2317583 73.3199152 0 0"/>
+    <numeric name="formation/initial/d139" size="7" data="-164.58 840.59 0.444011762 74.1572851 35.2759333 0 0"/>
+    <numeric name="formation/initial/d140" size="7" data="-148.91 814.19 0.313112068 91.2087619 29.5299619 0 0"/>
+    <numeric name="formation/initial/d141" size="7" data="-87.06 784.08 1.15785143 30.623846 69.895609 0 0"/>
+    <numeric name="formation/initial/d142" size="7" data="-65.2 766.35 1.10514248 44.6402884 88.8345712 0 0"/>
+    <numeric name="formation/initial/d143" size="7" data="-28.75 763.24 0.756600231 58.7992889 55.5066052 0 0"/>
+    <numeric name="formation/initial/d144" size="7" data="-36.4 751.89 1.20881504 33.6740145 88.9278857 0 0"/>
+    <numeric name="formation/initial/d145" size="7" data="-5.9 746.26 0.905825882 50.0909723 63.8833851 0 0"/>
+    <numeric name="formation/initial/d146" size="7" data="-0.33 744.65 0.986460093 51.9926233 78.6118924 0 0"/>
+    <numeric name="formation/initial/d147" size="7" data="20.99 720.83 1.02241388 45.5518533 74.5673726 0 0"/>
+    <numeric name="formation/initial/d148" size="7" data="44.08 726.2 0.614181364 66.6218525 46.9791354 0 0"/>
+    <numeric name="formation/initial/d149" size="7" data="51.95 678.57 0.3138102 81.8191553 26.5530832 0 0"/>
+    <numeric name="formation/initial/d150" size="7" data="82.98 673.42 1.16971966 37.2099569 87.7463117 0 0"/>
+    <numeric name="formation/initial/d151" size="7" data="76.46 651.41 0.456752665 70.5785679 34.6830702 0 0"/>
+    <numeric name="formation/initial/d152" size="7" data="90.89 650.36 1.01490896 50.753923 81.6984192 0 0"/>
+    <numeric name="formation/initial/d153" size="7" data="100.69 627.63 1.00984751 43.9742812 69.9924152 0 0"/>
+    <numeric name="formation/initial/d154" size="7" data="91.86 596.51 0.296356907 78.9035573 24.0931246 0 0"/>
+    <numeric name="formation/initial/d155" size="7" data="133.5 561.87 0.63128559 66.2848939 48.4599313 0 0"/>
+    <numeric name="formation/initial/d156" size="7" data="142.95 537.59 1.04789568 48.4563239 84.0642943 0 0"/>
+    <numeric name="formation/initial/d157" size="7" data="159.66 520.98 0.528311165 72.6855921 42.4229926 0 0"/>
+    <numeric name="formation/initial/d158" size="7" data="186.12 510.39 0.786096295 67.8701744 67.9650052 0 0"/>
+    <numeric name="formation/initial/d159" size="7" data="186.41 500.35 0.351334778 74.5967319 27.3428252 0 0"/>
+    <numeric name="formation/initial/d160" size="7" data="188.91 485.67 0.349414916 88.1225682 32.1088318 0 0"/>
+    <numeric name="formation/initial/d161" size="7" data="218.28 428.35 1.22993352 29.1643651 82.2207845 0 0"/>
+    <numeric name="formation/initial/d162" size="7" data="-189.55 835.35 0.396538806 88.2555503 36.9542994 0 0"/>
+    <numeric name="formation/initial/d163" size="7" data="-154.94 818.91 0.363901149 81.2467716 30.9439123 0 0"/>
+    <numeric name="formation/initial/d164" size="7" data="-119.87 809.86 0.296705973 74.7734689 22.8605436 0 0"/>
+    <numeric name="formation/initial/d165" size="7" data="-83.77 764.25 1.08751466 40.5207507 77.2133975 0 0"/>
+    <numeric name="formation/initial/d166" size="7" data="-56.77 751.56 0.788714289 53.5404685 53.8967451 0 0"/>
+    <numeric name="formation/initial/d167" size="7" data="-43 737.77 0.486423263 81.7798129 43.2453732 0 0"/>
+    <numeric name="formation/initial/d168" size="7" data="-24.74 744.26 0.581369174 63.1714343 41.5116609 0 0"/>
+    <numeric name="formation/initial/d169" size="7" data="-1.81 736.29 0.808087444 65.9239997 68.9855251 0 0"/>
+    <numeric name="formation/initial/d170" size="7" data="4.71 680.38 0.907222145 50.9071522 65.1113228 0 0"/>
+    <numeric name="formation/initial/d171" size="7" data="36.12 694.72 1.23604218 27.284996 78.4399866 0 0"/>
+    <numeric name="formation/initial/d172" size="7" data="31.96 666.76 0.188146493 91.7517328 17.4693885 0 0"/>
+    <numeric name="formation/initial/d173" size="7" data="53.62 656.46 0.519409985 84.5020411 48.3164636 0 0"/>
+    <numeric name="formation/initial/d174" size="7" data="83.59 626.59 0.814370629 57.0680291 60.4744785 0 0"/>
+    <numeric name="formation/initial/d175" size="7" data="77.82 612.14 1.24825948 29.7321246 88.9631427 0 0"/>
+    <numeric name="formation/initial/d176" size="7" data="80.61 594.24 1.25227374 28.6012504 86.7360212 0 0"/>
+    <numeric name="formation/initial/d177" size="7" data="93.94 567.38 0.647517152 61.788827 46.7305228 0 0"/>
+    <numeric name="formation/initial/d178" size="7" data="132.95 550.13 0.961152819 46.2068207 66.1620716 0 0"/>
+    <numeric name="formation/initial/d179" size="7" data="130.62 534.62 0.374373125 73.7795257 28.9881785 0 0"/>
+    <numeric name="formation/initial/d180" size="7" data="153.32 510.93 0.804247719 59.0853886 61.3559227 0 0"/>
+    <numeric name="formation/initial/d181" size="7" data="165.77 499.42 0.894481242 56.3644087 70.2285977 0 0"/>
+    <numeric name="formation/initial/d182" size="7" data="183.23 481.66 0.688706923 64.8537508 53.3853071 0 0"/>
+    <numeric name="formation/initial/d183" size="7" data="212.26 452.57 0.705462084 69.5534666 59.2365165 0 0"/>
+    <numeric name="formation/initial/d184" size="7" data="236.54 400.31 0.97075213 49.1609494 71.8515459 0 0"/>
+    <numeric name="formation/initial/d185" size="7" data="-210.68 841.68 0.815417827 64.6967002 68.7025027 0 0"/>
+    <numeric name="formation/initial/d186" size="7" data="-178.37 815.01 0.776147918 55.6407445 54.6207694 0 0"/>
+    <numeric name="formation/initial/d187" size="7" data="-119.01 772.69 1.16186568 32.0886096 74.0460069 0 0"/>
+    <numeric name="formation/initial/d188" size="7" data="-114.22 757.33 0.48031461 81.2088177 42.3106703 0 0"/>
+    <numeric name="formation/initial/d189" size="7" data="-73.1 744.71 1.13690747 38.6686196 83.4569246 0 0"/>
+    <numeric name="formation/initial/d190" size="7" data="-57.61 723.95 1.14528506 34.0259925 75.079536 0 0"/>
+    <numeric name="formation/initial/d191" size="7" data="-46.94 704.16 1.17076686 37.1141543 87.7760192 0 0"/>
+    <numeric name="formation/initial/d192" size="7" data="-34.13 707.73 0.22252948 86.4543433 19.5626206 0 0"/>
+    <numeric name="formation/initial/d193" size="7" data="-12.89 679.47 0.701796892 58.8188926 49.7234177 0 0"/>
+    <numeric name="formation/initial/d194" size="7" data="9.02 662.19 0.386590429 83.4598784 33.9744138 0 0"/>
+    <numeric name="formation/initial/d195" size="7" data="11.19 650.03 0.438426708 83.0995091 38.9620326 0 0"/>
+    <numeric name="formation/initial/d196" size="7" data="51.29 638.26 0.686612528 58.298729 47.784962 0 0"/>
+    <numeric name="formation/initial/d197" size="7" data="48.26 605.91 0.830253125 63.3667861 69.3225563 0 0"/>
+    <numeric name="formation/initial/d198" size="7" data="51.93 586.89 0.848928148 59.2066073 67.2513022 0 0"/>
+    <numeric name="formation/initial/d199" size="7" data="76.21 581.24 0.874235422 59.6480196 71.3129347 0 0"/>
+    <numeric name="formation/initial/d200" size="7" data="78.56 558.66 0.345924258 80.0306633 28.8443726 0 0"/>
+    <numeric name="formation/initial/d201" size="7" data="109.25 553.51 0.600567796 69.8457598 47.8422976 0 0"/>
+    <numeric name="formation/initial/d202" size="7" data="121.83 530.62 0.399505866 75.7546594 31.9844412 0 0"/>
+    <numeric name="formation/initial/d203" size="7" data="131.57 497.1 1.12503924 38.1301202 79.7980422 0 0"/>
+    <numeric name="formation/initial/d204" size="7" data="161.17 489.83 0.881914871 57.8209172 70.2172567 0 0"/>
+    <numeric name="formation/initial/d205" size="7" data="167 459.02 0.867603171 54.9334832 64.7982633 0 0"/>
+    <numeric name="formation/initial/d206" size="7" data="190.21 446.68 1.17443205 32.7269038 78.1978431 0 0"/>
+    <numeric name="formation/initial/d207" size="7" data="207.12 421.27 0.734609082 57.8312951 52.2362537 0 0"/>
+    <numeric name="formation/initial/d208" size="7" data="-217.2 841.99 0.814894228 57.9418048 61.464853 0 0"/>
+    <numeric name="formation/initial/d209" size="7" data="-186.44 808.15 0.420100751 77.7003723 34.7082431 0 0"/>
+    <numeric name="formation/initial/d210" size="7" data="-133.96 771.89 1.03794731 49.9709213 84.7323074 0 0"/>
+    <numeric name="formation/initial/d211" size="7" data="-133.8 761.37 0.807912911 56.5521424 59.1577619 0 0"/>
+    <numeric name="formation/initial/d212" size="7" data="-76.82 739.53 0.844041226 51.5744625 58.0080962 0 0"/>
+    <numeric name="formation/initial/d213" size="7" data="-72.5 715.22 1.02241388 45.8907032 75.1220624 0 0"/>
+    <numeric name="formation/initial/d214" size="7" data="-44.5 699.28 0.971450262 54.7348789 80.1181249 0 0"/>
+    <numeric name="formation/initial/d215" size="7" data="-30.13 678.19 0.722740843 73.064575 64.4377551 0 0"/>
+    <numeric name="formation/initial/d216" size="7" data="-17.52 659.16 0.190764487 82.8002174 15.989775 0 0"/>
+    <numeric name="formation/initial/d217" size="7" data="-8.96 666.93 0.74822265 64.8176073 60.1690235 0 0"/>
+    <numeric name="formation/initial/d218" size="7" data="2.91 634.22 0.315555529 87.4384066 28.545498 0 0"/>
+    <numeric name="formation/initial/d219" size="7" data="20.25 619.16 0.383274304 74.3625524 29.9840491 0 0"/>
+    <numeric name="formation/initial/d220" size="7" data="28.67 597.42 0.279776279 73.7176924 21.1799866 0 0"/>
+    <numeric name="formation/initial/d221" size="7" data="45.27 591.97 0.728674963 56.446701 50.3806068 0 0"/>
+    <numeric name="formation/initial/d222" size="7" data="78.12 564.8 1.03498025 39.1024821 65.8560855 0 0"/>
+    <numeric name="formation/initial/d223" size="7" data="77.65 540.58 0.28815386 72.9048822 21.6092514 0 0"/>
+    <numeric name="formation/initial/d224" size="7" data="106.07 535.39 1.04335783 43.6983817 75.0210893 0 0"/>
+    <numeric name="formation/initial/d225" size="7" data="110.05 528.23 0.613483232 81.4785853 57.3703987 0 0"/>
+    <numeric name="formation/initial/d226" size="7" data="126.29 493.7 1.30079389 20.8825879 75.4535726 0 0"/>
+    <numeric name="formation/initial/d227" size="7" data="157.34 469.74 1.24616509 30.8720715 91.7345044 0 0"/>
+    <numeric name="formation/initial/d228" size="7" data="156.26 460.1 1.04789568 47.2377994 81.9503411 0 0"/>
+    <numeric name="formation/initial/d229" size="7" data="201.41 426.34 0.950157245 46.3150543 64.7876944 0 0"/>
+    <numeric name="formation/initial/d230" size="7" data="214.59 399.4 0.716457658 64.2977013 55.9917245 0 0"/>
+    <numeric name="formation/initial/d231" size="7" data="-242.75 849.68 1.18193697 34.3835878 83.9192766 0 0"/>
+    <numeric name="formation/initial/d232" size="7" data="-191.5 806.81 1.23028259 29.6266008 83.6165571 0 0"/>
+    <numeric name="formation/initial/d233" size="7" data="-169.16 786.96 0.701971425 62.620431 52.9558469 0 0"/>
+    <numeric name="formation/initial/d234" size="7" data="-122.11 744.21 0.991347015 42.6989802 65.2508812 0 0"/>
+    <numeric name="formation/initial/d235" size="7" data="-100.03 707.82 0.985412896 43.8755348 66.1882584 0 0"/>
+    <numeric name="formation/initial/d236" size="7" data="-66.29 698.05 0.458148929 75.4090601 37.1876331 0 0"/>
+    <numeric name="formation/initial/d237" size="7" data="-64.29 683.75 0.475602221 75.8331622 39.056645 0 0"/>
+    <numeric name="formation/initial/d238" size="7" data="-44.56 674.26 0.47612582 87.8822972 45.320594 0 0"/>
+    <numeric name="formation/initial/d239" size="7" data="-49.35 663.36 0.741415866 71.7084004 65.6626089 0 0"/>
+    <numeric name="formation/initial/d240" size="7" data="-33.95 643.51 1.16465821 29.7365088 69.1470386 0 0"/>
+    <numeric name="formation/initial/d241" size="7" data="-7.11 617.19 1.17670098 32.5993109 78.3919315 0 0"/>
+    <numeric name="formation/initial/d242" size="7" data="12.81 588.76 1.1831587 31.3137168 76.6936551 0 0"/>
+    <numeric name="formation/initial/d243" size="7" data="24.6 575.43 1.24319803 27.1734754 79.958769 0 0"/>
+    <numeric name="formation/initial/d244" size="7" data="45.99 583.88 0.70999994 59.857506 51.4492359 0 0"/>
+    <numeric name="formation/initial/d245" size="7" data="68.07 551.76 0.601789526 64.3467198 44.1912123 0 0"/>
+    <numeric name="formation/initial/d246" size="7" data="70.13 540.98 0.335801348 78.4113708 27.3671231 0 0"/>
+    <numeric name="formation/initial/d247" size="7" data="87.74 511.73 0.590793952 74.6036976 50.0371582 0 0"/>
+    <numeric name="formation/initial/d248" size="7" data="117.2 508.21 1.23167885 28.7314086 81.4511084 0 0"/>
+    <numeric name="formation/initial/d249" size="7" data="116.16 472.74 0.969181334 47.0721115 68.5672314 0 0"/>
+    <numeric name="formation/initial/d250" size="7" data="141.93 450.78 0.746128255 71.8314279 66.4002889 0 0"/>
+    <numeric name="formation/initial/d251" size="7" data="171.84 439.08 0.592713814 62.8374472 42.3205959 0 0"/>
+    <numeric name="formation/initial/d252" size="7" data="205.1 397.09 1.01979588 45.1762555 73.5191815 0 0"/>
+    <numeric name="formation/initial/d253" size="7" data="234.93 366.72 1.16361101 36.5215496 84.6800143 0 0"/>
+    <numeric name="formation/initial/d254" size="7" data="-223.73 830.49 1.04196156 48.3892444 82.8082673 0 0"/>
+    <numeric name="formation/initial/d255" size="7" data="-171.97 782.13 0.258657795 89.8676077 23.7776088 0 0"/>
+    <numeric name="formation/initial/d256" size="7" data="-171.77 764.55 0.411199572 87.9884658 38.3680855 0 0"/>
+    <numeric name="formation/initial/d257" size="7" data="-150.47 741.08 0.561821486 68.9723219 43.4173792 0 0"/>
+    <numeric name="formation/initial/d258" size="7" data="-118.24 713.51 1.16029489 31.8656723 73.2161282 0 0"/>
+    <numeric name="formation/initial/d259" size="7" data="-98.39 692.99 0.973544657 56.1922152 82.6222812 0 0"/>
+    <numeric name="formation/initial/d260" size="7" data="-82.74 673.59 1.1397 41.0011173 89.1428224 0 0"/>
+    <numeric name="formation/initial/d261" size="7" data="-66.93 672.47 0.691848515 65.6020971 54.3479618 0 0"/>
+    <numeric name="formation/initial/d262" size="7" data="-57.14 652.73 0.689055989 60.3661202 49.7266089 0 0"/>
+    <numeric name="formation/initial/d263" size="7" data="-35.01 612.1 0.360410491 92.5833167 34.8920202 0 0"/>
+    <numeric name="formation/initial/d264" size="7" data="-22.82 619.74 0.959756556 44.870594 64.058051 0 0"/>
+    <numeric name="formation/initial/d265" size="7" data="-11 580.44 0.684169067 59.19026 48.2743981 0 0"/>
+    <numeric name="formation/initial/d266" size="7" data="11.46 562.96 0.656243799 70.7831567 54.5103689 0 0"/>
+    <numeric name="formation/initial/d267" size="7" data="29 568.43 0.224798408 74.8383949 17.1127889 0 0"/>
+    <numeric name="formation/initial/d268" size="7" data="37.92 567.4 0.375071256 82.7105023 32.5638588 0 0"/>
+    <numeric name="formation/initial/d269" size="7" data="59.88 519.6 0.607200047 78.7659729 54.7233919 0 0"/>
+    <numeric name="formation/initial/d270" size="7" data="72.61 498.94 0.908618409 50.4657335 64.7328057 0 0"/>
+    <numeric name="formation/initial/d271" size="7" data="89.73 487.6 0.692895713 65.9606239 54.761565 0 0"/>
+    <numeric name="formation/initial/d272" size="7" data="119.12 460.55 0.696735437 65.21301 54.5652291 0 0"/>
+    <numeric name="formation/initial/d273" size="7" data="131.32 452.79 0.786096295 66.2308323 66.3233726 0 0"/>
+    <numeric name="formation/initial/d274" size="7" data="147.27 423.55 0.929213294 46.9196118 62.8101109 0 0"/>
+    <numeric name="formation/initial/d275" size="7" data="186.28 391 0.492706448 67.074786 36.0104149 0 0"/>
+    <numeric name="formation/initial/d276" size="7" data="247.39 353.96 0.585383431 80.1827283 53.152329 0 0"/>
+    <numeric name="formation/initial/d277" size="7" data="-222.18 805.74 0.97371919 53.5297014 78.737 0 0"/>
+    <numeric name="formation/initial/d278" size="7" data="-177.74 773.24 0.366170077 71.260401 27.325769 0 0"/>
+    <numeric name="formation/initial/d279" size="7" data="-174.63 756.94 0.66287605 61.1741897 47.7601362 0 0"/>
+    <numeric name="formation/initial/d280" size="7" data="-160.25 737.99 0.783129235 64.6342913 64.3416536 0 0"/>
+    <numeric name="formation/initial/d281" size="7" data="-139.89 712.17 1.29311444 21.5820242 75.7141277 0 0"/>
+    <numeric name="formation/initial/d282" size="7" data="-95.01 663.5 1.23726391 31.24869 90.1899211 0 0"/>
+    <numeric name="formation/initial/d283" size="7" data="-86.39 664.18 0.89081605 56.1184086 69.399472 0 0"/>
+    <numeric name="formation/initial/d284" size="7" data="-79.74 639.3 0.258657795 94.0825687 24.8928237 0 0"/>
+    <numeric name="formation/initial/d285" size="7" data="-58.54 628.58 0.529358362 74.7212734 43.7160864 0 0"/>
+    <numeric name="formation/initial/d286" size="7" data="-54.61 624.28 0.532499955 77.116496 45.4432189 0 0"/>
+    <numeric name="formation/initial/d287" size="7" data="-42.81 605.96 0.660258056 60.9593871 47.3360911 0 0"/>
+    <numeric name="formation/initial/d288" size="7" data="-14.94 560.15 1.12905349 38.1514965 80.6736693 0 0"/>
+    <numeric name="formation/initial/d289" size="7" data="6.49 567.62 0.991347015 45.5517846 69.6104232 0 0"/>
+    <numeric name="formation/initial/d290" size="7" data="4.96 552.43 0.801804258 68.5049652 70.7904643 0 0"/>
+    <numeric name="formation/initial/d291" size="7" data="15.69 537.34 0.750317045 64.0916399 59.7455111 0 0"/>
+    <numeric name="formation/initial/d292" size="7" data="53.32 517.89 0.840899634 65.1256381 72.7879122 0 0"/>
+    <numeric name="formation/initial/d293" size="7" data="63.61 497.21 0.959582023 53.1396526 75.8349347 0 0"/>
+    <numeric name="formation/initial/d294" size="7" data="98.38 468.58 0.355349036 83.7303676 31.0725223 0 0"/>
+    <numeric name="formation/initial/d295" size="7" data="111.44 467.16 0.587826892 69.7339813 46.4716241 0 0"/>
+    <numeric name="formation/initial/d296" size="7" data="139.42 428.78 0.835838179 58.5194315 64.7420191 0 0"/>
+    <numeric name="formation/initial/d297" size="7" data="142.21 412.72 0.41643556 73.4464323 32.4856535 0 0"/>
+    <numeric name="formation/initial/d298" size="7" data="160.26 392.67 0.505272818 85.3166389 47.1945031 0 0"/>
+    <numeric name="formation/initial/d299" size="7" data="217.35 362.04 0.332834288 84.9757494 29.3756721 0 0"/>
+    <numeric name="formation/initial/d300" size="7" data="-249.1 828.54 1.0416125 39.5382053 67.6073422 0 0"/>
+    <numeric name="formation/initial/d301" size="7" data="-189.21 766.38 0.635648914 60.9711041 44.9846347 0 0"/>
+    <numeric name="formation/initial/d302" size="7" data="-160.56 725.89 1.10880767 34.8471062 69.9842239 0 0"/>
+    <numeric name="formation/initial/d303" size="7" data="-159.23 702.12 0.41765729 81.5416599 36.185381 0 0"/>
+    <numeric name="formation/initial/d304" size="7" data="-135.85 676.88 0.376816586 92.4819582 36.5975274 0 0"/>
+    <numeric name="formation/initial/d305" size="7" data="-130.48 670.23 0.327772834 85.8239476 29.1834288 0 0"/>
+    <numeric name="formation/initial/d306" size="7" data="-103.36 654.62 0.636696111 63.4889285 46.9450483 0 0"/>
+    <numeric name="formation/initial/d307" size="7" data="-91.03 625.93 0.671428163 67.7785962 53.8556107 0 0"/>
+    <numeric name="formation/initial/d308" size="7" data="-68.72 627.98 0.438601241 76.3297689 35.8042244 0 0"/>
+    <numeric name="formation/initial/d309" size="7" data="-70.25 590.35 0.183259571 91.3837111 16.9369697 0 0"/>
+    <numeric name="formation/initial/d310" size="7" data="-59.54 535.9 1.21387649 33.9502115 91.0460984 0 0"/>
+    <numeric name="formation/initial/d311" size="7" data="-46.3 544.99 1.15942222 30.5060191 69.9252951 0 0"/>
+    <numeric name="formation/initial/d312" size="7" data="-21.02 540.92 1.28752939 24.2656583 83.3600037 0 0"/>
+    <numeric name="formation/initial/d313" size="7" data="-15.04 525.11 0.694466509 60.9030061 50.724466 0 0"/>
+    <numeric name="formation/initial/d314" size="7" data="-19.64 518.85 1.11421819 35.7905849 72.8644387 0 0"/>
+    <numeric name="formation/initial/d315" size="7" data="38.46 471.97 0.986809159 44.5494588 67.4090922 0 0"/>
+    <numeric name="formation/initial/d316" size="7" data="49.61 481.75 1.30044483 21.3762977 77.1327135 0 0"/>
+    <numeric name="formation/initial/d317" size="7" data="54.25 452.98 0.266162711 94.8385939 25.8559684 0 0"/>
+    <numeric name="formation/initial/d318" size="7" data="78.89 449.35 0.382052573 80.8480436 32.4843153 0 0"/>
+    <numeric name="formation/initial/d319" size="7" data="85.83 423.43 0.325329373 94.4323849 31.8534188 0 0"/>
+    <numeric name="formation/initial/d320" size="7" data="140.67 398.81 0.424464074 89.7317304 40.5531436 0 0"/>
+    <numeric name="formation/initial/d321" size="7" data="151.22 390.36 0.287979327 85.4308384 25.3057672 0 0"/>
+    <numeric name="formation/initial/d322" size="7" data="198.54 351.86 0.337372144 81.7181645 28.6653379 0 0"/>
+    <numeric name="formation/initial/d323" size="7" data="-234.22 810.08 0.950855376 55.5946556 77.8833125 0 0"/>
+    <numeric name="formation/initial/d324" size="7" data="-225.45 784.61 0.194255146 78.7406359 15.4911184 0 0"/>
+    <numeric name="formation/initial/d325" size="7" data="-188.19 751.88 0.335975881 80.8706655 28.2413007 0 0"/>
+    <numeric name="formation/initial/d326" size="7" data="-176.37 687.96 0.226194671 85.3977899 19.6528468 0 0"/>
+    <numeric name="formation/initial/d327" size="7" data="-157.65 680.62 0.534943416 70.8541002 41.9864988 0 0"/>
+    <numeric name="formation/initial/d328" size="7" data="-145 665.12 0.269478837 93.5088874 25.8268868 0 0"/>
+    <numeric name="formation/initial/d329" size="7" data="-118.37 645.73 0.466526509 70.4952247 35.5016646 0 0"/>
+    <numeric name="formation/initial/d330" size="7" data="-122.6 628.32 0.483107137 67.1694099 35.2348248 0 0"/>
+    <numeric name="formation/initial/d331" size="7" data="-86.46 597.21 0.586779695 81.1576728 53.961873 0 0"/>
+    <numeric name="formation/initial/d332" size="7" data="-87.44 542.65 1.10950581 35.2655988 70.9487875 0 0"/>
+    <numeric name="formation/initial/d333" size="7" data="-73.69 538.2 1.02381014 46.5087289 76.373258 0 0"/>
+    <numeric name="formation/initial/d334" size="7" data="-61.31 520.11 0.319046187 77.1782067 25.4943681 0 0"/>
+    <numeric name="formation/initial/d335" size="7" data="-40.4 527.17 1.26937796 26.9503054 86.6873084 0 0"/>
+    <numeric name="formation/initial/d336" size="7" data="-32.85 509.17 1.00897484 47.4661164 75.4040967 0 0"/>
+    <numeric name="formation/initial/d337" size="7" data="-18.18 494.53 1.142318 40.6845042 89.0679376 0 0"/>
+    <numeric name="formation/initial/d338" size="7" data="-15.18 477.72 1.14476146 35.705955 78.6768376 0 0"/>
+    <numeric name="formation/initial/d339" size="7" data="26.58 443.67 0.902335223 56.5362433 71.5873005 0 0"/>
+    <numeric name="formation/initial/d340" size="7" data="45.57 455.35 1.04388143 38.3085676 65.8471415 0 0"/>
+    <numeric name="formation/initial/d341" size="7" data="75.54 427.48 0.416784625 72.1275029 31.9323931 0 0"/>
+    <numeric name="formation/initial/d342" size="7" data="78.28 412.75 0.671428163 62.2510821 49.463551 0 0"/>
+    <numeric name="formation/initial/d343" size="7" data="111.37 414.18 0.223576677 83.6254912 19.0145948 0 0"/>
+    <numeric name="formation/initial/d344" size="7" data="145.06 387.25 0.17959438 76.7553051 13.9349647 0 0"/>
+    <numeric name="formation/initial/d345" size="7" data="189.96 359.65 0.558330828 71.5915456 44.7179907 0 0"/>
+    <numeric name="formation/initial/d346" size="7" data="-231.07 782.99 0.891165116 52.838518 65.3900292 0 0"/>
+    <numeric name="formation/initial/d347" size="7" data="-206.48 757.8 0.492357382 79.071957 42.4157814 0 0"/>
+    <numeric name="formation/initial/d348" size="7" data="-185.96 685.62 0.456403599 79.6568677 39.1097305 0 0"/>
+    <numeric name="formation/initial/d349" size="7" data="-167.54 672.62 0.426907535 78.4089832 35.6669448 0 0"/>
+    <numeric name="formation/initial/d350" size="7" data="-173.81 640.57 0.946666586 43.9754456 61.0632679 0 0"/>
+    <numeric name="formation/initial/d351" size="7" data="-160.16 622.54 0.439299373 86.4775147 40.6379374 0 0"/>
+    <numeric name="formation/initial/d352" size="7" data="-155.39 586.13 0.683121869 61.3892088 49.9608601 0 0"/>
+    <numeric name="formation/initial/d353" size="7" data="-126.6 568 0.930260491 52.8659205 70.9250735 0 0"/>
+    <numeric name="formation/initial/d354" size="7" data="-132.1 562.42 0.377514717 83.6160456 33.1565893 0 0"/>
+    <numeric name="formation/initial/d355" size="7" data="-92.65 540.6 1.17321032 31.8428158 75.8251454 0 0"/>
+    <numeric name="formation/initial/d356" size="7" data="-96.32 527.94 0.601789526 63.2833421 43.4609194 0 0"/>
+    <numeric name="formation/initial/d357" size="7" data="-74.77 529.58 0.873013692 57.6212089 68.7189834 0 0"/>
+    <numeric name="formation/initial/d358" size="7" data="-58.74 509.42 0.23806291 75.5960578 18.3444854 0 0"/>
+    <numeric name="formation/initial/d359" size="7" data="-58.59 480.05 0.989427153 43.790711 66.6396371 0 0"/>
+    <numeric name="formation/initial/d360" size="7" data="-38.46 469.68 0.770039266 60.4027038 58.5751908 0 0"/>
+    <numeric name="formation/initial/d361" size="7" data="-20.73 455.86 0.81681409 59.8704899 63.7555962 0 0"/>
+    <numeric name="formation/initial/d362" size="7" data="2.85 460.86 1.11875605 39.2815848 80.8972311 0 0"/>
+    <numeric name="formation/initial/d363" size="7" data="13.27 429.37 0.523075177 70.7669919 40.8079521 0 0"/>
+    <numeric name="formation/initial/d364" size="7" data="40.87 430.29 0.596553538 74.3142685 50.4660123 0 0"/>
+    <numeric name="formation/initial/d365" size="7" data="55.3 416.17 0.906000415 51.6344061 65.8754742 0 0"/>
+    <numeric name="formation/initial/d366" size="7" data="99.66 400 0.407010782 77.2572734 33.304213 0 0"/>
+    <numeric name="formation/initial/d367" size="7" data="102.45 386.49 0.366868209 92.0573593 35.3743834 0 0"/>
+    <numeric name="formation/initial/d368" size="7" data="158.36 377.96 0.212755636 84.9895177 18.3598579 0 0"/>
+    <numeric name="formation/initial/d369" size="7" data="-227.94 741.56 1.09397238 36.5607307 70.774491 0 0"/>
+    <numeric name="formation/initial/d370" size="7" data="-201.99 695.31 0.354127305 91.3750376 33.7825237 0 0"/>
+    <numeric name="formation/initial/d371" size="7" data="-198.58 670.36 0.626224136 74.0646119 53.574447 0 0"/>
+    <numeric name="formation/initial/d372" size="7" data="-194.38 649.21 0.983493033 41.619818 62.5244181 0 0"/>
+    <numeric name="formation/initial/d373" size="7" data="-190.1 631.08 0.719424718 73.5411213 64.4257431 0 0"/>
+    <numeric name="formation/initial/d374" size="7" data="-174.14 591.16 0.647517152 71.3438824 53.9569545 0 0"/>
+    <numeric name="formation/initial/d375" size="7" data="-152.2 559.27 1.02607907 46.2057798 76.2647678 0 0"/>
+    <numeric name="formation/initial/d376" size="7" data="-137.76 544.49 1.01909775 46.8681117 76.1532436 0 0"/>
+    <numeric name="formation/initial/d377" size="7" data="-133.76 520.9 1.04283423 46.5033758 79.7406555 0 0"/>
+    <numeric name="formation/initial/d378" size="7" data="-121.65 521.01 0.935671012 56.6758853 76.9013974 0 0"/>
+    <numeric name="formation/initial/d379" size="7" data="-106.28 516.28 0.371231532 90.737282 35.3222672 0 0"/>
+    <numeric name="formation/initial/d380" size="7" data="-89.35 523.86 0.773355392 65.6035334 64.0421643 0 0"/>
+    <numeric name="formation/initial/d381" size="7" data="-84.77 483.35 0.947713784 57.8581111 80.5180817 0 0"/>
+    <numeric name="formation/initial/d382" size="7" data="-74.27 465.25 0.63425265 76.2097536 56.0635849 0 0"/>
+    <numeric name="formation/initial/d383" size="7" data="-37.31 440.8 0.91647239 52.950197 69.0309832 0 0"/>
+    <numeric name="formation/initial/d384" size="7" data="-38.26 427.19 0.690626785 77.0769807 63.6956761 0 0"/>
+    <numeric name="formation/initial/d385" size="7" data="-13.09 422.41 1.09501957 40.192051 78.0042405 0 0"/>
+    <numeric name="formation/initial/d386" size="7" data="-8.5 415.08 0.179943446 82.8798455 15.0767641 0 0"/>
+    <numeric name="formation/initial/d387" size="7" data="22.61 427.99 0.429700062 74.445441 34.1152225 0 0"/>
+    <numeric name="formation/initial/d388" size="7" data="47.67 412.62 0.345226126 79.5520515 28.6091366 0 0"/>
+    <numeric name="formation/initial/d389" size="7" data="42.98 401.73 0.206996049 93.7549291 19.6889125 0 0"/>
+    <numeric name="formation/initial/d390" size="7" data="82.08 386.35 0.654673002 67.9971396 52.1948982 0 0"/>
+    <numeric name="formation/initial/d391" size="7" data="122.53 358.32 0.944746724 51.2704622 70.9054984 0 0"/>
+    <numeric name="formation/initial/d392" size="7" data="-224.06 729.91 0.220260552 95.7104417 21.4288997 0 0"/>
+    <numeric name="formation/initial/d393" size="7" data="-209.22 680.94 1.12661003 35.3490369 74.2775416 0 0"/>
+    <numeric name="formation/initial/d394" size="7" data="-208.53 646.92 0.844041226 56.0860652 63.0824967 0 0"/>
+    <numeric name="formation/initial/d395" size="7" data="-200.11 631.25 0.531452757 75.5174847 44.3944761 0 0"/>
+    <numeric name="formation/initial/d396" size="7" data="-182.02 584.58 0.480663676 75.9891835 39.6249163 0 0"/>
+    <numeric name="formation/initial/d397" size="7" data="-183.59 559.99 1.1126474 39.6290666 80.3597976 0 0"/>
+    <numeric name="formation/initial/d398" size="7" data="-173.85 545.79 1.20305545 35.4079691 91.9051458 0 0"/>
+    <numeric name="formation/initial/d399" size="7" data="-159.54 533.73 1.19991386 28.0672017 72.1746894 0 0"/>
+    <numeric name="formation/initial/d400" size="7" data="-148.64 524.04 1.23359872 33.0049796 94.1420678 0 0"/>
+    <numeric name="formation/initial/d401" size="7" data="-135.43 510.04 1.02450827 43.6032391 71.7147296 0 0"/>
+    <numeric name="formation/initial/d402" size="7" data="-119.86 504.43 0.915425193 59.8178638 77.8154591 0 0"/>
+    <numeric name="formation/initial/d403" size="7" data="-112.44 469.24 0.184306769 98.1588937 18.299019 0 0"/>
+    <numeric name="formation/initial/d404" size="7" data="-90.99 471.27 0.88959432 49.420992 60.9645466 0 0"/>
+    <numeric name="formation/initial/d405" size="7" data="-75.68 440.58 1.00845124 47.2390056 74.9562296 0 0"/>
+    <numeric name="formation/initial/d406" size="7" data="-59.34 438.29 0.428827397 88.4807747 40.4536354 0 0"/>
+    <numeric name="formation/initial/d407" size="7" data="-56.73 419.65 0.927293432 49.542118 66.0559115 0 0"/>
+    <numeric name="formation/initial/d408" size="7" data="-43.86 418.01 0.67422069 60.3628374 48.238789 0 0"/>
+    <numeric name="formation/initial/d409" size="7" data="-38.31 403.3 0.757996494 71.6991885 67.8737009 0 0"/>
+    <numeric name="formation/initial/d410" size="7" data="3.46 408.55 0.564264947 83.7208097 52.9874742 0 0"/>
+    <numeric name="formation/initial/d411" size="7" data="22.56 393.66 0.615054028 66.4991559 46.9795558 0 0"/>
+    <numeric name="formation/initial/d412" size="7" data="34.39 381.89 0.815243294 58.4963267 62.0965044 0 0"/>
+    <numeric name="formation/initial/d413" size="7" data="60.83 365.37 0.991521548 43.6291486 66.6977315 0 0"/>
+    <numeric name="formation/initial/d414" size="7" data="89.29 366.05 1.03829637 43.0012361 72.9724859 0 0"/>
+    <numeric name="formation/initial/d415" size="7" data="-242.27 716.69 0.518711854 78.3523271 44.7276339 0 0"/>
+    <numeric name="formation/initial/d416" size="7" data="-222.45 660.61 0.706509281 74.7245485 63.7756964 0 0"/>
+    <numeric name="formation/initial/d417" size="7" data="-220.71 621.26 1.26274571 30.2746789 95.1497048 0 0"/>
+    <numeric name="formation/initial/d418" size="7" data="-203.12 617.64 0.979304243 42.52817 63.3124605 0 0"/>
+    <numeric name="formation/initial/d419" size="7" data="-201.61 555.39 1.25855692 25.3094276 78.4062815 0 0"/>
+    <numeric name="formation/initial/d420" size="7" data="-187.78 539.98 0.99937553 43.0228415 66.9121634 0 0"/>
+    <numeric name="formation/initial/d421" size="7" data="-184.26 504.14 0.758171027 64.0851285 60.6870983 0 0"/>
+    <numeric name="formation/initial/d422" size="7" data="-175.66 510.96 0.363726616 90.8876655 34.5976121 0 0"/>
+    <numeric name="formation/initial/d423" size="7" data="-175.36 464.29 1.26396744 28.2434935 89.1427236 0 0"/>
+    <numeric name="formation/initial/d424" size="7" data="-164.07 469.48 0.41643556 85.5274605 37.829141 0 0"/>
+    <numeric name="formation/initial/d425" size="7" data="-147.15 472.27 1.1990412 33.2229575 85.2124797 0 0"/>
+    <numeric name="formation/initial/d426" size="7" data="-161.54 446.02 0.746477321 71.8669723 66.4796833 0 0"/>
+    <numeric name="formation/initial/d427" size="7" data="-128.35 436.86 1.12311937 40.6770365 84.7097374 0 0"/>
+    <numeric name="formation/initial/d428" size="7" data="-114.97 419.02 1.10147729 41.7905846 82.4093868 0 0"/>
+    <numeric name="formation/initial/d429" size="7" data="-90.75 425.85 1.11491633 40.2170763 82.0207856 0 0"/>
+    <numeric name="formation/initial/d430" size="7" data="-98.56 400.85 1.05801859 45.3166862 80.4898431 0 0"/>
+    <numeric name="formation/initial/d431" size="7" data="-68.57 394.39 1.28857659 24.2953157 83.7887536 0 0"/>
+    <numeric name="formation/initial/d432" size="7" data="-61.68 389.72 0.970228531 50.2609727 73.3768235 0 0"/>
+    <numeric name="formation/initial/d433" size="7" data="-22.39 396.26 0.656592865 77.8215274 59.9739308 0 0"/>
+    <numeric name="formation/initial/d434" size="7" data="10.74 391.92 0.507890812 66.4940662 37.0101225 0 0"/>
+    <numeric name="formation/initial/d435" size="7" data="18.47 386.59 0.191288086 76.3613048 14.787817 0 0"/>
+    <numeric name="formation/initial/d436" size="7" data="27.75 366.59 0.523075177 74.6566209 43.0509158 0 0"/>
+    <numeric name="formation/initial/d437" size="7" data="83.29 358.67 0.267209908 75.5791093 20.6902836 0 0"/>
+    <numeric name="formation/initial/d438" size="7" data="-224.46 674.42 0.78819069 53.0962447 53.3936213 0 0"/>
+    <numeric name="formation/initial/d439" size="7" data="-231.33 629.82 1.11596352 34.8506306 71.2648753 0 0"/>
+    <numeric name="formation/initial/d440" size="7" data="-217.41 594.72 1.25541533 28.2417705 86.5592566 0 0"/>
+    <numeric name="formation/initial/d441" size="7" data="-213.52 574.1 1.26518917 26.7355081 84.7426233 0 0"/>
+    <numeric name="formation/initial/d442" size="7" data="-217.5 538.55 0.258832328 87.5820692 23.1892467 0 0"/>
+    <numeric name="formation/initial/d443" size="7" data="-198.25 526.04 0.4134685 73.3501919 32.1832154 0 0"/>
+    <numeric name="formation/initial/d444" size="7" data="-206.84 493.48 0.978780645 55.5802665 82.6498275 0 0"/>
+    <numeric name="formation/initial/d445" size="7" data="-188.81 484.3 1.20096106 27.9301566 72.0455359 0 0"/>
+    <numeric name="formation/initial/d446" size="7" data="-185.83 452.84 0.45343654 72.7158238 35.4344616 0 0"/>
+    <numeric name="formation/initial/d447" size="7" data="-171.02 454.3 0.77562432 62.3450871 61.1381429 0 0"/>
+    <numeric name="formation/initial/d448" size="7" data="-177.43 436.1 0.521853446 76.1395415 43.7821782 0 0"/>
+    <numeric name="formation/initial/d449" size="7" data="-158.06 440.67 0.833220185 50.5044488 55.5815675 0 0"/>
+    <numeric name="formation/initial/d450" size="7" data="-155.99 402.55 1.06953777 36.8037659 67.1677818 0 0"/>
+    <numeric name="formation/initial/d451" size="7" data="-140 413.12 0.662701517 68.7741714 53.6743044 0 0"/>
+    <numeric name="formation/initial/d452" size="7" data="-121.24 413.33 0.543320996 64.5506969 38.9855823 0 0"/>
+    <numeric name="formation/initial/d453" size="7" data="-119.29 397.35 0.752062375 62.0739291 58.0674377 0 0"/>
+    <numeric name="formation/initial/d454" size="7" data="-88.87 377.43 0.834790981 64.6627573 71.3881658 0 0"/>
+    <numeric name="formation/initial/d455" size="7" data="-65.76 381.09 0.254469005 84.6145005 22.0088893 0 0"/>
+    <numeric name="formation/initial/d456" size="7" data="-80.59 365.91 0.881216739 60.834676 73.7721261 0 0"/>
+    <numeric name="formation/initial/d457" size="7" data="-44.58 379.85 0.900240828 49.3594941 62.2315454 0 0"/>
+    <numeric name="formation/initial/d458" size="7" data="-17.34 361.17 0.418006356 81.2731318 36.1001792 0 0"/>
+    <numeric name="formation/initial/d459" size="7" data="-8.11 366.38 1.26100038 28.3737203 88.6394771 0 0"/>
+    <numeric name="formation/initial/d460" size="7" data="57.81 354.42 0.760265422 57.6461565 54.8190035 0 0"/>
+    <numeric name="formation/initial/d461" size="7" data="-244.54 646.64 0.915948791 54.015609 70.343657 0 0"/>
+    <numeric name="formation/initial/d462" size="7" data="-229.36 585.1 1.01438536 43.3604545 69.7157155 0 0"/>
+    <numeric name="formation/initial/d463" size="7" data="-235.23 553.71 0.994837674 49.6547408 76.4615957 0 0"/>
+    <numeric name="formation/initial/d464" size="7" data="-230.2 528.73 1.08367493 45.0998985 85.1429483 0 0"/>
+    <numeric name="formation/initial/d465" size="7" data="-226.3 487.78 0.643502895 66.7199106 50.0401192 0 0"/>
+    <numeric name="formation/initial/d466" size="7" data="-221.94 463.03 1.21387649 29.0412841 77.8815653 0 0"/>
+    <numeric name="formation/initial/d467" size="7" data="-233.8 436.3 0.226543737 89.7954319 20.6978964 0 0"/>
+    <numeric name="formation/initial/d468" size="7" data="-200.34 463.37 1.25977865 25.3482696 78.8560342 0 0"/>
+    <numeric name="formation/initial/d469" size="7" data="-197.59 455.65 0.670380966 65.1080805 51.6225334 0 0"/>
+    <numeric name="formation/initial/d470" size="7" data="-191.53 439.24 0.831649389 53.535578 58.7317869 0 0"/>
+    <numeric name="formation/initial/d471" size="7" data="-210.65 416.72 0.424987673 83.9709085 38.0025713 0 0"/>
+    <numeric name="formation/initial/d472" size="7" data="-173.19 423.23 0.618893753 62.4248685 44.4615046 0 0"/>
+    <numeric name="formation/initial/d473" size="7" data="-194.33 391.25 0.922231977 55.8981286 73.7499208 0 0"/>
+    <numeric name="formation/initial/d474" size="7" data="-171.09 391.84 1.14004907 31.4916149 68.5306836 0 0"/>
+    <numeric name="formation/initial/d475" size="7" data="-138.54 390.24 0.740892267 60.7116655 55.5346025 0 0"/>
+    <numeric name="formation/initial/d476" size="7" data="-115.19 382.29 0.883136602 62.8065843 76.4619871 0 0"/>
+    <numeric name="formation/initial/d477" size="7" data="-106.86 369.41 1.00426245 46.5972212 73.2557942 0 0"/>
+    <numeric name="formation/initial/d478" size="7" data="-114.59 353.99 0.685739863 61.1730668 50.0517482 0 0"/>
+    <numeric name="formation/initial/d479" size="7" data="-87.03 354.16 1.20305545 29.1597154 75.6871396 0 0"/>
+    <numeric name="formation/initial/d480" size="7" data="-78.49 355.89 0.441742834 82.8252082 39.1689838 0 0"/>
+    <numeric name="formation/initial/d481" size="7" data="-38.93 362.41 0.667413906 74.827437 58.9680216 0 0"/>
+    <numeric name="formation/initial/d482" size="7" data="-42.18 350.9 0.370707933 73.8013907 28.6849635 0 0"/>
+    <numeric name="formation/initial/d483" size="7" data="33.21 352.87 0.443837229 82.5443069 39.2478967 0 0"/>
+    <numeric name="formation/initial/d484" size="7" data="-249.66 536.85 0.863588914 59.6826766 69.8300631 0 0"/>
+    <numeric name="formation/initial/d485" size="7" data="-249.11 517.64 0.215897228 81.2391735 17.8170029 0 0"/>
+    <numeric name="formation/initial/d486" size="7" data="-249.58 480.73 0.960803753 48.4640722 69.3425822 0 0"/>
+    <numeric name="formation/initial/d487" size="7" data="-247.59 469.7 1.09816117 40.7343505 79.6704656 0 0"/>
+    <numeric name="formation/initial/d488" size="7" data="-234.48 453.11 1.2276646 31.6520782 88.5956678 0 0"/>
+    <numeric name="formation/initial/d489" size="7" data="-236.52 440.85 1.08925999 41.5854624 79.5794786 0 0"/>
+    <numeric name="formation/initial/d490" size="7" data="-245.01 416.66 1.21614542 29.8229478 80.5354964 0 0"/>
+    <numeric name="formation/initial/d491" size="7" data="-234.11 418.87 0.765152344 55.8268278 53.6108692 0 0"/>
+    <numeric name="formation/initial/d492" size="7" data="-234.29 412.15 0.351160246 73.0615852 26.7656658 0 0"/>
+    <numeric name="formation/initial/d493" size="7" data="-241.68 390.75 0.495673508 71.2339414 38.5160485 0 0"/>
+    <numeric name="formation/initial/d494" size="7" data="-245.65 369.99 0.671777229 59.6351926 47.4189826 0 0"/>
+    <numeric name="formation/initial/d495" size="7" data="-228.78 358.29 0.214675498 93.7572933 20.4423959 0 0"/>
+    <numeric name="formation/initial/d496" size="7" data="-199.49 379.14 0.984191165 52.9015228 79.5930511 0 0"/>
+    <numeric name="formation/initial/d497" size="7" data="-187.86 382.76 0.902858822 50.2245543 63.6638221 0 0"/>
+    <numeric name="formation/initial/d498" size="7" data="-176.5 368 1.03498025 46.9546322 79.0806134 0 0"/>
+    <numeric name="formation/initial/d499" size="7" data="-160.85 370.35 0.308050613 77.2728048 24.586617 0 0"/>
+    <numeric name="formation/initial/d500" size="7" data="-127.36 360.43 0.967436004 43.2879129 62.8197477 0 0"/>
     <!-- The barrier filter that keeps the drones apart (flight/safety.h). -->
-    <text name="formation/safety_filter" data="off"/>
+    <text name="formation/safety_filter" data="on"/>
     <!-- The command that wrote this file. -->
-    <text name="generator/command" data="build/formation generate --n 500 --shape grid --radius 10 --topology knn:4 --chords 0 --informed 1,21,41,61,81,101,121,141,161,181,201,221,241,261,281,301,321,341,361,381,401,421,441,461,481 --seed 500 --start 0,600 --spread 150 --assign index --target-speed 50 --target-heading 45 --gains 1.5,6,5,10 --delay random:0.05:0.5:1 --delay-rate-bound 0.5 --safety-filter off --name swarm500 --out models/swarm500.xml"/>
+    <text name="generator/command" data="build/formation generate --n 500 --shape grid --radius 20 --topology knn:4 --chords 0 --informed 1,21,41,61,81,101,121,141,161,181,201,221,241,261,281,301,321,341,361,381,401,421,441,461,481 --seed 500 --start 0,600 --spread 250 --assign optimal --target-speed 50 --target-heading 45 --gains 1.5,6,5,10 --delay random:0.05:0.5:1 --delay-rate-bound 0.5 --safety-filter on --name swarm500 --out models/swarm500.xml"/>
   </custom>
 
   <worldbody>
     <light name="sun" directional="true" pos="0 0 100" dir="-0.3 -0.2 -1" castshadow="true"/>
-    <geom name="ground" type="plane" pos="1060 1657 0" size="3000 3000 1" material="ground"
+    <geom name="ground" type="plane" pos="1059 1659 0" size="3000 3000 1" material="ground"
           contype="0" conaffinity="0"/>
     <!-- Drones fly at 10 m; the slide joints carry x, y from the keyframe. -->
     <body name="d1" pos="0 0 10" childclass="drone">

@@ -18,6 +18,7 @@ inline constexpr double kDefaultDivergenceSpeedFactor = 5.0;
 // Safety (fleet/safety_spec.h, flight/safety.h).
 inline constexpr double kDefaultSafetyMargin = 0.5;    // formation/safety_margin [m]
 inline constexpr double kDefaultSafetyRate = 4.0;      // formation/safety_rate lambda [1/s]
+inline constexpr double kDefaultSafetyBuffer = 0.15;   // formation/safety_buffer [m]
 inline constexpr double kDefaultSensingRange = 60.0;   // formation/sensing_range [m]
 inline constexpr const char* kDefaultSensingDelay = "none";  // formation/sensing_delay
 

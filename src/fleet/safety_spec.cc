@@ -170,6 +170,11 @@ SafetySpec ReadSafetySpec(const mjModel* m, const CustomFields& fields,
   spec.obstacles = ReadObstacles(m, fields);
   spec.filter = Choice(fields, "formation/safety_filter", "on", "off", false);
   spec.rate = PositiveScalar(fields, "formation/safety_rate", kDefaultSafetyRate, "a rate > 0 1/s");
+  spec.buffer = fields.Scalar("formation/safety_buffer", kDefaultSafetyBuffer);
+  if (!(spec.buffer >= 0 && std::isfinite(spec.buffer))) {
+    fields.Fail("formation/safety_buffer",
+                "expected a distance >= 0 m, got " + FormatNumber(spec.buffer));
+  }
   spec.sensing_range =
       PositiveScalar(fields, "formation/sensing_range", kDefaultSensingRange, "a distance > 0 m");
   spec.sensing_delay =

@@ -40,8 +40,11 @@ struct SafetySpec {
   std::vector<Obstacle> obstacles;
   // The barrier filter (flight/safety.h): off by default, so that a file without safety fields
   // flies the protocol unchanged.
-  bool filter = false;                          // formation/safety_filter on|off
-  double rate = kDefaultSafetyRate;             // lambda [1/s]
+  bool filter = false;               // formation/safety_filter on|off
+  double rate = kDefaultSafetyRate;  // lambda [1/s]
+  // [m] the filter keeps D + buffer: what its barrier does not model (the side slip, a fallback
+  // step's unkept half) comes out of the buffer, not out of D.
+  double buffer = kDefaultSafetyBuffer;
   double max_jerk = 0;                          // j_max [m/s^3]
   double sensing_range = kDefaultSensingRange;  // [m]
   DelayLaw sensing_delay;                       // sigma(t) of the range sensor

@@ -124,14 +124,19 @@ std::string Numbers(const mjtNum* v, int n) {
   char buffer[32];
   for (int i = 0; i < n; ++i) {
     std::snprintf(buffer, sizeof buffer, "%.17g", v[i]);  // round-trips every double
-    text += (i ? " " : "") + std::string(buffer);
+    if (i > 0) text += ' ';
+    text += buffer;
   }
   return text;
 }
 
 std::string Name(const mjModel* m, mjtObj type, int id) {
   const char* name = mj_id2name(m, type, id);
-  return name && *name ? "'" + std::string(name) + "'" : "#" + std::to_string(id);
+  if (name == nullptr || *name == '\0') return std::string("#").append(std::to_string(id));
+  std::string quoted = "'";
+  quoted += name;
+  quoted += '\'';
+  return quoted;
 }
 
 const char* Bool(int flag) { return flag ? "true" : "false"; }

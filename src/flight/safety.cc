@@ -11,9 +11,6 @@ namespace {
 // (at 0.25 j_max the nudges of a crowd of twenty drones drove it to chaos).
 constexpr double kNudge = 0.02;
 constexpr double kMinRange = 1e-6;  // [m]: two centres closer than this share a direction
-// [m] added to every barrier's distance: the jerk MuJoCo realises differs from u by the side slip
-// the model of flight/actuation.h leaves out (swarm100 dipped 1.4 mm inside D without it).
-constexpr double kTrackingAllowance = 0.01;
 
 Eigen::Vector2d Left(const Eigen::Vector2d& x) { return {-x.y(), x.x()}; }
 
@@ -79,7 +76,7 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
     const PublishedState& other = sensed_[j];
     const Eigen::Vector2d p = self.position - other.position;
     if (add(p, self.velocity - other.velocity, self.acceleration - other.acceleration,
-            spec_.Distance(i, j) + kTrackingAllowance + inflation_, 0.5) &&
+            spec_.Distance(i, j) + spec_.buffer + inflation_, 0.5) &&
         p.squaredNorm() > 0) {
       *nudge += Left(p.normalized());
     }
@@ -87,8 +84,7 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
   for (const Obstacle& o : spec_.obstacles) {
     const Eigen::Vector2d p = self.position - o.centre;
     if (p.squaredNorm() >= spec_.sensing_range * spec_.sensing_range) continue;
-    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o) + kTrackingAllowance,
-        1.0);
+    add(p, self.velocity, self.acceleration, spec_.ObstacleDistance(i, o) + spec_.buffer, 1.0);
   }
 }
 

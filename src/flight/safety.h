@@ -46,11 +46,12 @@
 // flight/barrier_qp.h: minimise |u - q'_i|^2 over the constraints and the box, where q'_i = q_i +
 // 0.02 j_max n / max(1, |n|), n the sum of R(+90 deg) e over the violated pairs: a deterministic
 // nudge to each drone's right that breaks the symmetric head-on deadlock (two drones braking to a
-// stand-off on one line). Every barrier's D carries 1 cm more (the side slip the model leaves out
-// makes the realised jerk differ from u). No solution (pressed from two sides): the fallback
-// brakes and aligns, u_i = -3 lambda xi_i'' - 3 lambda^2 (xi_i' - mean velocity of the sensed
-// drones), clipped to the box, which takes out the closing speeds that made the QP infeasible;
-// the steps that needed it are counted.
+// stand-off on one line). Every barrier keeps D + formation/safety_buffer (15 cm): the side slip
+// the model leaves out makes the realised jerk differ from u, and a fallback step leaves its half
+// of some pairs unkept; both come out of the buffer, not out of D. No solution (pressed from two
+// sides): the fallback brakes and aligns, u_i = -3 lambda xi_i'' - 3 lambda^2 (xi_i' - mean
+// velocity of the sensed drones), clipped to the box, which takes out the closing speeds that made
+// the QP infeasible; the steps that needed it are counted.
 //
 // What this guarantees (docs/safety.md): with fresh data (no sensing delay), safety while the QP
 // is feasible, under the stated bounds (each drone's jerk at most j_max, the realised jerk the

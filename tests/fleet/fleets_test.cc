@@ -310,5 +310,55 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FleetsCliTest, ::testing::ValuesIn(kFleets),
                            return info.param.file.substr(0, info.param.file.find('.'));
                          });
 
+// Every shipped fleet, flown 120 s as shipped (its own delay law, network and safety filter), has
+// no collision, no pair ever inside its safety distance (the clearance r_i + r_j less the centre
+// distance never below formation/safety_margin), no drone inside an obstacle's, and forms.
+class ShippedSafetyTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedSafetyTest, KeepsItsSafetyDistanceAndForms) {
+  const Fleet fleet = LoadFleet(ModelPath(GetParam()));
+  SimulationOptions options;
+  options.duration_s = 120;
+  options.telemetry_rate_hz = 1;
+  const RunSummary s = Simulate(fleet, options).summary;
+  const SafetySummary& safety = s.safety;
+  EXPECT_FALSE(s.diverged) << s.divergence_reason;
+  EXPECT_EQ(safety.collisions, 0);
+  EXPECT_GE(safety.closest_clearance_m, fleet.safety.margin)
+      << "closest pass " << safety.closest_distance_m << " m at " << safety.closest_time_s
+      << " s, safety distance " << safety.closest_safety_distance_m << " m";
+  if (safety.has_obstacles) {
+    EXPECT_EQ(safety.obstacle_collisions, 0);
+    EXPECT_GE(safety.obstacle_clearance_m, fleet.safety.margin);
+  }
+  EXPECT_LE(s.final.formation_error_m, 0.1);
+  EXPECT_TRUE(Converged(s));
+  std::printf("%s: filter %s, closest pass %.3f m (safety distance %.3f m), %lld fallback steps\n",
+              GetParam().c_str(), fleet.safety.filter ? "on" : "off", safety.closest_distance_m,
+              safety.closest_safety_distance_m,
+              static_cast<long long>(safety.filter_fallback_steps));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ShippedSafetyTest,
+                         ::testing::Values("pentagon5.xml", "pentagon5_lossy.xml",
+                                           "pentagon5_pillars.xml", "hexagon6.xml", "line4.xml",
+                                           "ring20.xml", "swarm100.xml", "swarm500.xml"),
+                         [](const auto& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
+
+// Twin: the same check fails on a shipped fleet flown with its filter turned off.
+TEST(ShippedSafetyTwinTest, Ring20WithoutItsFilterCollides) {
+  const Fleet fleet = LoadFleet(ModelPath("ring20.xml"));
+  ASSERT_TRUE(fleet.safety.filter);
+  SimulationOptions options;
+  options.duration_s = 120;
+  options.telemetry_rate_hz = 1;
+  options.safety_filter = false;
+  const RunSummary s = Simulate(fleet, options).summary;
+  EXPECT_GT(s.safety.collisions, 0);
+  EXPECT_LT(s.safety.closest_clearance_m, fleet.safety.margin);
+}
+
 }  // namespace
 }  // namespace formation

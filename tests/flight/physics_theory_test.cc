@@ -150,13 +150,27 @@ TEST(PhysicsTheoryTest, NetworkAboveTheExactMarginDiverges) {
   EXPECT_LT(s.end_time_s, 60.0);
 }
 
+// Both ways, as the random-delay test below: near the margin the filter's barriers slow the
+// transient (0.52 m left at 60 s), so the filtered flight gets 120 s.
 TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
   const Fleet fleet = LoadFleet(kSwarm100);
-  const RunSummary s = FlyWithConstantDelay(fleet, 0.9 * ExactFleetMargin(fleet));
-  EXPECT_FALSE(s.diverged) << s.divergence_reason;
-  EXPECT_TRUE(s.settle_time_s.has_value());
-  EXPECT_LE(s.final.formation_error_m, 0.1);
-  EXPECT_LE(s.final_velocity_error_mps, 0.05);
+  const double margin = ExactFleetMargin(fleet);
+  char spec[64];
+  std::snprintf(spec, sizeof spec, "const:%.6f", 0.9 * margin);
+  for (bool filter : {false, true}) {
+    SimulationOptions options;
+    options.duration_s = filter ? 120 : 60;
+    options.delay = ParseDelayLaw(spec, "test");
+    options.safety_filter = filter;
+    const RunSummary s = Simulate(fleet, options).summary;
+    EXPECT_FALSE(s.diverged) << s.divergence_reason;
+    EXPECT_TRUE(s.settle_time_s.has_value()) << filter;
+    EXPECT_LE(s.final.formation_error_m, 0.1) << filter;
+    EXPECT_LE(s.final_velocity_error_mps, 0.05) << filter;
+    if (filter) {
+      EXPECT_EQ(s.safety.collisions, 0);
+    }
+  }
 }
 
 // Twin. At 1.15 x the margin the crossing mode grows slowly (its real part is small), so after
@@ -191,7 +205,9 @@ TEST(PhysicsTheoryTest, SwarmFormsUnderARandomDelayPeakingAtTheSmallGainBound) {
     EXPECT_TRUE(s.settle_time_s.has_value()) << filter;
     EXPECT_LE(s.final.formation_error_m, 0.1) << filter;
     EXPECT_LE(s.final_velocity_error_mps, 0.05) << filter;
-    if (filter) EXPECT_EQ(s.safety.collisions, 0);
+    if (filter) {
+      EXPECT_EQ(s.safety.collisions, 0);
+    }
   }
 }
 

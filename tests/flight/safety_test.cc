@@ -360,6 +360,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadField{R"(<numeric name="formation/safety_margin" data="-1"/>)", "",
                  "'formation/safety_margin': expected a distance >= 0 m, got -1"},
+        BadField{R"(<numeric name="formation/safety_buffer" data="-0.1"/>)", "",
+                 "'formation/safety_buffer': expected a distance >= 0 m, got -0.1"},
         BadField{R"(<numeric name="formation/collision_radius" data="0"/>)", "",
                  "'formation/collision_radius': expected radii > 0 m"},
         BadField{R"(<numeric name="formation/collision_radius" data="1 2 3"/>)", "",
