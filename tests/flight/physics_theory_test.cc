@@ -150,17 +150,13 @@ TEST(PhysicsTheoryTest, NetworkAboveTheExactMarginDiverges) {
   EXPECT_LT(s.end_time_s, 60.0);
 }
 
-// Both ways, as the random-delay test below: near the margin the filter's barriers slow the
-// transient (0.52 m left at 60 s), so the filtered flight gets 120 s.
-TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
-  const Fleet fleet = LoadFleet(kSwarm100);
-  const double margin = ExactFleetMargin(fleet);
-  char spec[64];
-  std::snprintf(spec, sizeof spec, "const:%.6f", 0.9 * margin);
+// The swarm under `delay` forms without the filter in 60 s and with it (no collision) in 120 s:
+// the filter's barriers slow the transient near the delay bounds.
+void ExpectFormsBothWays(const Fleet& fleet, const std::string& delay) {
   for (bool filter : {false, true}) {
     SimulationOptions options;
     options.duration_s = filter ? 120 : 60;
-    options.delay = ParseDelayLaw(spec, "test");
+    options.delay = ParseDelayLaw(delay, "test");
     options.safety_filter = filter;
     const RunSummary s = Simulate(fleet, options).summary;
     EXPECT_FALSE(s.diverged) << s.divergence_reason;
@@ -171,6 +167,16 @@ TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
       EXPECT_EQ(s.safety.collisions, 0);
     }
   }
+}
+
+// Both ways, as the random-delay test below: near the margin the filter's barriers slow the
+// transient (0.52 m left at 60 s), so the filtered flight gets 120 s.
+TEST(PhysicsTheoryTest, SwarmFormsBelowTheExactMargin) {
+  const Fleet fleet = LoadFleet(kSwarm100);
+  const double margin = ExactFleetMargin(fleet);
+  char spec[64];
+  std::snprintf(spec, sizeof spec, "const:%.6f", 0.9 * margin);
+  ExpectFormsBothWays(fleet, spec);
 }
 
 // Twin. At 1.15 x the margin the crossing mode grows slowly (its real part is small), so after
@@ -195,20 +201,7 @@ TEST(PhysicsTheoryTest, SwarmFormsUnderARandomDelayPeakingAtTheSmallGainBound) {
   char spec[64];
   // Rounded down: the peak never exceeds the certified bound.
   std::snprintf(spec, sizeof spec, "random:%.6f:0.5:1", std::floor(bound.t_max_s * 1e6) / 1e6);
-  for (bool filter : {false, true}) {
-    SimulationOptions options;
-    options.duration_s = filter ? 120 : 60;
-    options.delay = ParseDelayLaw(spec, "test");
-    options.safety_filter = filter;
-    const RunSummary s = Simulate(fleet, options).summary;
-    EXPECT_FALSE(s.diverged) << s.divergence_reason;
-    EXPECT_TRUE(s.settle_time_s.has_value()) << filter;
-    EXPECT_LE(s.final.formation_error_m, 0.1) << filter;
-    EXPECT_LE(s.final_velocity_error_mps, 0.05) << filter;
-    if (filter) {
-      EXPECT_EQ(s.safety.collisions, 0);
-    }
-  }
+  ExpectFormsBothWays(fleet, spec);
 }
 
 }  // namespace
