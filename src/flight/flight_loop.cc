@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "flight/actuate.h"
@@ -19,54 +20,82 @@
 
 namespace formation {
 
+struct Flight::Stages {
+  std::unique_ptr<Communication> communicate;
+  std::optional<SafetyFilter> safety;
+  std::unique_ptr<Physics> physics;
+  std::vector<std::unique_ptr<Monitor>> monitors;
+  std::optional<Recorder> record;
+};
+
+Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink,
+               RunSummary& summary)
+    : fleet_(fleet),
+      summary_(summary),
+      steps_(std::lround(options.duration_s / fleet.model->opt.timestep)),
+      frame_(fleet.size()),
+      stages_(std::make_unique<Stages>()) {
+  const double dt = fleet.model->opt.timestep;
+  const long stride = std::lround(1.0 / (options.telemetry_rate_hz * dt));
+  Stages& s = *stages_;
+  s.communicate = MakeCommunication(fleet, EffectiveNetwork(fleet, options),
+                                    options.delay.value_or(fleet.delay), steps_ * dt,
+                                    options.delay ? "--delay" : fleet.source + ": formation/delay");
+  s.safety.emplace(fleet, options.safety_filter.value_or(fleet.safety.filter));
+  if (FliesIslands(fleet, options)) {
+    s.physics = std::make_unique<IslandPhysics>(fleet, options.threads);
+  } else {
+    s.physics = std::make_unique<SingleModelPhysics>(fleet);
+  }
+  s.monitors.push_back(std::make_unique<FiniteCheck>());
+  s.monitors.push_back(std::make_unique<SideslipMonitor>());
+  s.monitors.push_back(std::make_unique<StepErrorMonitor>(fleet));
+  s.monitors.push_back(std::make_unique<DivergenceMonitor>(fleet));
+  s.monitors.push_back(std::make_unique<FinalMetricsMonitor>(fleet));
+  s.monitors.push_back(std::make_unique<SettleMonitor>(dt));
+  s.monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
+  s.record.emplace(fleet, stride, s.communicate->packets(), sink);
+  s.physics->Reset();
+}
+
+Flight::~Flight() = default;
+
+std::span<const DroneSlot> Flight::slots() const { return stages_->physics->slots(); }
+
+bool Flight::Step() {
+  Stages& s = *stages_;
+  const std::span<const DroneSlot> slots = s.physics->slots();
+  FlightFrame& frame = frame_;
+  frame.step = k_;
+  frame.t = k_ * fleet_.model->opt.timestep;
+  frame.last = k_ == steps_;
+  Sense(slots, frame);
+  s.communicate->Step(frame);
+  RunProtocol(fleet_, summary_.gains, frame);
+  s.safety->Step(frame, summary_);
+  Actuate(fleet_, slots, frame);
+  for (const auto& monitor : s.monitors) monitor->Observe(frame, summary_);
+  if (!frame.last) {
+    const std::string warning = s.physics->Step(frame);
+    for (const auto& monitor : s.monitors) monitor->AfterPhysics(frame, warning, summary_);
+  }
+  s.record->Step(frame);
+  ++k_;
+  return !frame.last;
+}
+
+void Flight::Finish() {
+  summary_.end_time_s = frame_.t;
+  for (const auto& monitor : stages_->monitors) monitor->Finish(frame_, summary_);
+  stages_->communicate->Finish(summary_);
+}
+
 void FlyStages(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink,
                RunSummary& summary) {
-  const double dt = fleet.model->opt.timestep;
-  const long steps = std::lround(options.duration_s / dt);
-  const long stride = std::lround(1.0 / (options.telemetry_rate_hz * dt));
-  const std::unique_ptr<Communication> communicate = MakeCommunication(
-      fleet, EffectiveNetwork(fleet, options), options.delay.value_or(fleet.delay), steps * dt,
-      options.delay ? "--delay" : fleet.source + ": formation/delay");
-  SafetyFilter safety(fleet, options.safety_filter.value_or(fleet.safety.filter));
-  std::unique_ptr<Physics> physics;
-  if (FliesIslands(fleet, options)) {
-    physics = std::make_unique<IslandPhysics>(fleet, options.threads);
-  } else {
-    physics = std::make_unique<SingleModelPhysics>(fleet);
+  Flight flight(fleet, options, sink, summary);
+  while (flight.Step()) {
   }
-  const std::span<const DroneSlot> slots = physics->slots();
-  std::vector<std::unique_ptr<Monitor>> monitors;
-  monitors.push_back(std::make_unique<FiniteCheck>());
-  monitors.push_back(std::make_unique<SideslipMonitor>());
-  monitors.push_back(std::make_unique<StepErrorMonitor>(fleet));
-  monitors.push_back(std::make_unique<DivergenceMonitor>(fleet));
-  monitors.push_back(std::make_unique<FinalMetricsMonitor>(fleet));
-  monitors.push_back(std::make_unique<SettleMonitor>(dt));
-  monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
-  Recorder record(fleet, stride, communicate->packets(), sink);
-
-  FlightFrame frame(fleet.size());
-  physics->Reset();
-  for (long k = 0;; ++k) {
-    frame.step = k;
-    frame.t = k * dt;
-    frame.last = k == steps;
-    Sense(slots, frame);
-    communicate->Step(frame);
-    RunProtocol(fleet, summary.gains, frame);
-    safety.Step(frame, summary);
-    Actuate(fleet, slots, frame);
-    for (const auto& monitor : monitors) monitor->Observe(frame, summary);
-    if (!frame.last) {
-      const std::string warning = physics->Step(frame);
-      for (const auto& monitor : monitors) monitor->AfterPhysics(frame, warning, summary);
-    }
-    record.Step(frame);
-    if (frame.last) break;
-  }
-  summary.end_time_s = frame.t;
-  for (const auto& monitor : monitors) monitor->Finish(frame, summary);
-  communicate->Finish(summary);
+  flight.Finish();
 }
 
 }  // namespace formation

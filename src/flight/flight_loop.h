@@ -17,12 +17,50 @@
 #ifndef FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
 #define FORMATION_SRC_FLIGHT_FLIGHT_LOOP_H_
 
+#include <memory>
+#include <span>
+
 #include "fleet/model.h"
+#include "flight/frame.h"
+#include "flight/physics.h"
 #include "flight/run_summary.h"
 #include "flight/simulation.h"
 #include "flight/telemetry.h"
 
 namespace formation {
+
+// One flight, a step at a time: what FlyStages loops over, and what an interactive caller (the
+// viewer) drives at its own pace. Every pass of Step() is one physics step k.
+class Flight {
+ public:
+  // `options` already validated (ValidateSimulationOptions); `summary`'s gains and delay set by
+  // the caller. Resets the physics to the keyframe: the state at t_0.
+  Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySink& sink,
+         RunSummary& summary);
+  ~Flight();
+  Flight(const Flight&) = delete;
+  Flight& operator=(const Flight&) = delete;
+
+  // Runs the stages at t_k, then steps the physics to t_{k+1} unless this was the last step.
+  // Returns false once the last step is done (the duration reached or a monitor ended it); then
+  // call Finish() once.
+  bool Step();
+  // Sets summary.end_time_s and lets every monitor and the network finish the summary.
+  void Finish();
+
+  const FlightFrame& frame() const { return frame_; }
+  // The drones' slots (their mjData), for a caller that reads or perturbs the state between steps.
+  std::span<const DroneSlot> slots() const;
+
+ private:
+  struct Stages;
+  const Fleet& fleet_;
+  RunSummary& summary_;
+  long steps_;
+  FlightFrame frame_;
+  std::unique_ptr<Stages> stages_;
+  long k_ = 0;
+};
 
 // Flies `fleet` with `options` (already validated: ValidateSimulationOptions), handing each
 // telemetry row to `sink` and filling `summary` (whose gains and delay the caller set).
