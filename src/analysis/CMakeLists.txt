@@ -48,6 +48,7 @@ add_library(formation_analysis STATIC
   lmi.cc
   sdp.cc
   small_gain.cc
+  switching_lmi.cc
   tmax.cc
 )
 target_include_directories(formation_analysis PRIVATE ${CSDP_INCLUDE_DIR})
