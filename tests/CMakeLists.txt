@@ -62,6 +62,8 @@ formation_add_test(analysis/closed_loop_test LIBS formation_analysis)
 formation_add_test(analysis/sdp_test LIBS formation_analysis)
 formation_add_test(analysis/blas_threads_test LIBS formation_analysis)
 formation_add_test(analysis/lmi_test LIBS formation_analysis)
+# Theorem 2 solved jointly for switching modes: one Lyapunov-Krasovskii functional for all.
+formation_add_test(analysis/switching_lmi_test LIBS formation_analysis)
 formation_add_test(analysis/delay_margin_test LIBS formation_analysis)
 formation_add_test(analysis/analyze_test LIBS formation_analysis)
 formation_add_test(analysis/delay_verdict_test LIBS formation_analysis)
