@@ -347,7 +347,8 @@ PYBIND11_MODULE(_formation, m) {
       .def_readwrite("loss", &Scenario::loss)
       .def_readwrite("jitter", &Scenario::jitter)
       .def_readwrite("links", &Scenario::links)
-      .def_readwrite("safety_filter", &Scenario::safety_filter);
+      .def_readwrite("safety_filter", &Scenario::safety_filter)
+      .def_readwrite("events", &Scenario::events);
   m.def("_simulate", &SimulateFleet, py::arg("fleet"), py::arg("scenario"), py::arg("duration"),
         py::arg("telemetry_rate"));
   m.def("_analyze", &PyAnalyze, py::arg("scenario"), py::arg("fleet"), py::arg("d"),

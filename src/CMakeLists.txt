@@ -16,6 +16,7 @@ add_library(formation_core
   fleet/fleet_generator.cc
   fleet/gains.cc
   fleet/graph.cc
+  fleet/events.cc
   fleet/model.cc
   fleet/safety_spec.cc
   fleet/slot_assignment.cc
@@ -24,6 +25,7 @@ add_library(formation_core
   flight/barrier_qp.cc
   flight/communicate.cc
   flight/continuous_reading.cc
+  flight/events_stage.cc
   flight/flight_loop.cc
   flight/health_monitors.cc
   flight/island_model.cc

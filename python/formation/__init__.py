@@ -143,7 +143,7 @@ def _switch_text(value):
 
 
 def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None,
-              safety_filter=None):
+              safety_filter=None, events=None):
     """The keywords as the C++ Scenario (src/scenario.h) that the CLI's flags fill."""
     scenario = _formation._Scenario()
     scenario.model = _model_path(model)
@@ -156,6 +156,8 @@ def _scenario(model="models/pentagon5.xml", gains=None, delay=None, network=None
         if key in fields:
             setattr(scenario, key, str(fields[key]))
     scenario.safety_filter = _switch_text(safety_filter)
+    if events is not None:
+        scenario.events = str(events) if str(events) else "none"
     return scenario
 
 
@@ -250,7 +252,7 @@ class SimulationResult:
 
 
 def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetry_rate=100.0,
-             safety_filter=None):
+             safety_filter=None, events=None):
     """Flies the fleet in MuJoCo -> SimulationResult (formation run, in memory).
 
     duration:        simulated seconds (--duration)
@@ -268,14 +270,19 @@ def simulate(self, duration=60.0, gains=None, delay=None, network=None, telemetr
                      (docs/safety.md); None: the model's formation/safety_filter
                      (--safety-filter). The summary's "safety" object and the telemetry's
                      min_clearance column measure separation either way.
+    events:          an event schedule "TIME fail NAME; TIME join NAME; TIME link_down
+                     FROM->TO [S [every P]]; ..." (docs/events.md) replacing the model's
+                     formation/events; "" or "none": no events; None: the model's (--events).
+                     The summary's "events" list each change and its re-form time; the
+                     telemetry gains a <drone>_status column (0 active, 1 failed, 2 reserve).
 
     The same flags give the same numbers as `formation run`. Raises InputError with the CLI's
     message, naming the keyword (e.g. "gains: ...", "network['loss']: ..."). The GIL is released
     while MuJoCo runs.
     """
     with _Keywords("formation.Fleet.simulate", "duration", "gains", "delay", "network",
-                   "telemetry_rate", "safety_filter"):
-        scenario = _scenario(self.source, gains, delay, network, safety_filter)
+                   "telemetry_rate", "safety_filter", "events"):
+        scenario = _scenario(self.source, gains, delay, network, safety_filter, events)
         raw = _formation._simulate(self, scenario, _float(duration, "duration"),
                                    _float(telemetry_rate, "telemetry_rate"))
     return SimulationResult(raw)

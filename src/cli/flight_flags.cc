@@ -76,6 +76,10 @@ void AddScenarioFlags(CLI::App& app, Scenario& scenario) {
   app.add_option("--safety-filter", scenario.safety_filter,
                  "on|off: the barrier filter that keeps drones apart (default: the model's "
                  "formation/safety_filter)");
+  app.add_option("--events", scenario.events,
+                 "The event schedule replacing the model's formation/events: \"TIME fail NAME; "
+                 "TIME join NAME; TIME link_down FROM->TO [S [every P]]; TIME link_up FROM->TO; "
+                 "TIME shape polygon|line|v|grid SIZE\" (docs/events.md); none: no events");
 }
 
 Fleet LoadScenarioFleet(const Scenario& scenario) {

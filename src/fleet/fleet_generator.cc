@@ -102,49 +102,6 @@ void CheckFinite(double value, double lo, bool lo_open, const std::string& what,
   }
 }
 
-std::vector<Eigen::Vector2d> Offsets(const GeneratorOptions& o) {
-  const int n = o.n;
-  const double psi = o.target_heading_deg * kDegree;
-  const Eigen::Vector2d ahead(std::cos(psi), std::sin(psi));
-  const Eigen::Vector2d left(-ahead.y(), ahead.x());
-  std::vector<Eigen::Vector2d> offsets(n);
-  for (int i = 0; i < n; ++i) {
-    switch (o.shape) {
-      case FleetShape::kPolygon: {
-        const double a = std::numbers::pi / 2 + 2 * std::numbers::pi * i / n;
-        offsets[i] = o.radius * Eigen::Vector2d(std::cos(a), std::sin(a));
-        break;
-      }
-      case FleetShape::kLine:
-        offsets[i] = ((n - 1) / 2.0 - i) * o.radius * left;
-        break;
-      case FleetShape::kV: {
-        const int rank = (i + 1) / 2;             // 0 apex, 1, 1, 2, 2, ...
-        const double side = i % 2 == 1 ? 1 : -1;  // odd: left arm
-        const double s = rank * o.radius * std::numbers::sqrt2 / 2;
-        offsets[i] = -s * ahead + side * s * left;
-        break;
-      }
-      case FleetShape::kGrid: {
-        const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-        const int row = i / columns, column = i % columns;
-        offsets[i] = ((columns - 1) / 2.0 - column) * o.radius * left - row * o.radius * ahead;
-        break;
-      }
-    }
-  }
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& offset : offsets) centroid += offset / n;
-  for (auto& offset : offsets) {
-    offset -= centroid;
-    // Print-stable: no -0 and no 1e-15 residues of the centroid subtraction.
-    for (int k = 0; k < 2; ++k) {
-      if (std::abs(offset[k]) < 1e-9) offset[k] = 0;
-    }
-  }
-  return offsets;
-}
-
 void AddNeighbour(std::vector<int>& heard, int i, int j) {
   if (j != i && std::find(heard.begin(), heard.end(), j) == heard.end()) heard.push_back(j);
 }
@@ -637,7 +594,8 @@ void ValidateGeneratorOptions(const GeneratorOptions& o) {
       })) {
     Fail("--name", "expected letters, digits, '_', '-' or '.', got '" + o.model_name + "'");
   }
-  const std::vector<Eigen::Vector2d> offsets = Offsets(o);
+  const std::vector<Eigen::Vector2d> offsets =
+      ShapeOffsets(o.shape, o.n, o.radius, o.target_heading_deg);
   const double apart = StandardSafetyDistance();
   for (int i = 0; i < o.n; ++i) {
     for (int j = i + 1; j < o.n; ++j) {
@@ -671,7 +629,8 @@ FleetSpec GenerateFleetSpec(const GeneratorOptions& o) {
   spec.gains = o.gains;
   spec.delay = o.delay;
   spec.delay_rate_bound = o.delay_rate_bound;
-  const std::vector<Eigen::Vector2d> offsets = Offsets(o);
+  const std::vector<Eigen::Vector2d> offsets =
+      ShapeOffsets(o.shape, o.n, o.radius, o.target_heading_deg);
   spec.topology = MakeTopology(o, offsets);
   spec.safety_filter = o.safety_filter;
   const double apart = StandardSafetyDistance();
@@ -744,6 +703,49 @@ double StandardSafetyDistance() { return 2 * StandardDroneRadius() + kDefaultSaf
 
 std::string GenerateFleetXml(const GeneratorOptions& options) {
   return FleetXml(GenerateFleetSpec(options));
+}
+
+std::vector<Eigen::Vector2d> ShapeOffsets(FleetShape shape, int n, double size,
+                                          double heading_deg) {
+  const double psi = heading_deg * kDegree;
+  const Eigen::Vector2d ahead(std::cos(psi), std::sin(psi));
+  const Eigen::Vector2d left(-ahead.y(), ahead.x());
+  std::vector<Eigen::Vector2d> offsets(n);
+  for (int i = 0; i < n; ++i) {
+    switch (shape) {
+      case FleetShape::kPolygon: {
+        const double a = std::numbers::pi / 2 + 2 * std::numbers::pi * i / n;
+        offsets[i] = size * Eigen::Vector2d(std::cos(a), std::sin(a));
+        break;
+      }
+      case FleetShape::kLine:
+        offsets[i] = ((n - 1) / 2.0 - i) * size * left;
+        break;
+      case FleetShape::kV: {
+        const int rank = (i + 1) / 2;             // 0 apex, 1, 1, 2, 2, ...
+        const double side = i % 2 == 1 ? 1 : -1;  // odd: left arm
+        const double s = rank * size * std::numbers::sqrt2 / 2;
+        offsets[i] = -s * ahead + side * s * left;
+        break;
+      }
+      case FleetShape::kGrid: {
+        const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+        const int row = i / columns, column = i % columns;
+        offsets[i] = ((columns - 1) / 2.0 - column) * size * left - row * size * ahead;
+        break;
+      }
+    }
+  }
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& offset : offsets) centroid += offset / n;
+  for (auto& offset : offsets) {
+    offset -= centroid;
+    // Print-stable: no -0 and no 1e-15 residues of the centroid subtraction.
+    for (int k = 0; k < 2; ++k) {
+      if (std::abs(offset[k]) < 1e-9) offset[k] = 0;
+    }
+  }
+  return offsets;
 }
 
 }  // namespace formation

@@ -130,7 +130,7 @@ struct GeneratorOptions {
   Gains gains;  // the hand-picked 1, 3, 4, 4 (gains.h)
   std::string delay = kDefaultDelay;
   double delay_rate_bound = kDefaultDelayRateBound;  // written as formation/delay_rate_bound
-  std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
+  std::string model_name;      // empty: derived from shape and n, e.g. "polygon5"
   bool safety_filter = false;  // formation/safety_filter (flight/safety.h)
   StartAssignment assign = StartAssignment::kIndex;
 };
@@ -159,6 +159,12 @@ std::string ToString(const GeneratedTopology& topology);
 // or below the delay law's own rate bound, a model name that
 // is not a plain word, or a graph where some drone cannot be reached from an informed one.
 void ValidateGeneratorOptions(const GeneratorOptions& options);
+
+// The offsets of `n` slots in `shape` (centroid at 0, world frame [m]), drawn for a fleet heading
+// `heading_deg` from +x: polygon (circumradius `size`, slot 0 ahead-left at +90 deg), line (across
+// the heading), v (apex ahead), grid (rows behind); `size` is the spacing but for the polygon.
+// Precondition: n >= 1, size finite.
+std::vector<Eigen::Vector2d> ShapeOffsets(FleetShape shape, int n, double size, double heading_deg);
 
 // Validates, then lays the fleet out. Deterministic: the same options give the same spec.
 FleetSpec GenerateFleetSpec(const GeneratorOptions& options);

@@ -310,6 +310,59 @@ Topology ReadTopology(const CustomFields& fields, const DroneIndex& drones) {
   return topology;
 }
 
+// formation/reserve, formation/informed_backup, formation/reform and formation/events
+// (fleet/events.h); the drones active at t = 0 must still all be reached from an informed one.
+void ReadEventFields(const CustomFields& fields, const DroneIndex& drones, Fleet& fleet) {
+  EventPolicy& policy = fleet.policy;
+  const int n = fleet.size();
+  policy.initial.assign(n, DroneStatus::kActive);
+  const auto names_of = [&](const std::string& field) {
+    std::vector<int> list;
+    for (const std::string& name : SplitWords(fields.Text(field).value_or(""))) {
+      if (!drones.index.contains(name)) fields.Fail(field, "unknown drone '" + name + "'");
+      const int i = drones.index.at(name);
+      if (std::find(list.begin(), list.end(), i) != list.end()) {
+        fields.Fail(field, "drone '" + name + "' listed twice");
+      }
+      list.push_back(i);
+    }
+    return list;
+  };
+  for (int i : names_of("formation/reserve")) policy.initial[i] = DroneStatus::kReserve;
+  policy.informed_backup = names_of("formation/informed_backup");
+  if (const auto reform = fields.Text("formation/reform"); reform && *reform != "keep") {
+    const std::vector<std::string> words = SplitWords(*reform);
+    const std::string what = fields.source() + ": custom " + fields.Field("formation/reform");
+    if (words.size() != 2) {
+      fields.Fail("formation/reform",
+                  "expected keep or SHAPE SIZE (e.g. 'polygon 30'), got '" + *reform + "'");
+    }
+    ShapeSpec shape;
+    shape.shape = ParseFleetShape(words[0], what);
+    shape.size = ParseNumber(words[1], what + ": SIZE");
+    if (!(shape.size > 0)) fields.Fail("formation/reform", "SIZE: expected metres > 0");
+    shape.text = words[0] + " " + words[1];
+    policy.reform = shape;
+  }
+  const FleetMode initial = InitialMode(fleet.topology, fleet.offsets, policy);
+  if (initial.active_count() == 0) {
+    fields.Fail("formation/reserve", "expected at least one drone active at t = 0");
+  }
+  if (initial.target_lost || !initial.cut_off.empty()) {
+    fields.Fail("formation/reserve",
+                "with the reserves out of the graph, " +
+                    (initial.target_lost
+                         ? std::string("no informed drone is active")
+                         : "no informed drone reaches " + drones.names[initial.cut_off.front()]) +
+                    " at t = 0");
+  }
+  if (const auto events = fields.Text("formation/events")) {
+    fleet.events =
+        ParseEventSchedule(*events, drones.names, policy,
+                           fields.source() + ": custom " + fields.Field("formation/events"));
+  }
+}
+
 // The formation itself: the offsets Delta_i and the target velocity xi*. Returns |xi*|.
 double ReadFormation(const CustomFields& fields, Fleet& fleet) {
   const int n = fleet.size();
@@ -558,6 +611,12 @@ ModelPtr CompileMjcfString(const std::string& xml, const std::string& name) {
   return model;
 }
 
+std::vector<std::string> Fleet::names() const {
+  std::vector<std::string> list;
+  for (const Drone& drone : drones) list.push_back(drone.name);
+  return list;
+}
+
 Fleet LoadFleet(const std::string& path) { return FleetFromModel(CompileMjcfFile(path), path); }
 
 Fleet FleetFromModel(ModelPtr model, const std::string& source) {
@@ -573,6 +632,7 @@ Fleet FleetFromModel(ModelPtr model, const std::string& source) {
   const double speed = ReadFormation(fields, fleet);
   ReadOptionalFields(fields, speed, fleet);
   ReadNetworkFields(fields, model->opt.timestep, fleet);
+  ReadEventFields(fields, index, fleet);
   MeasureInertias(m, fleet.keyframe, source, fleet.drones);
   fleet.safety = ReadSafetySpec(m, fields, fleet.drones, fleet.offsets);
   fleet.model = std::move(model);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fleet/defaults.h"
+#include "fleet/events.h"
 #include "fleet/gains.h"
 #include "fleet/graph.h"
 #include "fleet/safety_spec.h"
@@ -84,6 +85,9 @@ struct Fleet {
   double divergence_velocity_error = 0;               // [m/s] velocity error that ends a run
   NetworkSpec network;  // packets, loss, jitter; continuous reading by default (link.h)
   SafetySpec safety;    // collision radii, margin, obstacles, the barrier filter (safety_spec.h)
+  EventPolicy policy;   // reserves, informed backups, re-forming (fleet/events.h)
+  std::vector<FleetEvent> events;  // formation/events, sorted by time
+  std::vector<std::string> names() const;
   int size() const { return static_cast<int>(drones.size()); }
 };
 

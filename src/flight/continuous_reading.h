@@ -29,6 +29,9 @@ class ContinuousReading final : public Communication {
   // Drone i's neighbours' states, contiguous from begin_[i] (their offsets set once).
   std::vector<ReceivedState> received_;
   std::vector<int> begin_;  // n + 1 offsets into received_
+  long mode_version_ = -1;  // the mode the layout was built for
+  // Lays received_ out for `mode`'s graph and offsets.
+  void Rebuild(const FleetMode& mode);
 };
 
 }  // namespace formation

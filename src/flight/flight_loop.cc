@@ -1,5 +1,6 @@
 #include "flight/flight_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -7,6 +8,7 @@
 
 #include "flight/actuate.h"
 #include "flight/communicate.h"
+#include "flight/events_stage.h"
 #include "flight/frame.h"
 #include "flight/health_monitors.h"
 #include "flight/island_physics.h"
@@ -21,6 +23,7 @@
 namespace formation {
 
 struct Flight::Stages {
+  std::optional<EventStage> events;
   std::unique_ptr<Communication> communicate;
   std::optional<SafetyFilter> safety;
   std::unique_ptr<Physics> physics;
@@ -38,6 +41,10 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   const double dt = fleet.model->opt.timestep;
   const long stride = std::lround(1.0 / (options.telemetry_rate_hz * dt));
   Stages& s = *stages_;
+  std::string what;
+  std::vector<FleetEvent> events = FlightEvents(fleet, options.events, &what);
+  s.events.emplace(fleet, std::move(events), what, steps_ * dt);
+  frame_.mode = &s.events->mode();
   s.communicate = MakeCommunication(fleet, EffectiveNetwork(fleet, options),
                                     options.delay.value_or(fleet.delay), steps_ * dt,
                                     options.delay ? "--delay" : fleet.source + ": formation/delay");
@@ -53,8 +60,12 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   s.monitors.push_back(std::make_unique<DivergenceMonitor>(fleet));
   s.monitors.push_back(std::make_unique<FinalMetricsMonitor>(fleet));
   s.monitors.push_back(std::make_unique<SettleMonitor>(dt));
+  s.monitors.push_back(std::make_unique<ReformMonitor>(dt));
   s.monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
-  s.record.emplace(fleet, stride, s.communicate->packets(), sink);
+  const bool statuses = !s.events->schedule().empty() ||
+                        std::find(fleet.policy.initial.begin(), fleet.policy.initial.end(),
+                                  DroneStatus::kReserve) != fleet.policy.initial.end();
+  s.record.emplace(fleet, stride, s.communicate->packets(), statuses, sink);
   s.physics->Reset();
 }
 
@@ -70,6 +81,7 @@ bool Flight::Step() {
   frame.t = k_ * fleet_.model->opt.timestep;
   frame.last = k_ == steps_;
   Sense(slots, frame);
+  s.events->Step(frame, summary_);
   s.communicate->Step(frame);
   RunProtocol(fleet_, summary_.gains, frame);
   s.safety->Step(frame, summary_);

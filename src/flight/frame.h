@@ -1,6 +1,7 @@
 // The flight's blackboard: what one control step k at t_k = k dt knows, written by each stage in
 // the loop's order and read by the stages after it (flight/flight_loop.h). Data flows one way:
-//   sense -> communicate -> protocol -> safety -> actuate -> monitors -> physics -> record.
+//   sense -> events -> communicate -> protocol -> safety -> actuate -> monitors -> physics ->
+//   record.
 // Every vector has one entry per drone, in the fleet's order; every vector quantity is in the
 // world frame, SI units. A stage writes only the fields its header names.
 #ifndef FORMATION_SRC_FLIGHT_FRAME_H_
@@ -9,6 +10,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "fleet/events.h"
 #include "flight/actuation.h"
 #include "flight/protocol.h"
 #include "flight/telemetry.h"
@@ -38,6 +40,12 @@ struct FlightFrame {
   long step = 0;      // k
   double t = 0;       // t_k [s]
   bool last = false;  // the final step: no physics after it (set by the loop and the monitors)
+
+  // events: the mode in force from t_k on (fleet/events.h: statuses, repaired graph, informed set,
+  // offsets), owned by the events stage; mode_version counts its changes, so a stage that keeps
+  // state built from the mode (the network's links) knows when to rebuild it.
+  const FleetMode* mode = nullptr;
+  long mode_version = 0;
 
   // sense: every drone's state at t_k.
   std::vector<Measured> measured;

@@ -24,17 +24,25 @@ void StepErrorMonitor::Observe(FlightFrame& frame, RunSummary&) {
     frame.errors = {INFINITY, INFINITY};
     return;
   }
+  // Over the active drones, with the mode's offsets: a failed or parked drone has no slot.
   const std::vector<Measured>& measured = frame.measured;
+  const FleetMode& mode = *frame.mode;
   const size_t n = measured.size();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < n; ++i) sum += measured[i].published.position - fleet_.offsets[i];
-  const Eigen::Vector2d centroid = sum / static_cast<double>(n);
+  int active = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!mode.active(i)) continue;
+    sum += measured[i].published.position - mode.offsets[i];
+    ++active;
+  }
+  const Eigen::Vector2d centroid = sum / static_cast<double>(active);
   StepErrors e;
   for (size_t i = 0; i < n; ++i) {
+    if (!mode.active(i)) continue;
     const Measured& s = measured[i];
     const Eigen::Vector2d velocity = s.body.v * s.heading;
     e.formation_error_m =
-        std::max(e.formation_error_m, (s.published.position - fleet_.offsets[i] - centroid).norm());
+        std::max(e.formation_error_m, (s.published.position - mode.offsets[i] - centroid).norm());
     e.velocity_error_mps =
         std::max(e.velocity_error_mps, (velocity - fleet_.target_velocity).norm());
   }

@@ -41,6 +41,25 @@ class SettleMonitor final : public Monitor {
   double last_unsettled_ = 0;
 };
 
+// summary.events[e].reform_time_s: after each change of mode (flight/events_stage.h), the time
+// until the formation error is below kSettleErrorM and stays there until the next change or the
+// end (0 when it never rose to it); nullopt when the window ends above it. Reads frame.errors
+// and summary.events (the events stage appends to it before the monitors run).
+class ReformMonitor final : public Monitor {
+ public:
+  explicit ReformMonitor(double dt) : dt_(dt) {}
+  void Observe(FlightFrame& frame, RunSummary& summary) override;
+  void Finish(const FlightFrame& frame, RunSummary& summary) override;
+
+ private:
+  // Closes the window of the changes [first_, tracked_).
+  void Close(RunSummary& summary) const;
+  double dt_;
+  size_t first_ = 0, tracked_ = 0;
+  double last_unsettled_ = -1;  // < the window's start: never unsettled in it
+  double last_error_ = 0;
+};
+
 }  // namespace formation
 
 #endif  // FORMATION_SRC_FLIGHT_METRIC_MONITORS_H_

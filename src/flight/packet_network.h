@@ -15,6 +15,7 @@
 #define FORMATION_SRC_FLIGHT_PACKET_NETWORK_H_
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "flight/communicate.h"
@@ -47,6 +48,13 @@ class PacketNetwork final : public Communication {
   // state at that packet's stamp.
   std::vector<ReceivedState> received_;
   std::vector<PublishedState> self_at_stamps_;
+  // The links of a mode that ended (a failed sender or receiver, a link down): their counters.
+  std::vector<LinkSummary> retired_;
+  long mode_version_ = -1;
+  // Lays the links out for `mode`'s graph at t_k: a link that stays keeps its state, a new one
+  // (a repair, a join, a link back) starts holding the sender's state at t_k - tau(t_k) (at t_0,
+  // every link's initial state).
+  void Rebuild(const FleetMode& mode, const FlightFrame& frame, double tau);
 };
 
 }  // namespace formation

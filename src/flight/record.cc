@@ -24,17 +24,24 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
   sample.min_clearance = frame.min_clearance;
 }
 
-Recorder::Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink)
-    : stride_(stride), sink_(sink) {
+Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool statuses,
+                   TelemetrySink& sink)
+    : stride_(stride), statuses_(statuses), sink_(sink) {
   std::vector<std::string> names;
   names.reserve(fleet.size());
   for (const Drone& drone : fleet.drones) names.push_back(drone.name);
-  sink_.Begin({names, packets});
+  sink_.Begin({names, packets, statuses});
 }
 
 void Recorder::Step(const FlightFrame& frame) {
   if ((frame.step % stride_ != 0 && !frame.last) || !frame.finite) return;
   FillSample(frame, sample_);
+  sample_.status.clear();
+  if (statuses_) {
+    for (DroneStatus status : frame.mode->status) {
+      sample_.status.push_back(static_cast<std::uint8_t>(status));
+    }
+  }
   sink_.Add(sample_);
 }
 

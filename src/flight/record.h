@@ -19,11 +19,13 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample);
 
 class Recorder {
  public:
-  Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink);
+  // `statuses`: the N_status columns (a fleet with a schedule or reserves).
+  Recorder(const Fleet& fleet, long stride, bool packets, bool statuses, TelemetrySink& sink);
   void Step(const FlightFrame& frame);
 
  private:
   long stride_;
+  bool statuses_;
   TelemetrySink& sink_;
   TelemetrySample sample_;
 };

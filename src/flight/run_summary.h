@@ -57,6 +57,19 @@ struct SafetySummary {
   bool stopped = false;                    // --on-collision stop ended the flight
 };
 
+// One change of the fleet's mode in flight (flight/events_stage.h).
+struct EventSummary {
+  double t = 0;          // when it applied [s] (the step nearest the scheduled time)
+  std::string entry;     // the schedule's entry ("20 fail d3"; a timed outage's end adds "(end)")
+  std::string change;    // what it did: the drone, the repaired links, the hand-off, the new slots
+  int active = 0;        // active drones after it
+  bool cut_off = false;  // some active drone is cut off from every informed one
+  bool target_lost = false;  // no active drone knows xi*
+  // The time from the change until the formation error is below kSettleErrorM and stays there
+  // until the next change (or the end); nullopt if it never is.
+  std::optional<double> reform_time_s;
+};
+
 struct RunSummary {
   Gains gains;
   std::string delay;
@@ -70,6 +83,7 @@ struct RunSummary {
   std::string divergence_reason;
   std::vector<LinkSummary> links;  // sampled networks only, in the order of formation/neighbours
   SafetySummary safety;
+  std::vector<EventSummary> events;  // in time order; empty without a schedule
 };
 
 }  // namespace formation

@@ -75,8 +75,9 @@ void SafetyFilter::Constraints(int i, const FlightFrame& frame, Eigen::Vector2d*
     if (j == i) return;
     const PublishedState& other = sensed_[j];
     const Eigen::Vector2d p = self.position - other.position;
+    // A drone whose controller is off keeps no half of its own: i keeps the whole barrier.
     if (add(p, self.velocity - other.velocity, self.acceleration - other.acceleration,
-            spec_.Distance(i, j) + spec_.buffer + inflation_, 0.5) &&
+            spec_.Distance(i, j) + spec_.buffer + inflation_, frame.mode->active(j) ? 0.5 : 1.0) &&
         p.squaredNorm() > 0) {
       *nudge += Left(p.normalized());
     }
@@ -163,6 +164,7 @@ void SafetyFilter::Step(FlightFrame& frame, RunSummary& summary) {
 
   bool changed = false, fallback = false;
   for (int i = 0; i < n; ++i) {
+    if (!frame.mode->active(i)) continue;
     Eigen::Vector2d nudge;
     Constraints(i, frame, &nudge);
     bool any = false;

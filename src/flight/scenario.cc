@@ -10,6 +10,7 @@ SimulationOptions ScenarioOptions(const Scenario& scenario, double duration_s,
       ParseSimulationOptions(duration_s, telemetry_rate_hz, scenario.gains, scenario.delay);
   ParseNetworkOptions(scenario.broadcast_rate_hz, scenario.loss, scenario.jitter, options);
   if (!scenario.links.empty()) options.links = scenario.links;
+  if (!scenario.events.empty()) options.events = scenario.events;
   if (scenario.safety_filter == "on" || scenario.safety_filter == "off") {
     options.safety_filter = scenario.safety_filter == "on";
   } else if (!scenario.safety_filter.empty()) {

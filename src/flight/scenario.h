@@ -26,13 +26,15 @@ struct Scenario {
   double broadcast_rate_hz = -1;              // --broadcast-rate Hz, 0 reads continuously
   std::string loss;                           // --loss LAW (formation/loss)
   std::string jitter;                         // --jitter LAW (formation/jitter)
-  std::string links;  // --links "FROM->TO latency=LAW ...; ..." (formation/links)
+  std::string links;          // --links "FROM->TO latency=LAW ...; ..." (formation/links)
   std::string safety_filter;  // --safety-filter on|off (formation/safety_filter)
+  std::string events;         // --events "T ACTION ...; ..." (formation/events); none: no events
 };
 
 // The scenario's overrides as the options of a flight of `duration_s` seconds recorded at
 // `telemetry_rate_hz`. Throws InputError naming the flag (--gains, --delay, --broadcast-rate,
-// --loss, --jitter, --safety-filter); the rest is checked against a fleet by ValidateScenario or Simulate.
+// --loss, --jitter, --safety-filter); the rest is checked against a fleet by ValidateScenario or
+// Simulate.
 SimulationOptions ScenarioOptions(const Scenario& scenario,
                                   double duration_s = SimulationOptions{}.duration_s,
                                   double telemetry_rate_hz = SimulationOptions{}.telemetry_rate_hz);

@@ -11,6 +11,7 @@
 #include "base/errors.h"
 #include "base/format.h"
 #include "fleet/gains.h"
+#include "flight/events_stage.h"
 #include "flight/flight_loop.h"
 #include "flight/island_model.h"
 #include "network/link.h"
@@ -40,6 +41,12 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
     throw InputError("--telemetry-rate: expected a rate in Hz that divides the model's step rate " +
                      std::to_string(1.0 / dt) + " Hz (e.g. 100), got " +
                      std::to_string(options.telemetry_rate_hz));
+  }
+  {
+    // The schedule parses and applies in order within the flight (the stage's own checks).
+    std::string what;
+    std::vector<FleetEvent> events = FlightEvents(fleet, options.events, &what);
+    EventStage check(fleet, std::move(events), what, std::lround(options.duration_s / dt) * dt);
   }
   const NetworkSpec network = EffectiveNetwork(fleet, options);
   if (network.sampled()) {

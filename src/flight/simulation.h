@@ -38,6 +38,9 @@ struct SimulationOptions {
   std::optional<std::string> links;
   // Overrides the model's formation/safety_filter (--safety-filter on|off; flight/safety.h).
   std::optional<bool> safety_filter;
+  // Replaces the model's formation/events (--events: the schedule's text, fleet/events.h; "" an
+  // empty schedule).
+  std::optional<std::string> events;
   // --on-collision stop: the flight ends at the first collision (summary.safety.stopped).
   bool stop_on_collision = false;
   // --physics: the physics stage's path; --threads: the islands' thread pool (1: the calling

@@ -35,6 +35,7 @@ std::string FormatValue(double value) {
 void TelemetryRecorder::Begin(const TelemetryLayout& layout) {
   telemetry.drone_names = layout.drone_names;
   telemetry.packets = layout.packets;
+  telemetry.statuses = layout.statuses;
   telemetry.samples.clear();
 }
 
@@ -88,6 +89,10 @@ void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
       for (const char* column : kDroneNetworkColumns) line_ += "," + name + "_" + column;
     }
   }
+  statuses_ = layout.statuses;
+  if (statuses_) {
+    for (const std::string& name : layout.drone_names) line_ += "," + name + "_" + kStatusColumn;
+  }
   // One drone has no pair: no clearance column (the reader gives NaN, as for an old file).
   clearance_ = layout.drone_names.size() >= 2;
   if (clearance_) {
@@ -115,6 +120,12 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
       AppendNumber(line_, n.aoi);
       line_ += ",";
       line_ += std::to_string(n.lost);
+    }
+  }
+  if (statuses_) {
+    for (std::uint8_t status : sample.status) {
+      line_ += ",";
+      line_ += std::to_string(status);
     }
   }
   if (clearance_) {
@@ -156,7 +167,7 @@ void TelemetryCsvWriter::Commit() {
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   TelemetryCsvWriter writer(path, "--telemetry");
-  writer.Begin({telemetry.drone_names, telemetry.packets});
+  writer.Begin({telemetry.drone_names, telemetry.packets, telemetry.statuses});
   for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
   writer.Commit();
 }
@@ -195,7 +206,16 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
   }
   // The last column, min_clearance (files written before it was added have none).
   clearance_ = header.back() == kClearanceColumn;
-  const size_t rest = header.size() - at - (clearance_ ? 1 : 0), n = drone_names_.size();
+  const size_t n = drone_names_.size();
+  size_t rest = header.size() - at - (clearance_ ? 1 : 0);
+  // Then N_status per drone, just before min_clearance.
+  if (n > 0 && rest >= n) {
+    statuses_ = true;
+    for (size_t d = 0; d < n && statuses_; ++d) {
+      statuses_ = header[at + rest - n + d] == drone_names_[d] + "_" + kStatusColumn;
+    }
+    if (statuses_) rest -= n;
+  }
   if (n == 0) {
     throw InputError(where +
                      "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
@@ -257,6 +277,17 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
       }
       sample->network[d] = {aoi, static_cast<std::int64_t>(lost)};
     }
+    sample->status.resize(statuses_ ? drone_names_.size() : 0);
+    for (size_t d = 0; d < sample->status.size(); ++d) {
+      const size_t column = 2 + drone_names_.size() * (kColumnsPerDrone + (packets_ ? 2 : 0)) + d;
+      const double status = values[column];
+      if (!(status == 0 || status == 1 || status == 2)) {
+        throw InputError(where + ": column " + drone_names_[d] + "_" + kStatusColumn +
+                         ": expected 0 (active), 1 (failed) or 2 (reserve), got " +
+                         FormatValue(status));
+      }
+      sample->status[d] = static_cast<std::uint8_t>(status);
+    }
     return true;
   }
   return false;
@@ -267,6 +298,7 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
   Telemetry telemetry;
   telemetry.drone_names = reader.drone_names();
   telemetry.packets = reader.packets();
+  telemetry.statuses = reader.statuses();
   for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;
 }

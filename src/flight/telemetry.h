@@ -8,6 +8,8 @@
 // in-links at each step). Continuous-reading runs have no such columns. The last column,
 // min_clearance, is the smallest |xi_i - xi_j| - r_i - r_j over the pairs of drones at t [m]
 // (negative: two drones overlap; flight/separation_monitor.h); a fleet of one drone has none.
+// A fleet with a schedule or reserves (fleet/events.h) has, before it, N_status per drone: 0
+// active, 1 failed, 2 reserve.
 #ifndef FORMATION_SRC_FLIGHT_TELEMETRY_H_
 #define FORMATION_SRC_FLIGHT_TELEMETRY_H_
 
@@ -39,24 +41,30 @@ struct DroneNetworkSample {
 };
 
 inline constexpr const char* kClearanceColumn = "min_clearance";
+// A fleet with events or reserves (fleet/events.h) adds, after the network's columns, N_status per
+// drone: 0 active, 1 failed, 2 reserve (DroneStatus).
+inline constexpr const char* kStatusColumn = "status";
 
 struct TelemetrySample {
   double t = 0;
   double tau = 0;  // the delay in force at t (under packets: the largest age of information)
   std::vector<DroneSample> drones;
   std::vector<DroneNetworkSample> network;  // one per drone under packets, else empty
-  double min_clearance = 0;  // [m]; NaN when read from a file without the column
+  double min_clearance = 0;                 // [m]; NaN when read from a file without the column
+  std::vector<std::uint8_t> status;         // per drone when the layout has statuses, else empty
 };
 
 // What the columns are: the drones, and whether the N_aoi,N_lost columns follow.
 struct TelemetryLayout {
   std::vector<std::string> drone_names;
   bool packets = false;
+  bool statuses = false;  // the N_status columns
 };
 
 struct Telemetry {
   std::vector<std::string> drone_names;
-  bool packets = false;  // every sample has `network`
+  bool packets = false;   // every sample has `network`
+  bool statuses = false;  // every sample has `status`
   std::vector<TelemetrySample> samples;
 };
 
@@ -116,6 +124,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   std::FILE* file_ = nullptr;
   std::string line_;
   bool packets_ = false;
+  bool statuses_ = false;
   bool clearance_ = true;  // the min_clearance column: two drones or more
 };
 
@@ -131,6 +140,8 @@ class TelemetryCsvReader {
   const std::vector<std::string>& drone_names() const { return drone_names_; }
   // Whether the header has the N_aoi,N_lost columns (and every sample their `network`).
   bool packets() const { return packets_; }
+  // Whether the header has the N_status columns (and every sample its `status`).
+  bool statuses() const { return statuses_; }
   // The next row into *sample; false at the end of the file.
   bool Next(TelemetrySample* sample);
 
@@ -140,6 +151,7 @@ class TelemetryCsvReader {
   size_t columns_ = 0;
   std::vector<std::string> drone_names_;
   bool packets_ = false;
+  bool statuses_ = false;
   bool clearance_ = false;  // the header ends with min_clearance
   int line_number_ = 1;
 };

@@ -93,6 +93,22 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
       {"converged", Converged(s)},  // flight/convergence.h: the one criterion
   };
   if (s.diverged) summary["divergence_reason"] = s.divergence_reason;
+  if (!s.events.empty()) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const EventSummary& e : s.events) {
+      events.push_back(
+          {{"t", e.t},
+           {"entry", e.entry},
+           {"change", e.change},
+           {"active", e.active},
+           {"cut_off", e.cut_off},
+           {"target_lost", e.target_lost},
+           {"reform_time_s", e.reform_time_s ? nlohmann::json(*e.reform_time_s) : nullptr}});
+    }
+    summary["events"] = events;
+    summary["target_lost"] = s.events.back().target_lost;
+    summary["cut_off"] = s.events.back().cut_off;
+  }
   summary["safety"] = SafetyJson(fleet, s.safety);
   if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
     nlohmann::json links = nlohmann::json::array();
@@ -152,7 +168,23 @@ std::string RunResultLine(const Fleet& fleet, const RunSummary& s) {
       fleet.name.c_str(), s.end_time_s, s.final.formation_error_m, s.final_velocity_error_mps,
       s.final.heading_error_deg, settled, s.max_sideslip_mps, 100 * s.max_sideslip_ratio,
       kSideslipGraceS);
-  return line + SafetyLine(s.safety);
+  std::string text = line + SafetyLine(s.safety);
+  if (!s.events.empty()) {
+    int reformed = 0;
+    double worst = 0;
+    for (const EventSummary& e : s.events) {
+      if (!e.reform_time_s) continue;
+      ++reformed;
+      worst = std::max(worst, *e.reform_time_s);
+    }
+    char events[160];
+    std::snprintf(events, sizeof events, ", %zu event%s (%d re-formed, the slowest in %.3g s)",
+                  s.events.size(), s.events.size() == 1 ? "" : "s", reformed, worst);
+    text += events;
+    if (s.events.back().target_lost) text += ", TARGET LOST: no informed drone is active";
+    if (s.events.back().cut_off) text += ", CUT OFF: some drone hears no informed drone";
+  }
+  return text;
 }
 
 std::string DivergedLine(const RunSummary& s, const std::string& telemetry_path,

@@ -32,8 +32,8 @@ namespace formation {
 namespace {
 
 constexpr double kMaxDurationS = 24 * 3600.0;
-const char* const kKeys[] = {"model", "gains",   "gain_scale", "delay",
-                             "seed",  "network", "duration",   "bounds"};
+const char* const kKeys[] = {"model",   "gains",    "gain_scale", "delay", "seed",
+                             "network", "duration", "bounds",     "events"};
 const char* const kNetworkKeys = "broadcast_rate, loss, jitter, links";
 
 const char* const kBoundColumns[] = {"d",
@@ -125,6 +125,7 @@ Scenario CaseScenario(const nlohmann::json& c, const Fleet& fleet, const std::st
     scenario.jitter = network.value("jitter", "");
     scenario.links = network.value("links", "");
   }
+  if (c.contains("events")) scenario.events = c["events"].get<std::string>();
   return scenario;
 }
 
@@ -235,6 +236,16 @@ nlohmann::json ResolveCase(const nlohmann::json& overrides, const std::string& w
   // Only when given: the ids of the cases without a network stay what they were.
   const nlohmann::json network = get("network");
   if (!network.is_null()) c["network"] = CaseNetwork(network, what + ": network");
+  const nlohmann::json events = get("events");
+  if (!events.is_null()) {
+    if (!events.is_string()) {
+      throw InputError(what +
+                       ": events: expected a schedule \"T ACTION ...; ...\" (the text of "
+                       "--events), got " +
+                       events.dump());
+    }
+    c["events"] = events;
+  }
   c["id"] = CaseId(c);
   return c;
 }

@@ -37,6 +37,8 @@ TEST(FlightStagesTest, ContinuousReadingReadsEveryoneAtTheDelayedTime) {
   auto communicate = MakeCommunication(fleet, NetworkSpec{}, delay, 1.0, "delay");
   EXPECT_FALSE(communicate->packets());
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   for (long k = 0; k <= 10; ++k) {
     PublishStep(frame, k, dt);
     communicate->Step(frame);
@@ -60,6 +62,8 @@ TEST(FlightStagesTest, PacketsHoldTheInitialStateUntilTheFirstBroadcastArrives) 
   auto communicate = MakeCommunication(fleet, network, delay, 1.0, "delay");
   EXPECT_TRUE(communicate->packets());
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   for (long k = 0; k <= 11; ++k) {
     PublishStep(frame, k, dt);
     communicate->Step(frame);
@@ -88,6 +92,8 @@ TEST(FlightStagesTest, SenseMeasuresTheKeyframe) {
   SingleModelPhysics physics(fleet);
   physics.Reset();
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   Sense(physics.slots(), frame);
   // The pair's key: a at (0, 1) flying 20 m/s along x, b at (0, -1) at 21 m/s.
   EXPECT_EQ(frame.published[0].position, Eigen::Vector2d(0, 1));
@@ -101,6 +107,8 @@ TEST(FlightStagesTest, DivergenceMonitorEndsTheFlightOnlyPastItsBound) {
   const Fleet fleet = Pair();
   DivergenceMonitor monitor(fleet);
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   RunSummary summary;
   frame.errors = {fleet.divergence_error, 0};
   monitor.Observe(frame, summary);
@@ -117,6 +125,8 @@ TEST(FlightStagesTest, FiniteCheckCatchesANonFiniteCommand) {
   const Fleet fleet = Pair();
   FiniteCheck check;
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   RunSummary summary;
   check.Observe(frame, summary);
   EXPECT_TRUE(frame.finite);
@@ -129,8 +139,10 @@ TEST(FlightStagesTest, FiniteCheckCatchesANonFiniteCommand) {
 TEST(FlightStagesTest, RecorderWritesEveryStrideAndTheLastStep) {
   const Fleet fleet = Pair();
   TelemetryRecorder sink;
-  Recorder record(fleet, 4, false, sink);
+  Recorder record(fleet, 4, false, false, sink);
   FlightFrame frame(fleet.size());
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   for (long k = 0; k <= 9; ++k) {
     frame.step = k;
     frame.t = k * 0.001;

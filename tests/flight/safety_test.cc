@@ -280,6 +280,8 @@ TEST(SafetyTest, TheFilterAsksNoMoreThanTheActuatorsCanGive) {
   const Fleet fleet = Load(spec);
   SafetyFilter filter(fleet, true);
   FlightFrame frame(2);
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   for (int i = 0; i < 2; ++i) {
     Measured& m = frame.measured[i];
     m.body = {0.0, 40.0, 0.5, 1000.0};  // th, v, w, F: F at the standard drone's actrange top
@@ -318,6 +320,8 @@ TEST(SafetyTest, ASqueezedDroneFallsBackToBrakeAndAlign) {
   const double lambda = fleet.safety.rate;
   SafetyFilter filter(fleet, true);
   FlightFrame frame(3);
+  const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
+  frame.mode = &mode;
   const std::vector<Eigen::Vector2d> at = {{-6, 0}, {6, 0}, {0, 0}};
   const std::vector<Eigen::Vector2d> v = {{20, 0}, {-20, 0}, {0, 3}};
   for (int i = 0; i < 3; ++i) {
