@@ -52,7 +52,8 @@ struct PyRunResult {
 };
 
 // The CSV's columns (telemetry.h): t, tau, then N_x .. N_thrust_rate per drone, then under
-// packets N_aoi, N_lost per drone, then min_clearance.
+// packets N_aoi, N_lost per drone, with a schedule or reserves N_status per drone, then
+// min_clearance.
 std::vector<std::string> TelemetryColumns(const Telemetry& telemetry) {
   std::vector<std::string> columns = {"t", "tau"};
   for (const std::string& name : telemetry.drone_names) {
@@ -63,6 +64,9 @@ std::vector<std::string> TelemetryColumns(const Telemetry& telemetry) {
       columns.push_back(telemetry.drone_names[i] + "_" + column);
     }
   }
+  for (size_t i = 0; telemetry.statuses && i < telemetry.drone_names.size(); ++i) {
+    columns.push_back(telemetry.drone_names[i] + "_" + kStatusColumn);
+  }
   columns.push_back(kClearanceColumn);
   return columns;
 }
@@ -71,7 +75,8 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
   const size_t n = telemetry.drone_names.size();
   const size_t per_drone = kDroneTelemetryColumns.size();
   const size_t network = telemetry.packets ? kDroneNetworkColumns.size() * n : 0;
-  const size_t width = 2 + per_drone * n + network + 1;
+  const size_t statuses = telemetry.statuses ? n : 0;
+  const size_t width = 2 + per_drone * n + network + statuses + 1;
   py::array_t<double> out({telemetry.samples.size(), width});
   auto a = out.mutable_unchecked<2>();
   for (size_t r = 0; r < telemetry.samples.size(); ++r) {
@@ -86,6 +91,9 @@ py::array_t<double> TelemetryArray(const Telemetry& telemetry) {
     for (size_t i = 0; network > 0 && i < n; ++i) {
       a(r, 2 + per_drone * n + 2 * i) = s.network[i].aoi;
       a(r, 3 + per_drone * n + 2 * i) = static_cast<double>(s.network[i].lost);
+    }
+    for (size_t i = 0; i < statuses; ++i) {
+      a(r, 2 + per_drone * n + network + i) = static_cast<double>(s.status[i]);
     }
     a(r, width - 1) = s.min_clearance;
   }

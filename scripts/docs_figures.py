@@ -577,6 +577,18 @@ FIGURES: List[Figure] = [
     Figure("docs/network.md", "network-rates", network_rates),
     Figure("docs/rendering.md", "render-scale", render_scale, slow=True),
     Figure("docs/safety.md", "safety-table", safety_table, partial=True),
+    Figure("docs/events.md", "failure-run",
+           fenced(shell("run --model models/pentagon5_failure.xml --duration 80" + RUN_OUTPUTS,
+                        tail=1))),
+    Figure("docs/events.md", "failure-analyze",
+           fenced(shell("analyze --model models/pentagon5_failure.xml --bounds smallgain,exact",
+                        tail=8))),
+    Figure("docs/events.md", "flapping-analyze",
+           fenced(shell("analyze --events '20 link_down d3->d2 2 every 10' "
+                        "--bounds theorem2,smallgain,exact", tail=9))),
+    Figure("docs/events.md", "swarm-failures-run",
+           fenced(shell("run --model models/swarm100_failures.xml --duration 200" + RUN_OUTPUTS,
+                        tail=1)), slow=True),
 ]
 
 

@@ -38,6 +38,7 @@ add_library(formation_analysis STATIC
   analysis_report.cc
   analyze.cc
   analyze_request.cc
+  schedule_analysis.cc
   blas_threads.cc
   delay_margin.cc
   dense_eigen.cc

@@ -9,6 +9,7 @@
 #include "base/errors.h"
 #include "fleet/gains.h"
 #include "fleet/model.h"
+#include "flight/events_stage.h"
 #include "flight/simulation.h"
 #include "network/network.h"
 
@@ -95,8 +96,11 @@ AnalyzeOutcome Run(const AnalyzeRequest& request, const Fleet* fleet) {
   ValidateScenario(*fleet, options);  // the network against the graph, as a flight checks it
   const Gains gains = options.gains.value_or(fleet->gains);
   const double d = request.d.value_or(fleet->delay_rate_bound);
+  // The drones active at t = 0 (every drone, for a fleet without reserves).
+  const FleetMode initial = InitialMode(fleet->topology, fleet->offsets, fleet->policy);
+  const Topology topology = ActiveTopology(initial);
   out.report =
-      AnalyzeFleet(fleet->topology, gains, d, BoundsFor(request, 3 * fleet->size() - 1, &out.note));
+      AnalyzeFleet(topology, gains, d, BoundsFor(request, 3 * topology.size() - 1, &out.note));
   // The scenario's delay law and network: the fleet's with the overrides, as it would fly.
   const DelayLaw& law = ScenarioDelay(*fleet, options);
   AnalyzedFleet subject;
@@ -108,13 +112,23 @@ AnalyzeOutcome Run(const AnalyzeRequest& request, const Fleet* fleet) {
   subject.delay_overridden = options.delay.has_value();
   subject.network_overridden =
       options.broadcast_rate_hz || options.loss || options.jitter || options.links;
-  if (const NetworkSpec network = EffectiveNetwork(*fleet, options); network.sampled()) {
+  const NetworkSpec network = EffectiveNetwork(*fleet, options);
+  if (network.sampled()) {
     const NetworkAge age = NetworkAgeBound(fleet->topology, gains, law, network);
     subject.network = age;
     subject.network_spec = network;
     subject.verdict = Verdict(out.report, age);
   }
   out.subject.fleet = std::move(subject);
+  std::string what;
+  const std::vector<FleetEvent> events = FlightEvents(*fleet, options.events, &what);
+  if (!events.empty()) {
+    std::string ignored;
+    out.schedule = AnalyzeSchedule(
+        *fleet, events, gains, d, law,
+        network.sampled() ? std::optional<NetworkSpec>(network) : std::nullopt,
+        [&](int states) { return BoundsFor(request, states, &ignored); }, what);
+  }
   return out;
 }
 

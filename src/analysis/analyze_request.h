@@ -8,6 +8,7 @@
 
 #include "analysis/analysis_report.h"
 #include "analysis/analyze.h"
+#include "analysis/schedule_analysis.h"
 #include "fleet/model.h"
 #include "flight/scenario.h"
 
@@ -30,9 +31,12 @@ struct AnalyzeRequest {
 };
 
 struct AnalyzeOutcome {
+  // A fleet with a schedule or reserves: its initial mode's (the active drones at t = 0).
   AnalysisReport report;
   AnalysisSubject subject;  // ToJson(report, subject) is what `analyze --json` prints
   std::string note;         // why bounds were skipped by default; empty if none were
+  // A fleet with a schedule (--events or formation/events): every mode it passes through.
+  std::optional<ScheduleAnalysis> schedule;
 };
 
 // --bounds's list as options; InputError naming --bounds on an unknown name.

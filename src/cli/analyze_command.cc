@@ -47,10 +47,18 @@ void AddAnalyzeCommand(CLI::App& app, Commands& commands) {
     }
     const AnalyzeOutcome out = RunAnalyze(request);
     if (!request.system.empty() && !out.note.empty()) std::cerr << out.note << "\n";
+    if (out.schedule && out.schedule->verdict == ScheduleVerdict::kRefused) {
+      // No protocol can fly it: a bad scenario, refused like bad input.
+      std::cerr << "analyze: the schedule is refused: " << out.schedule->reason << "\n";
+      return kExitBadInput;
+    }
     if (flags->json) {
-      std::cout << ToJson(out.report, out.subject).dump(2) << "\n";
+      nlohmann::json json = ToJson(out.report, out.subject);
+      if (out.schedule) json["schedule"] = ToJson(*out.schedule);
+      std::cout << json.dump(2) << "\n";
     } else {
       PrintReport(out.report, out.subject, std::cout);
+      if (out.schedule) PrintSchedule(*out.schedule, std::cout);
     }
     return kExitOk;
   });

@@ -68,6 +68,7 @@ struct GenerateFlags {
   std::string delay;
   double delay_rate_bound;
   std::string safety_filter;
+  std::string reserve, informed_backup, reform, events;
   std::string name;
   std::string out;
 };
@@ -118,6 +119,10 @@ GeneratorOptions ToOptions(const GenerateFlags& f) {
   o.delay_rate_bound = f.delay_rate_bound;
   o.model_name = f.name;
   o.safety_filter = f.safety_filter == "on";
+  o.reserve = f.reserve;
+  o.informed_backup = f.informed_backup;
+  o.reform = f.reform;
+  o.events = f.events;
   return o;
 }
 
@@ -131,6 +136,10 @@ std::string CommandLine(const GeneratorOptions& o, const std::string& out) {
          Exact(o.target_speed) + " --target-heading " + Exact(o.target_heading_deg) + " --gains " +
          GainsText(o.gains) + " --delay " + Quoted(o.delay) + " --delay-rate-bound " +
          Exact(o.delay_rate_bound) + " --safety-filter " + (o.safety_filter ? "on" : "off") +
+         (o.reserve.empty() ? "" : " --reserve " + Quoted(o.reserve)) +
+         (o.informed_backup.empty() ? "" : " --informed-backup " + Quoted(o.informed_backup)) +
+         (o.reform.empty() ? "" : " --reform " + Quoted(o.reform)) +
+         (o.events.empty() ? "" : " --events " + Quoted(o.events)) +
          (o.model_name.empty() ? "" : " --name " + o.model_name) + " --out " + Quoted(out);
 }
 
@@ -180,6 +189,18 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
          "on|off: the barrier filter that keeps the drones apart (formation/safety_filter)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  sub->add_option(
+      "--reserve", f->reserve,
+      "Reserve drones, inactive until they join, e.g. \"d99 d100\" (formation/reserve)");
+  sub->add_option("--informed-backup", f->informed_backup,
+                  "Drones that take the informed role, in order, when no informed drone is left "
+                  "(formation/informed_backup)");
+  sub->add_option("--reform", f->reform,
+                  "keep (failures leave gaps) or SHAPE SIZE re-formed at every failure and join, "
+                  "e.g. \"polygon 150\" (formation/reform)");
+  sub->add_option("--events", f->events,
+                  "The event schedule \"TIME fail NAME; TIME join NAME; ...\" "
+                  "(formation/events, docs/events.md)");
   sub->add_option("--name", f->name, "Model name (default: shape and n, e.g. polygon5)");
   sub->add_option("--out", f->out, "Fleet file to write (.xml)")->required();
   commands.Add(sub, [f] {
@@ -193,6 +214,14 @@ void AddGenerateCommand(CLI::App& app, Commands& commands) {
     try {
       fleet = FleetFromModel(CompileMjcfString(xml, f->out), f->out);
     } catch (const InputError& error) {
+      // The event fields are the user's text, checked by the loader: name the flag.
+      const std::string message = error.what();
+      for (const auto& [field, flag] :
+           {std::pair{"formation/reserve", "--reserve"},
+            std::pair{"formation/informed_backup", "--informed-backup"},
+            std::pair{"formation/reform", "--reform"}, std::pair{"formation/events", "--events"}}) {
+        if (message.find(field) != std::string::npos) throw InputError(flag + (": " + message));
+      }
       throw std::logic_error(std::string("the generated fleet does not validate: ") + error.what());
     }
     // The fleet includes the standard drone: drone.xml goes beside it (kept if identical).

@@ -327,6 +327,18 @@ std::string CustomXml(const FleetSpec& spec) {
     xml += std::string("    <text name=\"formation/safety_filter\" data=\"") +
            (*spec.safety_filter ? "on" : "off") + "\"/>\n";
   }
+  const std::pair<const char*, const std::string*> event_fields[] = {
+      {"formation/reserve", &spec.reserve},
+      {"formation/informed_backup", &spec.informed_backup},
+      {"formation/reform", &spec.reform},
+      {"formation/events", &spec.events}};
+  bool any_event_field = false;
+  for (const auto& [name, value] : event_fields) {
+    if (value->empty()) continue;
+    if (!any_event_field) xml += "    <!-- The fleet in flight: docs/events.md. -->\n";
+    any_event_field = true;
+    xml += std::string("    <text name=\"") + name + "\" data=\"" + XmlAttribute(*value) + "\"/>\n";
+  }
   if (!spec.command.empty()) {
     xml += "    <!-- The command that wrote this file. -->\n";
     xml += "    <text name=\"generator/command\" data=\"" + XmlAttribute(spec.command) + "\"/>\n";
@@ -633,6 +645,10 @@ FleetSpec GenerateFleetSpec(const GeneratorOptions& o) {
       ShapeOffsets(o.shape, o.n, o.radius, o.target_heading_deg);
   spec.topology = MakeTopology(o, offsets);
   spec.safety_filter = o.safety_filter;
+  spec.reserve = o.reserve;
+  spec.informed_backup = o.informed_backup;
+  spec.reform = o.reform;
+  spec.events = o.events;
   const double apart = StandardSafetyDistance();
   SplitMix64 random(o.seed);
   for (int i = 0; i < o.n; ++i) {

@@ -85,6 +85,9 @@ struct FleetSpec {
   double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]
   double altitude = 10;                               // [m]
   std::optional<bool> safety_filter;  // if set: written as formation/safety_filter on|off
+  // If not empty: formation/reserve, formation/informed_backup, formation/reform and
+  // formation/events (fleet/events.h), as the file takes them.
+  std::string reserve, informed_backup, reform, events;
 };
 
 // Writes the standard drone (models/drone.xml) as drone.xml in the folder of `fleet_path`, so
@@ -133,6 +136,8 @@ struct GeneratorOptions {
   std::string model_name;      // empty: derived from shape and n, e.g. "polygon5"
   bool safety_filter = false;  // formation/safety_filter (flight/safety.h)
   StartAssignment assign = StartAssignment::kIndex;
+  // The event fields, written verbatim when not empty (the loader checks them).
+  std::string reserve, informed_backup, reform, events;
 };
 
 // The standard drone's collision radius (fleet/safety_spec.h) and the safety distance of two

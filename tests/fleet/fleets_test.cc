@@ -341,7 +341,7 @@ TEST_P(ShippedSafetyTest, KeepsItsSafetyDistanceAndForms) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedSafetyTest,
                          ::testing::Values("pentagon5.xml", "pentagon5_lossy.xml",
-                                           "pentagon5_pillars.xml", "hexagon6.xml", "line4.xml",
+                                           "pentagon5_failure.xml", "pentagon5_pillars.xml", "hexagon6.xml", "line4.xml",
                                            "ring20.xml", "swarm100.xml", "swarm500.xml"),
                          [](const auto& info) {
                            return info.param.substr(0, info.param.find('.'));

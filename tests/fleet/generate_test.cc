@@ -383,7 +383,7 @@ TEST_F(GenerateCliTest, MujocoTestxmlCheckRejectsABrokenFile) {
 
 // The shipped generated fleets are exactly what the command recorded in each writes.
 TEST_F(GenerateCliTest, GeneratedFleetsAreReproducedByTheirRecordedCommands) {
-  for (const std::string name : {"ring20", "swarm100", "swarm500"}) {
+  for (const std::string name : {"ring20", "swarm100", "swarm500", "swarm100_failures"}) {
     const std::string shipped = Read(FORMATION_SOURCE_DIR "/models/" + name + ".xml");
     const std::regex recorded(
         "<text name=\"generator/command\" data=\"build/formation ([^\"]*) "

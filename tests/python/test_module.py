@@ -65,6 +65,21 @@ def test_simulate_gives_the_clis_summary(pentagon, formation_cli, tmp_path):
     assert result.t[0] == 0.0
 
 
+def test_simulate_flies_an_event_schedule(pentagon):
+    fleet = formation.load_fleet(pentagon)
+    result = fleet.simulate(duration=30, events="20 fail d3")
+    events = result.summary["events"]
+    assert [e["entry"] for e in events] == ["20 fail d3"]
+    assert "d2 hears d4" in events[0]["change"]
+    assert result.telemetry["d3_status"].iloc[0] == 0
+    assert result.telemetry["d3_status"].iloc[-1] == 1
+    # No schedule: no status columns, the flight of the file alone.
+    assert "d3_status" not in fleet.simulate(duration=1, events="").telemetry
+    # Its twin: a bad entry is refused by the keyword's name.
+    with pytest.raises(formation.InputError, match="^events: entry '20 fail d9'"):
+        fleet.simulate(duration=30, events="20 fail d9")
+
+
 def test_simulate_with_a_list_of_gains_flies_the_same_as_their_text(pentagon):
     fleet = formation.load_fleet(pentagon)
     assert (fleet.simulate(duration=1, gains=[1, 3, 4, 4.5]).summary ==
@@ -200,7 +215,8 @@ def test_plot_writes_the_figures(pentagon, formation_cli, tmp_path):
 def test_help_shows_the_signatures():
     import inspect
     assert list(inspect.signature(formation.Fleet.simulate).parameters) == [
-        "self", "duration", "gains", "delay", "network", "telemetry_rate", "safety_filter"]
+        "self", "duration", "gains", "delay", "network", "telemetry_rate", "safety_filter",
+        "events"]
     assert "InputError" in formation.load_fleet.__doc__
 
 

@@ -79,7 +79,7 @@ TEST_F(SweepTest, BadSweepsNameTheCaseAndKey) {
   };
   EXPECT_EQ(message({{"cases", {{{"gain", "1,2,3,4"}}}}}),
             "s.json: case 0: unknown key 'gain' (expected model, gains, gain_scale, delay, seed, "
-            "network, duration, bounds)");
+            "network, duration, bounds, events)");
   // The network: its own keys, laws and the fleet's graph, named with the case.
   EXPECT_EQ(message({{"cases", {{{"network", {{"rate", 20}}}}}}}),
             "s.json: case 0: network: unknown key 'rate' (expected broadcast_rate, loss, jitter, "
