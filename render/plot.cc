@@ -270,24 +270,45 @@ Series Extract(const FigureInputs& in) {
   s.theta_deg.resize(n);
   s.slot_error.resize(n);
   if (tel.packets) BinAges(tel, s);
+  // The slots in force at a sample: the last event's at or before it, else the file's.
+  size_t next_event = 0;
+  const std::vector<Eigen::Vector2d>* slots = &in.offsets;
+  TelemetrySample active;
+  std::vector<Eigen::Vector2d> active_slots;
   for (const TelemetrySample& sample : tel.samples) {
+    while (next_event < in.events.size() && in.events[next_event].t <= sample.t + 1e-9) {
+      slots = &in.events[next_event++].offsets;
+    }
     s.t.push_back(sample.t);
     s.tau_ms.push_back(sample.tau * 1e3);
     s.min_clearance.push_back(sample.min_clearance);
+    // Over the active drones (all, without statuses): a failed or parked drone has no slot.
+    active.drones.clear();
+    active_slots.clear();
+    for (size_t i = 0; i < n; ++i) {
+      if (!sample.status.empty() && sample.status[i] != 0) continue;
+      active.drones.push_back(sample.drones[i]);
+      active_slots.push_back((*slots)[i]);
+    }
+    const bool any = !active_slots.empty();
     s.formation_error.push_back(
-        ComputeMetrics(sample, in.offsets, in.target_velocity).formation_error_m);
-    const Eigen::Vector2d centroid = SlotCentroid(sample, in.offsets);
+        any ? ComputeMetrics(active, active_slots, in.target_velocity).formation_error_m : NAN);
+    const Eigen::Vector2d centroid =
+        any ? SlotCentroid(active, active_slots) : Eigen::Vector2d::Zero();
     for (size_t i = 0; i < n; ++i) {
       const DroneSample& d = sample.drones[i];
+      const bool on = sample.status.empty() || sample.status[i] == 0;
       s.x[i].push_back(d.x);
       s.y[i].push_back(d.y);
       s.v[i].push_back(d.v);
       s.theta_deg[i].push_back(d.theta * kRadToDeg);
-      s.slot_error[i].push_back((Eigen::Vector2d(d.x, d.y) - in.offsets[i] - centroid).norm());
+      s.slot_error[i].push_back(
+          on && any ? (Eigen::Vector2d(d.x, d.y) - (*slots)[i] - centroid).norm() : NAN);
     }
   }
-  const Eigen::Vector2d centroid = SlotCentroid(tel.samples.back(), in.offsets);
-  for (size_t i = 0; i < n; ++i) s.final_slots.push_back(centroid + in.offsets[i]);
+  const Eigen::Vector2d centroid =
+      active_slots.empty() ? Eigen::Vector2d::Zero() : SlotCentroid(active, active_slots);
+  for (size_t i = 0; i < n; ++i) s.final_slots.push_back(centroid + (*slots)[i]);
   return s;
 }
 
@@ -603,6 +624,7 @@ struct TimePlot {
   std::optional<double> reference;  // optional dashed horizontal line
   std::string reference_label;
   bool log_y = false;
+  std::vector<std::pair<double, std::string>> marks;  // dotted vertical lines, labelled
 };
 
 TimePlot NewTimePlot(std::string file, std::string title, std::string ylabel) {
@@ -665,6 +687,18 @@ std::string TimeFigure(const FigureInputs& in, const Series& s, const TimePlot& 
     const double ry[2] = {*plot.reference, *plot.reference};
     pls.line(2, rx, ry);
     pls.lsty(1);
+  }
+  for (const auto& [when, label] : plot.marks) {
+    pls.col0(kMuted);
+    pls.lsty(3);
+    pls.width(1.5);
+    const double mx[2] = {when, when}, my[2] = {y.lo, y.hi};
+    pls.line(2, mx, my);
+    pls.lsty(1);
+    pls.schr(0, 0.7);
+    // Written upwards beside the line, from the bottom of the plot.
+    pls.ptex(when, y.lo + 0.02 * (y.hi - y.lo), 0, 1, 0, (" " + label).c_str());
+    pls.schr(0, 1.0);
   }
   const bool halo = !plot.overlay.empty() && plot.overlay_as_halo;
   if (halo) {
@@ -785,6 +819,37 @@ FigureInputs LoadFigureInputs(Telemetry telemetry, const std::string& summary_js
     }
     in.safety_margin_m = margin->get<double>();
   }
+  if (const auto events = summary.find("events"); events != summary.end()) {
+    const std::string where = file + ": key 'events'";
+    if (!events->is_array()) throw InputError(where + ": expected a list");
+    // The summary's drone order for each event's slots, mapped to the telemetry's.
+    std::vector<size_t> order;
+    for (const std::string& name : telemetry.drone_names) {
+      size_t k = order.size();
+      if (drones != summary.end()) {
+        k = static_cast<size_t>(std::find(drones->begin(), drones->end(), json(name)) -
+                                drones->begin());
+      }
+      order.push_back(k);
+    }
+    for (const json& e : *events) {
+      PlotEvent event;
+      const auto t = e.find("t"), entry = e.find("entry"), slots = e.find("offsets");
+      if (t == e.end() || !t->is_number() || entry == e.end() || !entry->is_string() ||
+          slots == e.end() || !slots->is_array() || slots->size() != listed.size()) {
+        throw InputError(where +
+                         ": expected entries {\"t\", \"entry\", \"offsets\": one [x, y] "
+                         "per drone}, got " +
+                         e.dump());
+      }
+      event.t = t->get<double>();
+      event.entry = entry->get<std::string>();
+      for (size_t k : order) {
+        event.offsets.push_back(JsonPoint((*slots)[k], where + ": offsets"));
+      }
+      in.events.push_back(std::move(event));
+    }
+  }
   in.telemetry = std::move(telemetry);
   return in;
 }
@@ -840,6 +905,7 @@ std::vector<std::string> WriteFigures(const FigureInputs& in, const std::string&
   error_plot.overlay_label = "e (max)";
   error_plot.overlay_as_halo = true;
   error_plot.log_y = true;
+  for (const PlotEvent& event : in.events) error_plot.marks.push_back({event.t, event.entry});
   paths.push_back(TimeFigure(in, s, error_plot, dir));
 
   TimePlot delay_plot = NewTimePlot("delay.png", "Communication delay", "delay τ [ms]");

@@ -17,6 +17,14 @@
 
 namespace formation {
 
+// A change of the fleet's mode (the summary's `events`): when, what, and every drone's slot after
+// it, in telemetry drone order.
+struct PlotEvent {
+  double t = 0;
+  std::string entry;
+  std::vector<Eigen::Vector2d> offsets;
+};
+
 struct FigureInputs {
   Telemetry telemetry;
   std::vector<Eigen::Vector2d> offsets;  // Delta_i in telemetry drone order [m]
@@ -29,6 +37,9 @@ struct FigureInputs {
   std::optional<double> worst_case_age_s;
   // The summary's safety.margin_m: the gap a pair keeps on top of its collision radii [m].
   std::optional<double> safety_margin_m;
+  // The flight's events (summary `events`), in time order: the formation error after each uses
+  // its slots and the telemetry's active drones (N_status), and the error figure marks each.
+  std::vector<PlotEvent> events;
 };
 
 // Figure size in pixels.

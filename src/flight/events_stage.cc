@@ -64,6 +64,7 @@ void EventStage::Step(FlightFrame& frame, RunSummary& summary) {
     entry.active = mode_.active_count();
     entry.cut_off = !mode_.cut_off.empty();
     entry.target_lost = mode_.target_lost;
+    entry.offsets = mode_.offsets;
     summary.events.push_back(std::move(entry));
   }
   ++frame.mode_version;

@@ -65,6 +65,7 @@ struct EventSummary {
   int active = 0;        // active drones after it
   bool cut_off = false;  // some active drone is cut off from every informed one
   bool target_lost = false;  // no active drone knows xi*
+  std::vector<Eigen::Vector2d> offsets;  // every drone's slot Delta_i after it [m]
   // The time from the change until the formation error is below kSettleErrorM and stays there
   // until the next change (or the end); nullopt if it never is.
   std::optional<double> reform_time_s;

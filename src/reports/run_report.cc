@@ -96,8 +96,11 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
   if (!s.events.empty()) {
     nlohmann::json events = nlohmann::json::array();
     for (const EventSummary& e : s.events) {
+      nlohmann::json slots = nlohmann::json::array();
+      for (const Eigen::Vector2d& slot : e.offsets) slots.push_back({slot.x(), slot.y()});
       events.push_back(
           {{"t", e.t},
+           {"offsets", slots},
            {"entry", e.entry},
            {"change", e.change},
            {"active", e.active},

@@ -321,6 +321,30 @@ TEST(PlotSummaryTest, ReadsTheModelsDroneColoursMatchingDronesByName) {
   EXPECT_EQ(DroneColour(in, 4), (std::array<std::uint8_t, 3>{255, 0, 0}));
 }
 
+// The summary's events: each with every drone's slots after it, matched to the telemetry by name;
+// the figures then mark them. Its twin: an event with too few slots is refused by name.
+TEST(PlotSummaryTest, ReadsTheEventsAndTheirSlotsMatchingDronesByName) {
+  TempDir tmp{"plot_test"};
+  std::string text = Summary(R"(["d5","d4","d3","d2","d1"])", kOffsets, "[3, 4]");
+  text.insert(1, R"("events": [{"t": 0.1, "entry": "0.1 fail d3", "offsets": [[5, 0], [4, 0],
+      [3, 0], [2, 0], [1, 0]]}], )");
+  const FigureInputs in =
+      LoadFigureInputs(SyntheticRun(0.2).telemetry, WriteText(tmp.path() / "e.json", text));
+  ASSERT_EQ(in.events.size(), 1u);
+  EXPECT_EQ(in.events[0].entry, "0.1 fail d3");
+  EXPECT_EQ(in.events[0].offsets[0], Eigen::Vector2d(1, 0));  // d1 is listed last
+  EXPECT_EQ(in.events[0].offsets[4], Eigen::Vector2d(5, 0));
+  EXPECT_EQ(WriteFigures(in, (tmp.path() / "figures").string()).size(), 5u);
+
+  std::string short_slots = Summary(R"(["d5","d4","d3","d2","d1"])", kOffsets, "[3, 4]");
+  short_slots.insert(1, R"("events": [{"t": 0.1, "entry": "0.1 fail d3", "offsets": [[5, 0]]}], )");
+  EXPECT_NE(InputErrorOf([&] {
+              LoadFigureInputs(SyntheticRun(0.2).telemetry,
+                               WriteText(tmp.path() / "bad.json", short_slots));
+            }).find("key 'events'"),
+            std::string::npos);
+}
+
 TEST(PlotSummaryTest, ReadsTelemetryCsvAndTheSummaryBesideIt) {
   TempDir tmp{"plot_test"};
   FigureInputs run = SyntheticRun(0.5);
