@@ -120,6 +120,46 @@ TEST_F(CliTest, BadInputExitsTwoNamingTheFlag) {
   }
 }
 
+// Issue 24: bad schedules exit 2 naming the entry and leave nothing, for run, render and analyze;
+// a schedule that cuts a drone off is refused by analyze (exit 2) and reported by run.
+TEST_F(CliTest, BadEventsExitTwoNamingTheEntry) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--events '20 fail d9'", "--events: entry '20 fail d9': unknown drone 'd9'"},
+      {"--events '90 fail d3' --duration 60", "entry '90 fail d3': at 90 s, after the flight's end"},
+      {"--events '20 join d3'", "entry '20 join d3': drone 'd3' is not a reserve"},
+      {"--events '20 land d3'", "entry '20 land d3': unknown action 'land'"},
+  };
+  for (const auto& [args, named] : cases) {
+    for (const std::string& command : {std::string("run"), "render --out " + Path("x.mp4")}) {
+      const Outcome outcome = Formation(command + " " + args + Outputs("x"));
+      EXPECT_EQ(outcome.status, 2) << command << args << ": " << outcome.output;
+      EXPECT_NE(outcome.output.find(named), std::string::npos) << args << ": " << outcome.output;
+    }
+    EXPECT_TRUE(Contents().empty()) << args;
+  }
+  const Outcome analyze = Formation("analyze --bounds exact --events '20 fail d9'");
+  EXPECT_EQ(analyze.status, 2) << analyze.output;
+  EXPECT_NE(analyze.output.find("entry '20 fail d9'"), std::string::npos) << analyze.output;
+}
+
+TEST_F(CliTest, ACutOffScheduleIsRefusedByAnalyzeAndReportedByRun) {
+  const std::string cut = " --events '20 link_down d2->d1'";
+  const Outcome analyze = Formation("analyze --bounds exact" + cut);
+  EXPECT_EQ(analyze.status, 2) << analyze.output;
+  EXPECT_NE(analyze.output.find("refused: '20 link_down d2->d1' at 20 s cuts d1 d3 d4 off"),
+            std::string::npos)
+      << analyze.output;
+  const Outcome run = Formation("run --duration 30" + cut + Outputs("cut"));
+  EXPECT_NE(run.output.find("CUT OFF"), std::string::npos) << run.output;
+  std::ifstream in(Path("cut.json"));
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  EXPECT_TRUE(summary["cut_off"].get<bool>());
+  // Its twin: the same link down for 5 s is analysed (its last mode is the pentagon's).
+  const Outcome brief = Formation("analyze --bounds exact --events '20 link_down d3->d2 5'");
+  EXPECT_EQ(brief.status, 0) << brief.output;
+  EXPECT_NE(brief.output.find("schedule verdict: "), std::string::npos) << brief.output;
+}
+
 // Issue 12: the network flags override the fleet's fields, and the summary reports the packets.
 TEST_F(CliTest, NetworkFlagsOverrideTheModel) {
   const Outcome lossy = Formation(

@@ -156,6 +156,23 @@ TEST_F(SweepTest, NetworkCaseIsTheFlightOverThosePackets) {
             "349730937a6ca541");  // docs/stability_map.csv, line 35
 }
 
+// A case's events (issue 24) are the flight with that schedule; its twin without them differs, and
+// keeps the id it had before the key existed.
+TEST_F(SweepTest, EventsCaseIsTheFlightWithThatSchedule) {
+  const json c = ResolveCase({{"model", kPentagon}, {"duration", 25}, {"events", "20 fail d3"}},
+                             "case");
+  const json row = RunSweepCase(c);
+  SimulationOptions options;
+  options.duration_s = 25;
+  options.events = "20 fail d3";
+  const RunResult alone = Simulate(LoadFleet(kPentagon), options);
+  EXPECT_EQ(row["formation_error_m"].get<double>(), alone.summary.final.formation_error_m);
+  const json plain = ResolveCase({{"model", kPentagon}, {"duration", 25}}, "plain");
+  EXPECT_NE(plain["id"], c["id"]);
+  EXPECT_NE(RunSweepCase(plain)["formation_error_m"], row["formation_error_m"]);
+  EXPECT_THROW(ResolveCase({{"model", kPentagon}, {"events", 3}}, "case"), InputError);
+}
+
 TEST_F(SweepTest, ThreadsGiveTheRowsOfASerialLoop) {
   const std::vector<json> cases = ExpandSweep(SmallGrid(), "grid.json");
   SweepRunOptions serial, pool;
