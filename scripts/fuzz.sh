@@ -24,7 +24,7 @@ if [[ ! -f $drone_cc || models/drone.xml -nt $drone_cc || src/fleet/standard_dro
 fi
 SOURCES=(src/base/parse.cc src/fleet/gains.cc src/network/link.cc src/network/network.cc
          src/fleet/graph.cc src/fleet/model.cc src/base/demand.cc src/base/atomic_file.cc
-         src/fleet/fleet_generator.cc src/fleet/safety_spec.cc src/fleet/slot_assignment.cc src/base/format.cc "$drone_cc"
+         src/fleet/fleet_generator.cc src/fleet/safety_spec.cc src/fleet/slot_assignment.cc src/fleet/events.cc src/base/format.cc "$drone_cc"
          tests/fuzz/parsers_fuzzer.cc)
 
 # Incremental build: recompile a source when it or any header under src/ is newer.

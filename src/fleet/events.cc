@@ -141,6 +141,10 @@ std::vector<FleetEvent> ParseEventSchedule(const std::string& text,
       if (words.size() == 6) {
         if (words[4] != "every") parser.Fail("expected 'every PERIOD' after SECONDS");
         event.every = parser.Positive(words[5], "PERIOD");
+        if (event.every < kMinFlapPeriodS) {
+          parser.Fail("PERIOD: expected at least " + FormatNumber(kMinFlapPeriodS) + " s, got " +
+                      words[5]);
+        }
         if (!(event.every > event.seconds)) {
           parser.Fail("PERIOD: expected more than the outage's " + FormatNumber(event.seconds) +
                       " s, got " + words[5]);
@@ -174,6 +178,11 @@ std::vector<ModeChange> ExpandSchedule(const std::vector<FleetEvent>& events, do
     for (long k = 0;; ++k) {
       const double start = event.t + k * event.every;
       if (start > until) break;
+      if (changes.size() > kMaxModeChanges) {
+        throw InputError("event '" + event.entry + "': more than " +
+                         std::to_string(kMaxModeChanges) + " changes within " +
+                         FormatNumber(until) + " s: use a longer PERIOD or a shorter flight");
+      }
       if (k > 0) changes.push_back({start, e, false});
       if (start + event.seconds <= until) changes.push_back({start + event.seconds, e, true});
       if (event.every == 0) break;

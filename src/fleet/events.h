@@ -45,6 +45,10 @@
 
 namespace formation {
 
+// A flapping link's shortest period, and the most changes a schedule may expand to.
+inline constexpr double kMinFlapPeriodS = 0.01;
+inline constexpr size_t kMaxModeChanges = 1000000;
+
 enum class DroneStatus : std::uint8_t { kActive = 0, kFailed = 1, kReserve = 2 };
 std::string ToString(DroneStatus status);
 
@@ -92,6 +96,7 @@ struct ModeChange {
   bool link_back = false;  // the end of event's outage (the link comes back)
 };
 // Every change up to `until` seconds, in time order (a flapping link's repetitions included).
+// InputError naming the entry past kMaxModeChanges.
 std::vector<ModeChange> ExpandSchedule(const std::vector<FleetEvent>& events, double until);
 
 struct FleetMode {

@@ -12,6 +12,8 @@
 //   6  ParseLossSpec and ParseJitterSpec (link.h), then a few draws: rates in [0, 1], bursts
 //      within K, jitter within its bounds; ParseLinkOverrides over a three-drone graph: every
 //      link in it, each link's worst-case age >= 0
+//   7  ParseEventSchedule over a five-drone graph with a reserve, then every change applied in
+//      order (fleet/events.h): no active drone hears an inactive one, slots finite
 // InputError is the expected outcome for bad input; anything else (another exception, a crash,
 // a sanitizer report, a broken invariant) is a finding.
 #include <mujoco/mujoco.h>
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "base/errors.h"
+#include "fleet/events.h"
 #include "fleet/fleet_generator.h"
 #include "support/fleet_xml.h"
 #include "fleet/gains.h"
@@ -179,10 +182,47 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
+void CheckEvents(const std::string& text) {
+  const std::vector<std::string> names = {"d1", "d2", "d3", "d4", "d5"};
+  Topology file;
+  file.neighbours = {{1}, {2, 4}, {3}, {0}, {2}};
+  file.informed = {false, true, false, false, true};
+  EventPolicy policy;
+  policy.initial.assign(5, DroneStatus::kActive);
+  policy.initial[4] = DroneStatus::kReserve;
+  policy.informed_backup = {0};
+  std::vector<FleetEvent> events;
+  try {
+    events = ParseEventSchedule(text, names, policy, "fuzz");
+  } catch (const InputError&) {
+    return;
+  }
+  FleetMode mode = InitialMode(file, std::vector<Eigen::Vector2d>(5, Eigen::Vector2d::Zero()),
+                               policy);
+  const std::vector<Eigen::Vector2d> at = {{0, 0}, {10, 0}, {0, 10}, {-10, 0}, {0, -10}};
+  const std::vector<ModeChange> changes = ExpandSchedule(events, 100);
+  for (size_t c = 0; c < changes.size() && c < 200; ++c) {
+    try {
+      ApplyChange(file, policy, events, changes[c], names, &at, 45, mode);
+    } catch (const InputError&) {
+      return;
+    }
+    for (int i = 0; i < 5; ++i) {
+      for (int j : mode.topology.neighbours[i]) {
+        if (!mode.active(i) || !mode.active(j)) Finding("an inactive drone in the graph");
+      }
+      if (!mode.offsets[i].allFinite()) Finding("a slot not finite");
+    }
+  }
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > 4096) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  switch (data[0] % 7) {
+  switch (data[0] % 8) {
+    case 7:
+      CheckEvents(text);
+      break;
     case 0:
       CheckDelay(text);
       break;
