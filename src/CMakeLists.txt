@@ -35,6 +35,7 @@ add_library(formation_core
   flight/protocol.cc
   flight/protocol_stage.cc
   flight/proximity.cc
+  flight/pushes.cc
   flight/record.cc
   flight/safety.cc
   flight/scenario.cc

@@ -52,6 +52,8 @@ formation_add_test(flight/proximity_test LIBS formation_core)
 formation_add_test(flight/safety_test LIBS formation_core COST 5)
 formation_add_test(reports/run_report_test LIBS formation_core)
 formation_add_test(flight/telemetry_test LIBS formation_core)
+# Issue 26: a push written into xfrc_applied acts through the physics and is recorded.
+formation_add_test(flight/pushes_test LIBS formation_core)
 formation_add_test(cli/cli_test LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test formation)
 formation_add_test(render/frame_plan_test LIBS formation_render)

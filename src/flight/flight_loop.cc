@@ -13,6 +13,7 @@
 #include "flight/metric_monitors.h"
 #include "flight/physics.h"
 #include "flight/protocol_stage.h"
+#include "flight/pushes.h"
 #include "flight/record.h"
 #include "flight/safety.h"
 #include "flight/sense.h"
@@ -54,7 +55,8 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   s.monitors.push_back(std::make_unique<FinalMetricsMonitor>(fleet));
   s.monitors.push_back(std::make_unique<SettleMonitor>(dt));
   s.monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
-  s.record.emplace(fleet, stride, s.communicate->packets(), sink);
+  s.record.emplace(fleet, stride, s.communicate->packets(), options.record_pushes, sink);
+  if (options.record_pushes) frame_.push.resize(fleet.size());
   s.physics->Reset();
 }
 
@@ -70,6 +72,7 @@ bool Flight::Step() {
   frame.t = k_ * fleet_.model->opt.timestep;
   frame.last = k_ == steps_;
   Sense(slots, frame);
+  if (!frame.push.empty()) ReadPushes(slots, frame);
   s.communicate->Step(frame);
   RunProtocol(fleet_, summary_.gains, frame);
   s.safety->Step(frame, summary_);

@@ -1,6 +1,8 @@
 // The flight: a fixed loop of stages over the drones, one pass per physics step k (t_k = k dt,
 // dt = the model's timestep), which is also a control step:
 //   1. sense        flight/sense.h           measure every drone's state at t_k from MuJoCo;
+//      (pushes      flight/pushes.h          the viewer's flights: the external force on each
+//                                            drone, for the record);
 //   2. communicate  flight/communicate.h     what each drone knows of itself and its neighbours
 //                                            (continuous reading at t_k - tau, or packets);
 //   3. protocol     flight/protocol_stage.h  u_i, the paper's jerk command;

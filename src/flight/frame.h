@@ -63,6 +63,10 @@ struct FlightFrame {
   // The smallest clearance |xi_i - xi_j| - r_i - r_j over the pairs at t_k [m] (negative: two
   // drones overlap); infinite with one drone (flight/separation_monitor.h).
   double min_clearance = 0;
+
+  // pushes (flights that record them, flight/pushes.h): the external force on each drone's body
+  // from t_k to t_{k+1}, mjData::xfrc_applied's x and y [N]; empty otherwise.
+  std::vector<DronePushSample> push;
 };
 
 }  // namespace formation

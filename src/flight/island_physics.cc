@@ -19,7 +19,9 @@ IslandPhysics::IslandPhysics(const Fleet& fleet, int threads)
     if (!data_.back()) throw std::runtime_error("mj_makeData failed for an island");
     grips_.push_back({m, fleet.sideslip_damping, std::span(&islands_.drones[i], 1), &headings_[i]});
   }
-  for (int i = 0; i < n; ++i) slots_.push_back({&islands_.drones[i], data_[i].get()});
+  for (int i = 0; i < n; ++i) {
+    slots_.push_back({&islands_.drones[i], data_[i].get(), grips_[i].model});
+  }
   if (threads > 1) arena_ = std::make_unique<tbb::task_arena>(threads);
 }
 

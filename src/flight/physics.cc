@@ -50,7 +50,9 @@ SingleModelPhysics::SingleModelPhysics(const Fleet& fleet)
       data_(mj_makeData(fleet.model.get())),
       headings_(fleet.size()),
       grip_{fleet.model.get(), fleet.sideslip_damping, fleet.drones, headings_.data()} {
-  for (const Drone& drone : fleet.drones) slots_.push_back({&drone, data_.get()});
+  for (const Drone& drone : fleet.drones) {
+    slots_.push_back({&drone, data_.get(), fleet.model.get()});
+  }
 }
 
 void SingleModelPhysics::Reset() {

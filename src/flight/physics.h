@@ -61,11 +61,12 @@ class GripScope {
   const SideslipGrip* previous_;
 };
 
-// Where drone i lives: its addresses (and the fleet's mass and inertia) and the mjData that holds
-// them.
+// Where drone i lives: its addresses (and the fleet's mass and inertia), the mjData that holds
+// them and that mjData's model (the fleet's, or drone i's island).
 struct DroneSlot {
   const Drone* drone = nullptr;
   mjData* data = nullptr;
+  const mjModel* model = nullptr;
 };
 
 // The first MuJoCo warning raised in d since its last reset as (warning index, its info); -1 if

@@ -21,15 +21,16 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
                         frame.commands[i].thrust_rate};
   }
   sample.network = frame.network;
+  sample.push = frame.push;
   sample.min_clearance = frame.min_clearance;
 }
 
-Recorder::Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink)
+Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool pushes, TelemetrySink& sink)
     : stride_(stride), sink_(sink) {
   std::vector<std::string> names;
   names.reserve(fleet.size());
   for (const Drone& drone : fleet.drones) names.push_back(drone.name);
-  sink_.Begin({names, packets});
+  sink_.Begin({names, packets, pushes});
 }
 
 void Recorder::Step(const FlightFrame& frame) {

@@ -1,6 +1,7 @@
 // Record stage: the telemetry rows (telemetry.h), handed to the flight's sink as they are made.
 //
-// Reads: frame.measured, frame.commands, frame.tau and (packets) frame.network, after physics:
+// Reads: frame.measured, frame.commands, frame.tau, (packets) frame.network and (pushes)
+// frame.push, after physics:
 // the row at t_k is the state measured at t_k and the commands computed for it.
 // Writes: one TelemetrySample to the sink every `stride` steps and at the last step, except for
 // a frame that is not finite (a non-finite row would poison every reader; the summary says why
@@ -19,7 +20,7 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample);
 
 class Recorder {
  public:
-  Recorder(const Fleet& fleet, long stride, bool packets, TelemetrySink& sink);
+  Recorder(const Fleet& fleet, long stride, bool packets, bool pushes, TelemetrySink& sink);
   void Step(const FlightFrame& frame);
 
  private:

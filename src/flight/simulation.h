@@ -44,6 +44,9 @@ struct SimulationOptions {
   // thread alone, as sweeps fly). The telemetry is the same for every path and thread count.
   PhysicsPath physics = PhysicsPath::kAuto;
   int threads = 1;
+  // The viewer's: each step reads the external force on every drone (mjData::xfrc_applied, which
+  // its pushes write between steps) into the telemetry's N_push_x,N_push_y (flight/pushes.h).
+  bool record_pushes = false;
 };
 
 // Whether a flight of `fleet` with `options` steps islands (kAuto resolved). Throws InputError

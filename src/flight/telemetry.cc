@@ -35,6 +35,7 @@ std::string FormatValue(double value) {
 void TelemetryRecorder::Begin(const TelemetryLayout& layout) {
   telemetry.drone_names = layout.drone_names;
   telemetry.packets = layout.packets;
+  telemetry.pushes = layout.pushes;
   telemetry.samples.clear();
 }
 
@@ -88,6 +89,12 @@ void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
       for (const char* column : kDroneNetworkColumns) line_ += "," + name + "_" + column;
     }
   }
+  pushes_ = layout.pushes;
+  if (pushes_) {
+    for (const std::string& name : layout.drone_names) {
+      for (const char* column : kDronePushColumns) line_ += "," + name + "_" + column;
+    }
+  }
   // One drone has no pair: no clearance column (the reader gives NaN, as for an old file).
   clearance_ = layout.drone_names.size() >= 2;
   if (clearance_) {
@@ -115,6 +122,14 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
       AppendNumber(line_, n.aoi);
       line_ += ",";
       line_ += std::to_string(n.lost);
+    }
+  }
+  if (pushes_) {
+    for (const DronePushSample& p : sample.push) {
+      line_ += ",";
+      AppendNumber(line_, p.fx);
+      line_ += ",";
+      AppendNumber(line_, p.fy);
     }
   }
   if (clearance_) {
@@ -156,7 +171,7 @@ void TelemetryCsvWriter::Commit() {
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   TelemetryCsvWriter writer(path, "--telemetry");
-  writer.Begin({telemetry.drone_names, telemetry.packets});
+  writer.Begin({telemetry.drone_names, telemetry.packets, telemetry.pushes});
   for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
   writer.Commit();
 }
@@ -201,21 +216,37 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
                      "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
                      "N_thrust_rate,... for each drone N");
   }
-  if (rest != 0 && rest != kDroneNetworkColumns.size() * n) {
-    throw InputError(where + "after the " + std::to_string(n) +
-                     " drones' columns expected nothing or N_aoi,N_lost for each drone N (a "
-                     "fleet over packets), got " +
-                     std::to_string(rest) + " more columns from '" + header[at] + "'");
-  }
-  packets_ = rest != 0;
-  for (size_t d = 0; packets_ && d < n; ++d) {
-    for (size_t c = 0; c < kDroneNetworkColumns.size(); ++c) {
-      const std::string expected = drone_names_[d] + "_" + kDroneNetworkColumns[c];
-      const std::string& got = header[at + d * kDroneNetworkColumns.size() + c];
-      if (got != expected) {
-        throw InputError(where + "expected column '" + expected + "', got '" + got + "'");
+  // The optional groups, in order: N_aoi,N_lost (packets), then N_push_x,N_push_y (pushes), each
+  // told by its first column's name.
+  const size_t groups_end = header.size() - (clearance_ ? 1 : 0);
+  auto group = [&](const auto& columns, const std::string& what) {
+    if (at >= groups_end || header[at] != drone_names_[0] + "_" + columns[0]) return false;
+    if (groups_end - at < columns.size() * n) {
+      throw InputError(where + "expected " + what + " for each drone N (" + std::to_string(n) +
+                       " drones), got " + std::to_string(groups_end - at) + " columns from '" +
+                       header[at] + "'");
+    }
+    for (size_t d = 0; d < n; ++d) {
+      for (size_t c = 0; c < columns.size(); ++c) {
+        const std::string expected = drone_names_[d] + "_" + columns[c];
+        const std::string& got = header[at + d * columns.size() + c];
+        if (got != expected) {
+          throw InputError(where + "expected column '" + expected + "', got '" + got + "'");
+        }
       }
     }
+    at += columns.size() * n;
+    return true;
+  };
+  packets_ = rest != 0 && group(kDroneNetworkColumns, "N_aoi,N_lost");
+  network_column_ = at - (packets_ ? kDroneNetworkColumns.size() * n : 0);
+  pushes_ = rest != 0 && group(kDronePushColumns, "N_push_x,N_push_y");
+  push_column_ = at - (pushes_ ? kDronePushColumns.size() * n : 0);
+  if (at != groups_end) {
+    throw InputError(where + "after the " + std::to_string(n) +
+                     " drones' columns expected nothing, N_aoi,N_lost for each drone N (a "
+                     "fleet over packets) or N_push_x,N_push_y (pushes), got " +
+                     std::to_string(groups_end - at) + " more columns from '" + header[at] + "'");
   }
   columns_ = header.size();
 }
@@ -244,7 +275,7 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
     }
     sample->network.resize(packets_ ? drone_names_.size() : 0);
     for (size_t d = 0; d < sample->network.size(); ++d) {
-      const size_t column = 2 + drone_names_.size() * kColumnsPerDrone + 2 * d;
+      const size_t column = network_column_ + 2 * d;
       const double aoi = values[column], lost = values[column + 1];
       if (!(aoi >= 0) || !std::isfinite(aoi)) {
         throw InputError(where + ": column " + drone_names_[d] +
@@ -257,6 +288,11 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
       }
       sample->network[d] = {aoi, static_cast<std::int64_t>(lost)};
     }
+    sample->push.resize(pushes_ ? drone_names_.size() : 0);
+    for (size_t d = 0; d < sample->push.size(); ++d) {
+      const double* f = &values[push_column_ + 2 * d];  // finite: ParseNumberList says so
+      sample->push[d] = {f[0], f[1]};
+    }
     return true;
   }
   return false;
@@ -267,6 +303,7 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
   Telemetry telemetry;
   telemetry.drone_names = reader.drone_names();
   telemetry.packets = reader.packets();
+  telemetry.pushes = reader.pushes();
   for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;
 }

@@ -5,7 +5,10 @@
 // over packets (link.h) adds, after every drone's columns, per drone N: N_aoi,N_lost: the largest
 // age of information over N's in-links [s] and the packets lost on them since t = 0 (a running
 // count, so a decimated telemetry still shows every loss as a step; the video flashes N's
-// in-links at each step). Continuous-reading runs have no such columns. The last column,
+// in-links at each step). Continuous-reading runs have no such columns. A flight that records
+// pushes (the viewer's, SimulationOptions::record_pushes) then adds per drone N: N_push_x,N_push_y:
+// the external force on N's body, mjData::xfrc_applied, from t to the next step [N, world frame;
+// 0 when nothing pushes]. The last column,
 // min_clearance, is the smallest |xi_i - xi_j| - r_i - r_j over the pairs of drones at t [m]
 // (negative: two drones overlap; flight/separation_monitor.h); a fleet of one drone has none.
 #ifndef FORMATION_SRC_FLIGHT_TELEMETRY_H_
@@ -38,6 +41,14 @@ struct DroneNetworkSample {
   std::int64_t lost = 0;  // packets lost on its in-links so far
 };
 
+// The per-drone columns of a flight that records pushes, N_<column>.
+inline constexpr std::array<const char*, 2> kDronePushColumns = {"push_x", "push_y"};
+
+// The external force on a drone at a sample (flights that record pushes only).
+struct DronePushSample {
+  double fx = 0, fy = 0;  // [N], world frame
+};
+
 inline constexpr const char* kClearanceColumn = "min_clearance";
 
 struct TelemetrySample {
@@ -45,23 +56,28 @@ struct TelemetrySample {
   double tau = 0;  // the delay in force at t (under packets: the largest age of information)
   std::vector<DroneSample> drones;
   std::vector<DroneNetworkSample> network;  // one per drone under packets, else empty
+  // One per drone when pushes are recorded, else empty.
+  std::vector<DronePushSample> push;
   double min_clearance = 0;  // [m]; NaN when read from a file without the column
 };
 
-// What the columns are: the drones, and whether the N_aoi,N_lost columns follow.
+// What the columns are: the drones, and whether the N_aoi,N_lost and N_push_x,N_push_y columns
+// follow.
 struct TelemetryLayout {
   std::vector<std::string> drone_names;
   bool packets = false;
+  bool pushes = false;
 };
 
 struct Telemetry {
   std::vector<std::string> drone_names;
   bool packets = false;  // every sample has `network`
+  bool pushes = false;   // every sample has `push`
   std::vector<TelemetrySample> samples;
 };
 
 // Receives a run's telemetry as it is made: Begin once, then every sample in time order (with
-// `network` filled exactly when the layout says packets).
+// `network` filled exactly when the layout says packets, `push` when it says pushes).
 class TelemetrySink {
  public:
   virtual ~TelemetrySink() = default;
@@ -116,6 +132,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   std::FILE* file_ = nullptr;
   std::string line_;
   bool packets_ = false;
+  bool pushes_ = false;
   bool clearance_ = true;  // the min_clearance column: two drones or more
 };
 
@@ -131,6 +148,8 @@ class TelemetryCsvReader {
   const std::vector<std::string>& drone_names() const { return drone_names_; }
   // Whether the header has the N_aoi,N_lost columns (and every sample their `network`).
   bool packets() const { return packets_; }
+  // Whether it has the N_push_x,N_push_y columns (and every sample its `push`).
+  bool pushes() const { return pushes_; }
   // The next row into *sample; false at the end of the file.
   bool Next(TelemetrySample* sample);
 
@@ -140,6 +159,9 @@ class TelemetryCsvReader {
   size_t columns_ = 0;
   std::vector<std::string> drone_names_;
   bool packets_ = false;
+  bool pushes_ = false;
+  // The first N_aoi and the first N_push_x.
+  size_t network_column_ = 0, push_column_ = 0;
   bool clearance_ = false;  // the header ends with min_clearance
   int line_number_ = 1;
 };

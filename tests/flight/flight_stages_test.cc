@@ -129,7 +129,7 @@ TEST(FlightStagesTest, FiniteCheckCatchesANonFiniteCommand) {
 TEST(FlightStagesTest, RecorderWritesEveryStrideAndTheLastStep) {
   const Fleet fleet = Pair();
   TelemetryRecorder sink;
-  Recorder record(fleet, 4, false, sink);
+  Recorder record(fleet, 4, false, false, sink);
   FlightFrame frame(fleet.size());
   for (long k = 0; k <= 9; ++k) {
     frame.step = k;

@@ -27,7 +27,7 @@ Telemetry Sample() {
   Telemetry t;
   t.drone_names = {"d1", "d2"};
   for (int k = 0; k < 3; ++k) {
-    TelemetrySample s{k * 0.01, 0.1 * k, {}, {}};
+    TelemetrySample s{k * 0.01, 0.1 * k, {}, {}, {}};
     s.drones.push_back({1.0 * k, 2, 0.5, 50, 0.01, -3, 0.25, 100.5});
     s.drones.push_back({-1.0 * k, 4, 0.7, 49, -0.02, 3, -0.25, -1e-7});
     t.samples.push_back(s);
@@ -136,6 +136,55 @@ TEST_F(TelemetryTest, MalformedAgeColumnsAreRefusedNamingTheColumn) {
       << ErrorOf(Path("fraction.csv"));
   // The twin: the same header and a well-formed row read.
   Write("good.csv", header + row + ",0.01,1,0.01,0\n");
+  EXPECT_EQ(ErrorOf(Path("good.csv")), "");
+}
+
+// The viewer's flights record the force that pushed each drone, after the age columns.
+TEST_F(TelemetryTest, PushesAddTheForceColumnsAfterTheAgesAndRoundTrip) {
+  Telemetry t = PacketSample();
+  t.pushes = true;
+  for (int k = 0; k < 3; ++k) t.samples[k].push = {{0, 0}, {-12.5 * k, 3e-3}};
+  WriteTelemetryCsv(t, Path("run.csv"));
+  EXPECT_EQ(FirstLine(Path("run.csv")),
+            "t,tau,d1_x,d1_y,d1_theta,d1_v,d1_omega,d1_F,d1_torque,d1_thrust_rate,"
+            "d2_x,d2_y,d2_theta,d2_v,d2_omega,d2_F,d2_torque,d2_thrust_rate,"
+            "d1_aoi,d1_lost,d2_aoi,d2_lost,d1_push_x,d1_push_y,d2_push_x,d2_push_y,min_clearance");
+  const Telemetry back = ReadTelemetryCsv(Path("run.csv"));
+  EXPECT_TRUE(back.packets);
+  EXPECT_TRUE(back.pushes);
+  ASSERT_EQ(back.samples.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(back.samples[k].push.size(), 2u);
+    EXPECT_EQ(back.samples[k].push[1].fx, -12.5 * k);
+    EXPECT_EQ(back.samples[k].push[1].fy, 3e-3);
+    EXPECT_EQ(back.samples[k].network[1].lost, 2 * k + 1);  // the ages are where they were
+  }
+  // Without packets the force columns follow the drones'.
+  t.packets = false;
+  for (TelemetrySample& s : t.samples) s.network.clear();
+  WriteTelemetryCsv(t, Path("continuous.csv"));
+  const Telemetry continuous = ReadTelemetryCsv(Path("continuous.csv"));
+  EXPECT_FALSE(continuous.packets);
+  EXPECT_TRUE(continuous.pushes);
+  EXPECT_EQ(continuous.samples[2].push[1].fx, -25);
+  // The twin: a flight that does not record pushes has no such columns.
+  WriteTelemetryCsv(Sample(), Path("plain.csv"));
+  EXPECT_EQ(FirstLine(Path("plain.csv")).find("push"), std::string::npos);
+  EXPECT_FALSE(ReadTelemetryCsv(Path("plain.csv")).pushes);
+}
+
+TEST_F(TelemetryTest, MalformedForceColumnsAreRefusedNamingTheColumn) {
+  const std::string row = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+  Write("renamed.csv",
+        PacketHeader(",d1_push_x,d1_push_y,d2_push_x,d2_pull_y") + row + ",0,0,0,0\n");
+  EXPECT_NE(ErrorOf(Path("renamed.csv")).find("expected column 'd2_push_y', got 'd2_pull_y'"),
+            std::string::npos)
+      << ErrorOf(Path("renamed.csv"));
+  Write("half.csv", PacketHeader(",d1_push_x,d1_push_y") + row + ",0,0\n");
+  EXPECT_NE(ErrorOf(Path("half.csv")).find("N_push_x,N_push_y for each drone"), std::string::npos)
+      << ErrorOf(Path("half.csv"));
+  // The twin: the same header, well formed, reads.
+  Write("good.csv", PacketHeader(",d1_push_x,d1_push_y,d2_push_x,d2_push_y") + row + ",0,0,1,0\n");
   EXPECT_EQ(ErrorOf(Path("good.csv")), "");
 }
 
