@@ -78,9 +78,9 @@ void CheckOffscreenBuffer(const Fleet& fleet, int width, int height) {
 }
 
 FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
-                             const RenderQuality& quality)
-    : fleet_(fleet), width_(width), height_(height), quality_(quality) {
-  CheckOffscreenBuffer(fleet, width, height);
+                             const RenderQuality& quality, RenderTarget target)
+    : fleet_(fleet), width_(width), height_(height), quality_(quality), target_(target) {
+  if (target == RenderTarget::kOffscreen) CheckOffscreenBuffer(fleet, width, height);
   model_.reset(mj_copyModel(nullptr, fleet.model.get()));
   if (!model_) throw std::runtime_error("renderer: cannot copy the model of " + fleet.source);
   mjModel* m = model_.get();
@@ -135,9 +135,19 @@ FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
                 m->ngeom + kExtraGeomsPerDrone * fleet.size() + 4 * links + collisions + 16);
   mjr_defaultContext(&context_);
   mjr_makeContext(m, &context_, FontScaleFor(height));
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width ||
-      context_.offHeight < height) {
+  if (target == RenderTarget::kWindow) {
+    mjr_setBuffer(mjFB_WINDOW, &context_);
+    if (!context_.windowAvailable || context_.currentBuffer != mjFB_WINDOW) {
+      mjr_freeContext(&context_);
+      mjv_freeScene(&scene_);
+      throw std::runtime_error("renderer: the current OpenGL context has no window buffer");
+    }
+  } else {
+    mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  }
+  if (target == RenderTarget::kOffscreen &&
+      (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width ||
+       context_.offHeight < height)) {
     const std::string got =
         std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight);
     mjr_freeContext(&context_);
@@ -357,12 +367,46 @@ void FleetRenderer::AddCollisions(const FrameState& state) {
   }
 }
 
+void FleetRenderer::AddSelection(const FrameState& state) {
+  const int i = state.selected;
+  if (i < 0 || i >= static_cast<int>(drawn_positions_.size())) return;
+  const Rgba white = {1, 1, 1, 0.95f};
+  const double distance = state.camera.distance;
+  const double half_width = std::max(0.3, 0.004 * distance);
+  const double z = data_->xpos[3 * fleet_.drones[i].body + 2] + 0.6;
+  // A ring about the drone as drawn (twice its marker disc: clear of the collision marks).
+  const Eigen::Vector2d c = drawn_positions_[i];
+  const double radius = 1.8 * drawn_radii_[i];
+  constexpr int kSegments = 24;
+  for (int q = 0; q < kSegments; ++q) {
+    const double a0 = 2 * M_PI * q / kSegments, a1 = 2 * M_PI * (q + 1) / kSegments;
+    mjvGeom* g = NewGeom();
+    if (g == nullptr) return;
+    MakeRibbon(g, c + radius * Eigen::Vector2d(std::cos(a0), std::sin(a0)),
+               c + radius * Eigen::Vector2d(std::cos(a1), std::sin(a1)), z, half_width, 0.05,
+               white);
+    g->emission = 0.6f;
+  }
+  // The push: a line from the drone to the point it is pulled towards, and a dot there.
+  if (state.push_anchor) {
+    const Rgba orange = {1.0f, 0.55f, 0.0f, 0.95f};
+    mjvGeom* line = NewGeom();
+    if (line == nullptr) return;
+    MakeRibbon(line, c, *state.push_anchor, z + 0.1, half_width, 0.05, orange);
+    line->emission = 0.6f;
+    mjvGeom* dot = NewGeom();
+    if (dot == nullptr) return;
+    MakeDisc(dot, *state.push_anchor, z + 0.1, 0.5 * drawn_radii_[i], 0.06, orange);
+    dot->emission = 0.6f;
+  }
+}
+
 void FleetRenderer::AddLinks(const FrameState& state) {
   const TelemetrySample& sample = state.sample;
   const int n = fleet_.size();
-  if (static_cast<int>(sample.network.size()) != n || static_cast<int>(sample.drones.size()) != n) {
-    return;
-  }
+  // Every link under packets; a selected drone's in-links alone, with or without packets.
+  const bool packets = static_cast<int>(sample.network.size()) == n;
+  if (static_cast<int>(sample.drones.size()) != n || (!packets && state.selected < 0)) return;
   const double distance = state.camera.distance;
   // Half as wide as a trail, so that a link reads at any zoom; a glow six times as wide.
   const double half_width = 0.5 * std::min(std::max(0.35, 0.0045 * distance), 0.15 * slot_spacing_);
@@ -376,7 +420,9 @@ void FleetRenderer::AddLinks(const FrameState& state) {
     heights[i] = data_->xpos[3 * fleet_.drones[i].body + 2] - scale * depths_[i] - 0.3;
   }
   for (int i = 0; i < n; ++i) {
-    const Rgba colour = AgeColour(sample.network[i].aoi / red);
+    if (state.selected >= 0 && i != state.selected) continue;
+    // Reading continuously, every link's age of information is the delay tau(t).
+    const Rgba colour = AgeColour((packets ? sample.network[i].aoi : sample.tau) / red);
     const double flash = i < static_cast<int>(state.loss_flash.size()) ? state.loss_flash[i] : 0;
     for (int j : fleet_.topology.neighbours[i]) {
       const Eigen::Vector2d d = positions[i] - positions[j];
@@ -432,6 +478,13 @@ void FleetRenderer::DrawHud(const FrameState& state) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
                 packets ? "t, age\nError\nSpread" : "t, tau\nError\nSpread", values, &context_);
   }
+  if (!packets && state.selected >= 0 && state.aoi_red_s > 0) {
+    // The selected drone's links, reading continuously: their age is tau(t).
+    char key[160];
+    std::snprintf(key, sizeof(key), "Link age: green 0 s, yellow %.3f s, red %.3f s",
+                  0.5 * state.aoi_red_s, state.aoi_red_s);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, key, "", &context_);
+  }
   if (packets && state.aoi_red_s > 0) {
     // The links' colour key, top right: inside the band the camera keeps free for the HUD.
     char key[160];
@@ -468,14 +521,81 @@ void FleetRenderer::Render(const FrameState& state) {
   camera_.elevation = state.camera.elevation_deg;
   mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   ScaleDrones(state.camera.distance);
+  drawn_positions_.resize(n);
+  drawn_radii_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    drawn_positions_[i] = {state.sample.drones[i].x, state.sample.drones[i].y};
+    drawn_radii_[i] = 1.1 * DroneScale(i, state.camera.distance) * extents_[i];
+  }
   if (quality_.markers) {
     AddMarkers(state);
     AddLinks(state);
     AddCollisions(state);
   }
+  AddSelection(state);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   if (quality_.hud) DrawHud(state);
+}
+
+void FleetRenderer::SetSize(int width, int height) {
+  if (target_ != RenderTarget::kWindow) {
+    throw std::logic_error("FleetRenderer::SetSize: the offscreen buffer has a fixed size");
+  }
+  width_ = std::max(1, width);
+  height_ = std::max(1, height);
+}
+
+void FleetRenderer::Overlay(int grid, const std::string& left, const std::string& right) {
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_overlay(mjFONT_NORMAL, grid, viewport, left.c_str(), right.c_str(), &context_);
+}
+
+std::optional<Eigen::Vector2d> FleetRenderer::PlanePoint(double relx, double rely) const {
+  if (fleet_.size() == 0) return std::nullopt;
+  // The ray of mjv_select: from the camera's head, through the point of the near plane's
+  // frustum at (relx, rely), the frustum's width matching the viewport's aspect.
+  const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
+  mjtNum head[3], forward[3], up[3], left[3];
+  mjv_cameraInModel(head, forward, up, &scene_);
+  mju_cross(left, up, forward);
+  mju_normalize3(left);
+  const double aspect = static_cast<double>(width_) / std::max(1, height_);
+  const double half_width = 0.5 * aspect * (cam.frustum_top - cam.frustum_bottom);
+  Eigen::Vector3d ray;
+  for (int a = 0; a < 3; ++a) {
+    ray[a] = forward[a] * cam.frustum_near +
+             up[a] * (cam.frustum_bottom + rely * (cam.frustum_top - cam.frustum_bottom)) -
+             left[a] * (cam.frustum_center + (2 * relx - 1) * half_width);
+  }
+  const double plane_z = data_->xpos[3 * fleet_.drones[0].body + 2];
+  if (!(std::abs(ray.z()) > 1e-12)) return std::nullopt;
+  const double s = (plane_z - head[2]) / ray.z();
+  if (!(s > 0)) return std::nullopt;
+  return Eigen::Vector2d(head[0] + s * ray.x(), head[1] + s * ray.y());
+}
+
+int FleetRenderer::DroneAt(double relx, double rely) const {
+  const std::optional<Eigen::Vector2d> p = PlanePoint(relx, rely);
+  if (!p) return -1;
+  // 12 pixels at the point's distance: the frustum's height at unit depth times the depth.
+  const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
+  mjtNum head[3];
+  mjv_cameraInModel(head, nullptr, nullptr, &scene_);
+  const double depth = std::hypot(p->x() - head[0], p->y() - head[1],
+                                  data_->xpos[3 * fleet_.drones[0].body + 2] - head[2]);
+  const double metres_per_pixel =
+      (cam.frustum_top - cam.frustum_bottom) / cam.frustum_near * depth / std::max(1, height_);
+  int best = -1;
+  double best_distance = INFINITY;
+  for (size_t i = 0; i < drawn_positions_.size(); ++i) {
+    const double d = (drawn_positions_[i] - *p).norm();
+    if (d <= std::max(drawn_radii_[i], 12 * metres_per_pixel) && d < best_distance) {
+      best = static_cast<int>(i);
+      best_distance = d;
+    }
+  }
+  return best;
 }
 
 void FleetRenderer::ReadPixels(unsigned char* rgb) {
@@ -485,8 +605,10 @@ void FleetRenderer::ReadPixels(unsigned char* rgb) {
 
 void FleetRenderer::ReadPixelsBgr(unsigned char* bgr) {
   // What mjr_readPixels does, in the other channel order: resolve the multisamples into
-  // MuJoCo's resolve buffer, read, and leave the offscreen buffer bound for the next frame.
-  if (context_.offSamples > 0) {
+  // MuJoCo's resolve buffer, read, and leave the offscreen buffer bound for the next frame. A
+  // window is read from its back buffer, where the frame was drawn.
+  const bool resolve = target_ == RenderTarget::kOffscreen && context_.offSamples > 0;
+  if (resolve) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_.offFBO_r);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
@@ -494,8 +616,9 @@ void FleetRenderer::ReadPixelsBgr(unsigned char* bgr) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, context_.offFBO_r);
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3 * width bytes, no padding
+  if (target_ == RenderTarget::kWindow) glReadBuffer(GL_BACK);
   glReadPixels(0, 0, width_, height_, GL_BGR, GL_UNSIGNED_BYTE, bgr);
-  if (context_.offSamples > 0) glBindFramebuffer(GL_FRAMEBUFFER, context_.offFBO);
+  if (resolve) glBindFramebuffer(GL_FRAMEBUFFER, context_.offFBO);
 }
 
 }  // namespace formation

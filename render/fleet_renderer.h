@@ -6,13 +6,20 @@
 // white glow that flashes when a packet on the receiver's in-links was lost (docs/rendering.md).
 // A pair of drones closer than the sum of their collision radii (colliding) is marked in red: a
 // ring under each and a bar between them.
+//
+// One renderer, two outputs: the video draws into MuJoCo's offscreen buffer on an OSMesa context
+// (render_video.h), the viewer into its GLFW window (viewer_window.h); the scene, the markers,
+// the links, the collision marks and the HUD are this code in both. The viewer adds what only a
+// live view has through the frame (FrameState::selected, push_anchor) and Overlay's text.
 #ifndef FORMATION_RENDER_FLEET_RENDERER_H_
 #define FORMATION_RENDER_FLEET_RENDERER_H_
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,18 +71,38 @@ double HudHeightFraction(int height);
 // (fresh) at 0, yellow at 0.5, red at 1 and beyond.
 Rgba AgeColour(double fraction);
 
+// Where a FleetRenderer draws: MuJoCo's offscreen framebuffer (the model's offwidth x offheight),
+// read back by ReadPixels; or the default framebuffer of the current context, a window.
+enum class RenderTarget { kOffscreen, kWindow };
+
 class FleetRenderer {
  public:
-  // Needs an OpenGL context current on this thread (OsMesaContext). Works on its own copy of
-  // the model. Throws InputError (CheckOffscreenBuffer), std::runtime_error if MuJoCo's
-  // context cannot be made.
-  FleetRenderer(const Fleet& fleet, int width, int height, const RenderQuality& quality = {});
+  // Needs an OpenGL context current on this thread (OsMesaContext, or a window's). Works on its
+  // own copy of the model. Throws InputError (CheckOffscreenBuffer, offscreen only),
+  // std::runtime_error if MuJoCo's context cannot be made or has no such buffer.
+  FleetRenderer(const Fleet& fleet, int width, int height, const RenderQuality& quality = {},
+                RenderTarget target = RenderTarget::kOffscreen);
   ~FleetRenderer();
   FleetRenderer(const FleetRenderer&) = delete;
   FleetRenderer& operator=(const FleetRenderer&) = delete;
 
-  // Draws the frame into the offscreen buffer.
+  // Draws the frame into the target, at width() x height() from its bottom-left corner.
   void Render(const FrameState& state);
+  // The window's framebuffer was resized (kWindow; the offscreen buffer has a fixed size).
+  void SetSize(int width, int height);
+  // Text in a corner of the last frame (mjr_overlay with the HUD's font; grid an mjtGridPos):
+  // the viewer's status, help and selected drone.
+  void Overlay(int grid, const std::string& left, const std::string& right);
+
+  // Picking, in the last frame's camera; (relx, rely) in [0, 1], from the bottom-left corner.
+  // The point of the drones' horizontal plane (their height) under that point of the picture: the
+  // ray through it (mjv_select's, from the scene's camera and frustum) met with the plane; none
+  // when the ray points above it.
+  std::optional<Eigen::Vector2d> PlanePoint(double relx, double rely) const;
+  // The drone drawn there: the nearest to PlanePoint within its marker disc as drawn (scaled
+  // with the zoom), or within 12 pixels of its centre; -1 if none. Drones are drawn larger than
+  // they are (max_drone_scale), so mjv_select's ray against the model's geoms would miss them.
+  int DroneAt(double relx, double rely) const;
   // Reads the last frame: RGB, width * height * 3 bytes, rows bottom-up as OpenGL stores them
   // (mjr_readPixels).
   void ReadPixels(unsigned char* rgb);
@@ -94,22 +121,27 @@ class FleetRenderer {
   void AddMarkers(const FrameState& state);
   void AddLinks(const FrameState& state);
   void AddCollisions(const FrameState& state);
+  void AddSelection(const FrameState& state);
   void DrawHud(const FrameState& state);
   mjvGeom* NewGeom();
 
   const Fleet& fleet_;
   int width_, height_;
   RenderQuality quality_;
+  RenderTarget target_;
   ModelPtr model_;
   DataPtr data_;
   std::vector<Rgba> colours_;
-  std::vector<int> drone_of_body_;  // body id -> drone index, -1 for other bodies
+  std::vector<int> drone_of_body_;          // body id -> drone index, -1 for other bodies
   std::vector<Eigen::Vector2d> positions_;  // AddCollisions' scratch: the drones at this frame
   ProximityGrid grid_;
   std::vector<double> extents_;     // per drone: horizontal radius about its origin [m]
   std::vector<double> depths_;      // per drone: how far it reaches below its origin [m]
   double slot_spacing_ = INFINITY;  // the smallest distance between two target slots [m]
   bool detailed_ = true;            // this frame draws the drones' own geoms
+  // The last frame's drones as drawn, for DroneAt: centres and marker radii [m].
+  std::vector<Eigen::Vector2d> drawn_positions_;
+  std::vector<double> drawn_radii_;
   mjvScene scene_;
   mjrContext context_;
   mjvOption option_;

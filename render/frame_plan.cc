@@ -216,7 +216,6 @@ std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& tar
   std::vector<CameraPose> poses;
   const int count = static_cast<int>(targets.size());
   if (count == 0) return poses;
-  const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
   // Zoom out ahead of time: the target distance is the maximum over the look-ahead window.
   const int lookahead = static_cast<int>(std::ceil(settings.zoom_lookahead_s * fps));
   std::vector<double> zoom(count);
@@ -227,38 +226,41 @@ std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& tar
     zoom[k] = z;
   }
 
-  // Critically damped followers, integrated semi-implicitly with small substeps; the targets
-  // are interpolated linearly between frames.
   poses.resize(count);
-  Eigen::Vector2d p = targets[0].centre, v = targets[0].velocity;
-  double d = zoom[0], dv = 0;
-  const Eigen::Vector2d ahead = AxesOf(settings).ahead;
-  const double ahead_per_metre = LookAheadPerMetre(settings, tan_half);
-  auto pose = [&] {
-    return CameraPose{p + ahead_per_metre * d * ahead, d, settings.azimuth_deg,
-                      settings.elevation_deg};
-  };
-  poses[0] = pose();
-  const double dt_frame = 1.0 / fps;
+  CameraFollower follower(targets[0], zoom[0]);
+  poses[0] = follower.Pose(settings);
+  for (int k = 1; k < count; ++k) {
+    follower.Advance(targets[k - 1], targets[k], zoom[k - 1], zoom[k], 1.0 / fps, settings);
+    poses[k] = follower.Pose(settings);
+  }
+  return poses;
+}
+
+CameraFollower::CameraFollower(const CameraTarget& first, double distance)
+    : p_(first.centre), v_(first.velocity), d_(distance) {}
+
+void CameraFollower::Advance(const CameraTarget& from, const CameraTarget& to, double distance_from,
+                             double distance_to, double dt_frame, const CameraSettings& settings) {
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_frame / 0.002)));
   const double dt = dt_frame / substeps;
   const double wc = settings.follow_omega, wz = settings.zoom_omega;
-  for (int k = 1; k < count; ++k) {
-    const CameraTarget& from = targets[k - 1];
-    const CameraTarget& to = targets[k];
-    for (int s = 1; s <= substeps; ++s) {
-      const double a = static_cast<double>(s) / substeps;
-      const Eigen::Vector2d c = from.centre + (to.centre - from.centre) * a;
-      const Eigen::Vector2d cv = from.velocity + (to.velocity - from.velocity) * a;
-      const double z = zoom[k - 1] + (zoom[k] - zoom[k - 1]) * a;
-      v += (wc * wc * (c - p) + 2 * wc * (cv - v)) * dt;
-      p += v * dt;
-      dv += (wz * wz * (z - d) - 2 * wz * dv) * dt;
-      d += dv * dt;
-    }
-    poses[k] = pose();
+  for (int s = 1; s <= substeps; ++s) {
+    const double a = static_cast<double>(s) / substeps;
+    const Eigen::Vector2d c = from.centre + (to.centre - from.centre) * a;
+    const Eigen::Vector2d cv = from.velocity + (to.velocity - from.velocity) * a;
+    const double z = distance_from + (distance_to - distance_from) * a;
+    v_ += (wc * wc * (c - p_) + 2 * wc * (cv - v_)) * dt;
+    p_ += v_ * dt;
+    dv_ += (wz * wz * (z - d_) - 2 * wz * dv_) * dt;
+    d_ += dv_ * dt;
   }
-  return poses;
+}
+
+CameraPose CameraFollower::Pose(const CameraSettings& settings, double zoom) const {
+  const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
+  const double d = d_ * zoom;
+  return CameraPose{p_ + LookAheadPerMetre(settings, tan_half) * d * AxesOf(settings).ahead, d,
+                    settings.azimuth_deg, settings.elevation_deg};
 }
 
 std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,

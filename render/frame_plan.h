@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "flight/metrics.h"
@@ -61,6 +62,29 @@ inline constexpr double kCameraVelocityHalfWindowS = 0.5;
 std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& targets, double fps,
                                             const CameraSettings& settings);
 
+// The follower of FollowCameraTargets one frame at a time, for a caller that does not know the
+// targets ahead (the viewer): critically damped in the centre (natural frequency follow_omega,
+// the targets' velocity fed forward: no lag at a constant velocity) and in the distance
+// (zoom_omega), integrated semi-implicitly in substeps of at most 2 ms, the targets interpolated
+// linearly over each frame. Starts on the first target.
+class CameraFollower {
+ public:
+  CameraFollower(const CameraTarget& first, double distance);
+  // From the last frame's target and distance to these over dt seconds.
+  void Advance(const CameraTarget& from, const CameraTarget& to, double distance_from,
+               double distance_to, double dt, const CameraSettings& settings);
+  // The pose: looking at the followed centre shifted ahead so that it appears in the middle of
+  // the framing window (below the HUD band), from the followed distance times `zoom`.
+  CameraPose Pose(const CameraSettings& settings, double zoom = 1) const;
+  const Eigen::Vector2d& centre() const { return p_; }
+  const Eigen::Vector2d& velocity() const { return v_; }  // of the centre [m/s]
+  double distance() const { return d_; }
+
+ private:
+  Eigen::Vector2d p_, v_;
+  double d_, dv_ = 0;
+};
+
 // The camera for frames t0 + k / fps, k < count: it follows the drones' centroid and frames all
 // drones and slots (below the reserved top band, the centroid in the middle of what is left).
 // A critically damped follower with velocity feed-forward (no lag at constant velocity) smooths
@@ -102,6 +126,11 @@ struct FrameState {
   FormationMetrics metrics;
   std::vector<double> loss_flash;  // per drone (LossFlash; set by the replay, not MakeFrameState)
   double aoi_red_s = 0;            // the age drawn red (RenderOptions::aoi_red_s)
+  // The viewer's (the video leaves them): a drone singled out, ringed in white, whose in-links
+  // alone are drawn, with or without packets (reading continuously, every link's age is tau(t));
+  // -1: none. And the point a push pulls it towards (render/viewer_push.h), drawn as a line.
+  int selected = -1;
+  std::optional<Eigen::Vector2d> push_anchor;
 };
 
 struct TrailSettings {

@@ -44,12 +44,12 @@ void CheckVideoSize(int width, int height) {
   }
 }
 
-void CheckVideoContainer(const std::string& path) {
+void CheckVideoContainer(const std::string& path, const std::string& flag) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   if (extension != ".mp4") {
-    throw InputError("--out '" + path +
+    throw InputError(flag + " '" + path +
                      "': the video is H.264 in an MP4 container; expected a name ending in .mp4" +
                      (extension.empty() ? "" : ", not " + fs::path(path).extension().string()));
   }

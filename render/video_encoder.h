@@ -33,8 +33,8 @@ void CheckVideoSize(int width, int height);
 
 // The encoder writes H.264 in an MP4 container, whatever the name says: a name that does not end
 // in .mp4 (any case) would be a lie (an .avi holding MP4), so it is refused. Throws InputError
-// naming --out.
-void CheckVideoContainer(const std::string& path);
+// naming `flag`.
+void CheckVideoContainer(const std::string& path, const std::string& flag = "--out");
 
 // Creates the output's directory if it is missing and returns the temporary path beside the
 // output. Throws InputError naming the path when the directory cannot be created or the path

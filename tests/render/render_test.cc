@@ -269,6 +269,70 @@ TEST_F(RenderTest, ACollidingPairIsMarkedInRed) {
       << "red pixels " << RedPixels(marked) << " against " << RedPixels(plain);
 }
 
+// One frame of the renderer on an OSMesa context, read back (rows bottom-up, as drawn).
+RgbImage RenderOne(FleetRenderer& renderer, const FrameState& state) {
+  renderer.Render(state);
+  RgbImage image;
+  image.width = renderer.width();
+  image.height = renderer.height();
+  image.pixels.resize(static_cast<size_t>(image.width) * image.height * 3);
+  renderer.ReadPixels(image.pixels.data());
+  return image;
+}
+
+// The viewer's selection (FrameState::selected), drawn by the video's renderer: a white ring and,
+// reading continuously, the selected drone's in-links in the colour of tau(t). The twin, the same
+// frame with nothing selected, has neither.
+TEST_F(RenderTest, ASelectedDroneIsRingedAndItsInLinksAreDrawnWithoutPackets) {
+  OsMesaContext context(320, 240);
+  FleetRenderer renderer(*fleet_, 320, 240);
+  RenderOptions options = SmallOptions("");
+  Telemetry telemetry = *telemetry_;
+  for (TelemetrySample& s : telemetry.samples) s.tau = 0.1;  // yellow at a red age of 0.2 s
+  const double t = telemetry.samples.front().t + 1.0;
+  const auto camera =
+      PlanCamera(telemetry, fleet_->offsets, t, 30, 1, CameraSettingsFor(*fleet_, options));
+  FrameState state = MakeFrameState(telemetry, fleet_->offsets, fleet_->target_velocity, t,
+                                    camera[0], options.trails);
+  state.aoi_red_s = 0.2;
+  const RgbImage plain = RenderOne(renderer, state);
+  state.selected = 1;  // d2 hears d3 and d5
+  const RgbImage selected = RenderOne(renderer, state);
+  EXPECT_GT(LinkPixels(selected), LinkPixels(plain) + 50)
+      << "link pixels " << LinkPixels(selected) << " against " << LinkPixels(plain);
+  EXPECT_GT(WhitePixels(selected), WhitePixels(plain) + 50)
+      << "white pixels " << WhitePixels(selected) << " against " << WhitePixels(plain);
+}
+
+// Picking: the ray through the picture's centre meets the drones' plane at the camera's look-at
+// point, and a drone there is the one DroneAt finds; the twin, the camera on empty ground, finds
+// none.
+TEST_F(RenderTest, PickingFindsTheDroneUnderThePoint) {
+  OsMesaContext context(320, 240);
+  FleetRenderer renderer(*fleet_, 320, 240);
+  RenderOptions options = SmallOptions("");
+  const double t = telemetry_->samples.front().t + 1.0;
+  auto camera =
+      PlanCamera(*telemetry_, fleet_->offsets, t, 30, 1, CameraSettingsFor(*fleet_, options))[0];
+  FrameState state = MakeFrameState(*telemetry_, fleet_->offsets, fleet_->target_velocity, t,
+                                    camera, options.trails);
+  for (int drone : {0, 3}) {
+    state.camera.lookat = {state.sample.drones[drone].x, state.sample.drones[drone].y};
+    renderer.Render(state);
+    const std::optional<Eigen::Vector2d> centre = renderer.PlanePoint(0.5, 0.5);
+    ASSERT_TRUE(centre.has_value());
+    EXPECT_LT((*centre - state.camera.lookat).norm(), 1e-3 * state.camera.distance);
+    EXPECT_EQ(renderer.DroneAt(0.5, 0.5), drone);
+  }
+  state.camera.lookat += Eigen::Vector2d(400, -400);
+  renderer.Render(state);
+  EXPECT_EQ(renderer.DroneAt(0.5, 0.5), -1);
+  // Above the horizon the ray never meets the plane.
+  state.camera.elevation_deg = -5;
+  renderer.Render(state);
+  EXPECT_FALSE(renderer.PlanePoint(0.5, 1.0).has_value());
+}
+
 TEST_F(RenderTest, ProbeCheckFailsOnAFileThatIsNoVideo) {
   { std::ofstream(dir_ / "not_a_video.mp4") << "not a video"; }
   EXPECT_EQ(testing::ProbeVideo(dir_ / "not_a_video.mp4").count("codec_name"), 0u);
