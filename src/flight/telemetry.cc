@@ -194,10 +194,13 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
                      "N_thrust_rate,... for each drone N (then N_aoi,N_lost for each drone N "
                      "under packets)");
   }
-  // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost.
+  // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost;
+  // then, with pushes, N_push_x,N_push_y (whose first column, FIRST_push_x, also ends in _x).
   size_t at = 2;
   while (at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
-         header[at].ends_with("_x")) {
+         header[at].ends_with("_x") &&
+         (drone_names_.empty() ||
+          header[at] != drone_names_.front() + "_" + kDronePushColumns[0])) {
     const std::string name = header[at].substr(0, header[at].size() - 2);
     for (int c = 0; c < kColumnsPerDrone; ++c) {
       if (header[at + c] != name + "_" + kColumns[c]) {

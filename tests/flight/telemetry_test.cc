@@ -167,6 +167,19 @@ TEST_F(TelemetryTest, PushesAddTheForceColumnsAfterTheAgesAndRoundTrip) {
   EXPECT_FALSE(continuous.packets);
   EXPECT_TRUE(continuous.pushes);
   EXPECT_EQ(continuous.samples[2].push[1].fx, -25);
+  // Five drones: the force columns are as many as a drone's would be, and are not taken for one.
+  Telemetry five;
+  five.pushes = true;
+  for (int i = 1; i <= 5; ++i) five.drone_names.push_back("d" + std::to_string(i));
+  TelemetrySample row;
+  row.drones.resize(5);
+  row.push.assign(5, {});
+  row.push[4] = {7, -8};
+  five.samples = {row, row};
+  WriteTelemetryCsv(five, Path("five.csv"));
+  const Telemetry five_back = ReadTelemetryCsv(Path("five.csv"));
+  EXPECT_EQ(five_back.drone_names.size(), 5u);
+  EXPECT_EQ(five_back.samples[1].push[4].fy, -8);
   // The twin: a flight that does not record pushes has no such columns.
   WriteTelemetryCsv(Sample(), Path("plain.csv"));
   EXPECT_EQ(FirstLine(Path("plain.csv")).find("push"), std::string::npos);
