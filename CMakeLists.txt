@@ -30,6 +30,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+# The viewer's window (render/viewer_window.h): Debian's libglfw3-dev, its CMake package.
+find_package(glfw3 3.3 REQUIRED)
 # dlib's Hungarian algorithm (fleet/slot_assignment.cc) is a header template: no library to link.
 find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h)
 if(NOT DLIB_INCLUDE_DIR)

@@ -23,3 +23,18 @@ add_library(formation_render
 target_include_directories(formation_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formation_render PUBLIC formation_core
                       PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV Threads::Threads)
+
+# The viewer (`formation view`): the video's renderer drawing a live flight into a GLFW window.
+# Only build/formation links it (not the Python module). Its window-free parts (clock, camera,
+# push, session, recording) are tested headless; the window under Xvfb (tests/view/).
+add_library(formation_viewer
+  viewer_camera.cc
+  viewer_clock.cc
+  viewer_controls.cc
+  viewer_push.cc
+  viewer_recording.cc
+  viewer_session.cc
+  viewer_window.cc
+)
+target_include_directories(formation_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(formation_viewer PUBLIC formation_render formation_core PRIVATE glfw)

@@ -90,8 +90,8 @@ target_compile_definitions(formation_cli PRIVATE
   FORMATION_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # The command line: build/formation.
-add_executable(formation cli/main.cc)
-target_link_libraries(formation PRIVATE formation_cli)
+add_executable(formation cli/main.cc cli/view_command.cc)
+target_link_libraries(formation PRIVATE formation_cli formation_viewer)
 set_target_properties(formation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 include(GNUInstallDirs)
 install(TARGETS formation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -59,6 +59,8 @@ add_dependencies(cli_test formation)
 formation_add_test(render/frame_plan_test LIBS formation_render)
 formation_add_test(render/video_encoder_test LIBS formation_render)
 formation_add_test(render/render_test LIBS formation_render)
+# Issue 26, the viewer without its window: clock, camera, push, session, recording, controls.
+formation_add_test(render/viewer_test LIBS formation_viewer)
 formation_add_test(fleet/models_test)
 formation_add_test(analysis/closed_loop_test LIBS formation_analysis)
 formation_add_test(analysis/sdp_test LIBS formation_analysis)

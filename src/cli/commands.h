@@ -2,11 +2,10 @@
 #ifndef FORMATION_SRC_CLI_COMMANDS_H_
 #define FORMATION_SRC_CLI_COMMANDS_H_
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace formation::cli {
 
@@ -48,6 +47,9 @@ void AddPlotCommand(CLI::App& app, Commands& commands);
 void AddAnalyzeCommand(CLI::App& app, Commands& commands);
 void AddDesignCommand(CLI::App& app, Commands& commands);
 void AddSweepCommand(CLI::App& app, Commands& commands);
+// `view` opens a window (GLFW): registered by main.cc, not AddCommands, so that the Python module,
+// which parses the other commands' flags, does not link the windowing libraries.
+void AddViewCommand(CLI::App& app, Commands& commands);
 
 }  // namespace formation::cli
 

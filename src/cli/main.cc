@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   CLI::App app{"formation: delay-robust formation control of drones in MuJoCo"};
   app.require_subcommand(1);
   formation::cli::Commands commands = formation::cli::AddCommands(app);
+  formation::cli::AddViewCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {
