@@ -1,5 +1,6 @@
 #include "viewer_recording.h"
 
+#include <climits>
 #include <cmath>
 
 #include "base/errors.h"
@@ -9,7 +10,10 @@ namespace formation {
 
 ViewerRecording::ViewerRecording(const std::string& path, int width, int height, double fps,
                                  double duration)
-    : width_(width), height_(height), fps_(fps), per_flight_(FrameCount(duration, fps)) {
+    : width_(width),
+      height_(height),
+      fps_(fps),
+      per_flight_(std::isfinite(duration) ? FrameCount(duration, fps) : INT_MAX) {
   CheckVideoContainer(path, "--record");
   if (width % 2 != 0 || height % 2 != 0) {
     throw InputError(

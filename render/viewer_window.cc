@@ -300,8 +300,8 @@ ViewerWindow::ViewerWindow(const Fleet& fleet, const ViewerOptions& options)
     state_->renderer = std::make_unique<FleetRenderer>(fleet, width, height, RenderQuality{},
                                                        RenderTarget::kWindow);
     if (!options.record.empty()) {
-      state_->recording =
-          std::make_unique<ViewerRecording>(options.record, width, height, options.fps, INFINITY);
+      state_->recording = std::make_unique<ViewerRecording>(options.record, width, height,
+                                                            options.fps, options.duration);
     }
   } catch (...) {
     state_->renderer.reset();
@@ -388,6 +388,7 @@ RunSummary ViewerWindow::Run(ViewerSession& session) {
     if (session.ended() && !ended_logged) {
       ended_logged = true;
       Log("flight ended at t = " + Seconds(t) + " (r resets, Esc closes)");
+      if (s.options.close_at_end) glfwSetWindowShouldClose(s.window, GLFW_TRUE);
     }
     // The camera follows in simulated time: paused, it holds still.
     s.camera->SetAspect(static_cast<double>(s.renderer->width()) / s.renderer->height());

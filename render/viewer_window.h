@@ -25,8 +25,10 @@ struct ViewerOptions {
   double speed = 1;                // one of kViewerSpeeds; 0: as fast as possible
   bool paused = false;             // start paused
   double pause_at = INFINITY;      // pause once the flight reaches this time [s]
+  bool close_at_end = false;       // close the window when the flight ends
   std::string record;              // --record: the MP4; empty: none
   double fps = 30;                 // --record's frames per simulated second
+  double duration = 60;            // the flight's (--record: FrameCount(duration, fps) a flight)
 };
 
 class ViewerWindow {

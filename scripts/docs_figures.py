@@ -431,6 +431,22 @@ def flag_table(command: str):
     return make
 
 
+def view_keys(tool: Tool) -> str:
+    """| input | action | of the controls `build/formation view --help` lists after its flags (the
+    table the window's `h` shows, render/viewer_controls.cc)."""
+    lines = tool.run("view --help").split("\n")
+    start = next(i for i, l in enumerate(lines) if l.startswith("Keys and mouse")) + 1
+    text = "| key or mouse | what it does |\n|---|---|\n"
+    for line in lines[start:]:
+        if not line.strip():
+            break
+        m = re.match(r"^  (\S.*?)\s{2,}(\S.*)$", line)
+        if not m:
+            sys.exit(f"docs_figures: view --help: not a control line: {line!r}")
+        text += f"| `{cell(m.group(1))}` | {cell(m.group(2))} |\n"
+    return text
+
+
 # The meaning of every telemetry column and summary key. The tables are made from what the tool
 # writes (a 1 s run of the lossy pentagon, over packets, so that every optional part is there):
 # a column or key the tool writes that has no meaning here, or a meaning of one it no longer
@@ -451,6 +467,13 @@ TELEMETRY_COLUMNS = {
     "NAME_lost": "packets only: packets lost on NAME's in-links since t = 0 (a running count)",
     "min_clearance": "the smallest gap |xi_i - xi_j| - r_i - r_j between two drones [m] "
                      "(negative: they overlap; docs/safety.md)",
+}
+# Written only by `view` (the reference run has no push): tests/flight/telemetry_test.cc checks
+# their names and place (after the ages, before min_clearance).
+OPTIONAL_TELEMETRY_COLUMNS = {
+    "NAME_push_x": "`view` only: the force of a push on NAME [N], world x, from t to the next step "
+                   "(0: none; src/flight/pushes.h)",
+    "NAME_push_y": "`view` only: the same, world y",
 }
 SUMMARY_KEYS = {
     "model": "the fleet file, as given",
@@ -520,7 +543,7 @@ def telemetry_table(tool: Tool) -> str:
         if name not in names:
             names.append(name)
     return ("| column | meaning |\n|---|---|\n" +
-            described(names, TELEMETRY_COLUMNS, {}, "telemetry columns"))
+            described(names, TELEMETRY_COLUMNS, OPTIONAL_TELEMETRY_COLUMNS, "telemetry columns"))
 
 
 def summary_table(tool: Tool) -> str:
@@ -547,7 +570,8 @@ FIGURES: List[Figure] = [
     Figure("README.md", "default-run", fenced(shell("run" + RUN_OUTPUTS, tail=1))),
     Figure("README.md", "default-analyze", fenced(shell("analyze"))),
     *[Figure("README.md", f"flags-{c}", flag_table(c))
-      for c in ("run", "render", "plot", "analyze", "design", "generate", "sweep")],
+      for c in ("run", "render", "view", "plot", "analyze", "design", "generate", "sweep")],
+    Figure("README.md", "view-keys", view_keys),
     Figure("README.md", "telemetry-columns", telemetry_table),
     Figure("README.md", "summary-keys", summary_table),
     Figure("models/README.md", "lossy-analyze",

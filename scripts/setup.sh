@@ -16,6 +16,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libdlib-dev                                     # the Hungarian algorithm (slot assignment)
   libtbb-dev                                      # oneTBB: the islands' thread pool
+  libglfw3-dev                                    # the viewer's window (formation view)
+  xvfb xdotool x11-apps                           # its tests: a display, input, X screenshots
   libplplot-dev plplot-driver-cairo
   clang libclang-rt-14-dev
   # The Python module (python/) and its tests: pybind11, numpy/pandas results, Dask sweeps.

@@ -222,3 +222,33 @@ if(TARGET formation_python)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FORMATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORMATION_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endforeach()
 endif()
+
+# Issue 26, `formation view` under Xvfb (tests/view/test_view.py): each test on a display of its
+# own (Xvfb -displayfd), input by xdotool, pictures by X (xwd -root, read with ffmpeg), the flight
+# judged by what the viewer writes and prints. Debian's xvfb, xdotool and x11-apps
+# (scripts/setup.sh); without them the tests are not defined, and CMake says so.
+find_program(FORMATION_XVFB Xvfb)
+find_program(FORMATION_XDOTOOL xdotool)
+find_program(FORMATION_XWD xwd)
+if(FORMATION_XVFB AND FORMATION_XDOTOOL AND FORMATION_XWD)
+  set(formation_view_tests
+      the_window_shows_the_drones
+      a_screen_without_the_viewer_fails_the_drone_check
+      pause_stops_simulated_time_and_a_second_press_resumes_it
+      a_ctrl_drag_pushes_the_drone_away_and_the_formation_recovers
+      a_ctrl_drag_without_a_selection_pushes_nothing
+      record_writes_an_mp4_of_one_frame_per_simulated_frame_time
+      a_recording_closed_early_has_fewer_frames
+      without_a_display_it_exits_2_naming_the_problem)
+  foreach(name ${formation_view_tests})
+    add_test(NAME view_${name}
+             COMMAND ${FORMATION_PYTHON3} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view.py::test_${name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(view_${name} PROPERTIES
+      TIMEOUT 180 COST 20
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;FORMATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORMATION_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+else()
+  message(STATUS "Xvfb, xdotool or xwd not found (scripts/setup.sh installs them): no view_ tests")
+endif()

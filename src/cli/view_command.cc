@@ -29,6 +29,7 @@ struct ViewFlags {
   bool paused = false;
   std::string record;
   double fps = ViewerOptions{}.fps;
+  bool close_at_end = false;
 };
 
 }  // namespace
@@ -56,6 +57,9 @@ void AddViewCommand(CLI::App& app, Commands& commands) {
                   "Record the window into this MP4, one frame per 1/--fps of simulated time");
   sub->add_option("--fps", flags->fps, "Frames per second of simulated time in --record")
       ->capture_default_str();
+  sub->add_flag("--close-at-end", flags->close_at_end,
+                "Close the window when the flight ends (under Xvfb: a recording without a hand "
+                "on the keys)");
   sub->footer("Keys and mouse (h in the window lists them too):\n" + ViewerControlsText());
   commands.Add(sub, [flags] {
     const Fleet fleet = LoadScenarioFleet(flags->flight.scenario);
@@ -73,6 +77,8 @@ void AddViewCommand(CLI::App& app, Commands& commands) {
     view.pause_at = flags->pause_at.value_or(INFINITY);
     view.record = flags->record;
     view.fps = flags->fps;
+    view.duration = options.duration_s;
+    view.close_at_end = flags->close_at_end;
     CheckWindowSize(view.width, view.height);
     if (!flags->summary.empty() && flags->telemetry.empty()) {
       throw InputError("--summary: a summary is written with the telemetry: give --telemetry too");
