@@ -58,18 +58,39 @@ void ViewerClock::Flown(long steps, double wall_s) {
   }
 }
 
+void ViewerClock::Changed() {
+  window_steps_ = 0;
+  window_wall_ = 0;
+  achieved_ = 0;
+}
+
+void ViewerClock::TogglePause() {
+  paused_ = !paused_;
+  Changed();
+}
+
+void ViewerClock::Pause() {
+  paused_ = true;
+  Changed();
+}
+
 void ViewerClock::Faster() {
   const int i = SpeedIndex(speed_);
   if (i >= 0 && i + 1 < static_cast<int>(kViewerSpeeds.size())) speed_ = kViewerSpeeds[i + 1];
+  Changed();
 }
 
 void ViewerClock::Slower() {
   const int i = SpeedIndex(speed_);
   if (i > 0) speed_ = kViewerSpeeds[i - 1];
   if (max()) speed_ = kViewerSpeeds.back();
+  Changed();
 }
 
-void ViewerClock::RealTime() { speed_ = 1; }
+void ViewerClock::RealTime() {
+  speed_ = 1;
+  Changed();
+}
 
 void ViewerClock::ToggleMax() {
   if (max()) {
@@ -79,11 +100,11 @@ void ViewerClock::ToggleMax() {
     speed_ = 0;
   }
   owed_steps_ = 0;
+  Changed();
 }
 
-std::string ViewerClock::Label() const {
-  if (paused_) return "paused";
-  return max() ? "max" : SpeedText(speed_);
-}
+std::string ViewerClock::SpeedLabel() const { return max() ? "max" : SpeedText(speed_); }
+
+std::string ViewerClock::Label() const { return paused_ ? "paused" : SpeedLabel(); }
 
 }  // namespace formation

@@ -34,8 +34,8 @@ class ViewerClock {
   // The loop flew `steps` of them (fewer when its budget ran out: the rest is forgotten).
   void Flown(long steps, double wall_s);
 
-  void TogglePause() { paused_ = !paused_; }
-  void Pause() { paused_ = true; }
+  void TogglePause();
+  void Pause();
   bool paused() const { return paused_; }
   void Faster();
   void Slower();
@@ -43,12 +43,16 @@ class ViewerClock {
   void ToggleMax();
   bool max() const { return speed_ == 0; }
   double speed() const { return speed_; }  // 0: as fast as possible
-  // "x1", "x0.1", "max"; and "paused" when paused.
+  // "x1", "x0.1", "max".
+  std::string SpeedLabel() const;
+  // SpeedLabel, or "paused" when paused.
   std::string Label() const;
   // Simulated over wall seconds, over about the last second flown (0 before).
   double achieved_speed() const { return achieved_; }
 
  private:
+  void Changed();  // a new speed: the achieved speed is measured afresh
+
   double timestep_;
   double speed_;
   double before_max_ = 1;  // the speed `f` returns to

@@ -151,20 +151,20 @@ struct ViewerWindow::State {
       case GLFW_KEY_EQUAL:
       case GLFW_KEY_KP_ADD:
         clock->Faster();
-        Log("speed " + clock->Label());
+        Log("speed " + clock->SpeedLabel());
         break;
       case GLFW_KEY_MINUS:
       case GLFW_KEY_KP_SUBTRACT:
         clock->Slower();
-        Log("speed " + clock->Label());
+        Log("speed " + clock->SpeedLabel());
         break;
       case GLFW_KEY_1:
         clock->RealTime();
-        Log("speed " + clock->Label());
+        Log("speed " + clock->SpeedLabel());
         break;
       case GLFW_KEY_F:
         clock->ToggleMax();
-        Log("speed " + clock->Label());
+        Log("speed " + clock->SpeedLabel());
         break;
       case GLFW_KEY_C:
         camera->ToggleFollow();
@@ -343,7 +343,8 @@ RunSummary ViewerWindow::Run(ViewerSession& session) {
   double pause_at = s.options.pause_at;
   if (s.options.paused) s.clock->Pause();
   Log("window " + std::to_string(framing.width) + "x" + std::to_string(framing.height) + ", " +
-      fleet.source + ", speed " + s.clock->Label() + "; h lists the keys");
+      fleet.source + ", speed " + s.clock->SpeedLabel() + (s.clock->paused() ? ", paused" : "") +
+      "; h lists the keys");
   s.camera->Follow(session.CameraTargetNow(s.camera->settings()), 0);
   double shown_t = session.t();
   bool ended_logged = false;
@@ -382,7 +383,7 @@ RunSummary ViewerWindow::Run(ViewerSession& session) {
     if (s.pushing) s.push_peak_n = std::max(s.push_peak_n, session.push_force().norm());
     if (t >= pause_at) {
       pause_at = INFINITY;
-      if (!s.clock->paused()) s.clock->TogglePause();
+      s.clock->Pause();
       Log("paused at t = " + Seconds(t));
     }
     if (session.ended() && !ended_logged) {
