@@ -64,9 +64,9 @@ std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& tar
 
 // The follower of FollowCameraTargets one frame at a time, for a caller that does not know the
 // targets ahead (the viewer): critically damped in the centre (natural frequency follow_omega,
-// the targets' velocity fed forward: no lag at a constant velocity) and in the distance
-// (zoom_omega), integrated semi-implicitly in substeps of at most 2 ms, the targets interpolated
-// linearly over each frame. Starts on the first target.
+// the targets' velocity fed forward: at a constant velocity no lag but its integration's) and in
+// the distance (zoom_omega), integrated semi-implicitly in substeps of at most 2 ms, the targets
+// interpolated linearly over each frame. Starts on the first target.
 class CameraFollower {
  public:
   CameraFollower(const CameraTarget& first, double distance);

@@ -2,10 +2,11 @@
 #ifndef FORMATION_SRC_CLI_COMMANDS_H_
 #define FORMATION_SRC_CLI_COMMANDS_H_
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace formation::cli {
 
