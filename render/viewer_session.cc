@@ -15,6 +15,7 @@ class ViewerSession::Recent final : public TelemetrySink {
   void Begin(const TelemetryLayout& layout) override {
     telemetry.drone_names = layout.drone_names;
     telemetry.packets = layout.packets;
+    telemetry.statuses = layout.statuses;
     telemetry.pushes = layout.pushes;
     telemetry.samples.clear();
     max_aoi_s = 0;

@@ -85,6 +85,9 @@ struct FleetSpec {
   double sideslip_damping = kDefaultSideslipDamping;  // c [N s/m]
   double altitude = 10;                               // [m]
   std::optional<bool> safety_filter;  // if set: written as formation/safety_filter on|off
+  // If not empty: formation/reserve, formation/informed_backup, formation/reform and
+  // formation/events (fleet/events.h), as the file takes them.
+  std::string reserve, informed_backup, reform, events;
 };
 
 // Writes the standard drone (models/drone.xml) as drone.xml in the folder of `fleet_path`, so
@@ -130,9 +133,11 @@ struct GeneratorOptions {
   Gains gains;  // the hand-picked 1, 3, 4, 4 (gains.h)
   std::string delay = kDefaultDelay;
   double delay_rate_bound = kDefaultDelayRateBound;  // written as formation/delay_rate_bound
-  std::string model_name;  // empty: derived from shape and n, e.g. "polygon5"
+  std::string model_name;      // empty: derived from shape and n, e.g. "polygon5"
   bool safety_filter = false;  // formation/safety_filter (flight/safety.h)
   StartAssignment assign = StartAssignment::kIndex;
+  // The event fields, written verbatim when not empty (the loader checks them).
+  std::string reserve, informed_backup, reform, events;
 };
 
 // The standard drone's collision radius (fleet/safety_spec.h) and the safety distance of two
@@ -159,6 +164,12 @@ std::string ToString(const GeneratedTopology& topology);
 // or below the delay law's own rate bound, a model name that
 // is not a plain word, or a graph where some drone cannot be reached from an informed one.
 void ValidateGeneratorOptions(const GeneratorOptions& options);
+
+// The offsets of `n` slots in `shape` (centroid at 0, world frame [m]), drawn for a fleet heading
+// `heading_deg` from +x: polygon (circumradius `size`, slot 0 ahead-left at +90 deg), line (across
+// the heading), v (apex ahead), grid (rows behind); `size` is the spacing but for the polygon.
+// Precondition: n >= 1, size finite.
+std::vector<Eigen::Vector2d> ShapeOffsets(FleetShape shape, int n, double size, double heading_deg);
 
 // Validates, then lays the fleet out. Deterministic: the same options give the same spec.
 FleetSpec GenerateFleetSpec(const GeneratorOptions& options);

@@ -25,17 +25,27 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
   sample.min_clearance = frame.min_clearance;
 }
 
-Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool pushes, TelemetrySink& sink)
-    : stride_(stride), sink_(sink) {
-  std::vector<std::string> names;
-  names.reserve(fleet.size());
-  for (const Drone& drone : fleet.drones) names.push_back(drone.name);
-  sink_.Begin({names, packets, pushes});
+Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool statuses, bool pushes,
+                   TelemetrySink& sink)
+    : stride_(stride), statuses_(statuses), sink_(sink) {
+  TelemetryLayout layout;
+  layout.drone_names.reserve(fleet.size());
+  for (const Drone& drone : fleet.drones) layout.drone_names.push_back(drone.name);
+  layout.packets = packets;
+  layout.statuses = statuses;
+  layout.pushes = pushes;
+  sink_.Begin(layout);
 }
 
 void Recorder::Step(const FlightFrame& frame) {
   if ((frame.step % stride_ != 0 && !frame.last) || !frame.finite) return;
   FillSample(frame, sample_);
+  sample_.status.clear();
+  if (statuses_) {
+    for (DroneStatus status : frame.mode->status) {
+      sample_.status.push_back(static_cast<std::uint8_t>(status));
+    }
+  }
   sink_.Add(sample_);
 }
 

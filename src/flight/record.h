@@ -20,11 +20,15 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample);
 
 class Recorder {
  public:
-  Recorder(const Fleet& fleet, long stride, bool packets, bool pushes, TelemetrySink& sink);
+  // `statuses`: the N_status columns (a fleet with a schedule or reserves); `pushes`: the
+  // N_push_x,N_push_y columns (the viewer's flights).
+  Recorder(const Fleet& fleet, long stride, bool packets, bool statuses, bool pushes,
+           TelemetrySink& sink);
   void Step(const FlightFrame& frame);
 
  private:
   long stride_;
+  bool statuses_;
   TelemetrySink& sink_;
   TelemetrySample sample_;
 };

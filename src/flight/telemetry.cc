@@ -35,6 +35,7 @@ std::string FormatValue(double value) {
 void TelemetryRecorder::Begin(const TelemetryLayout& layout) {
   telemetry.drone_names = layout.drone_names;
   telemetry.packets = layout.packets;
+  telemetry.statuses = layout.statuses;
   telemetry.pushes = layout.pushes;
   telemetry.samples.clear();
 }
@@ -95,6 +96,10 @@ void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
       for (const char* column : kDronePushColumns) line_ += "," + name + "_" + column;
     }
   }
+  statuses_ = layout.statuses;
+  if (statuses_) {
+    for (const std::string& name : layout.drone_names) line_ += "," + name + "_" + kStatusColumn;
+  }
   // One drone has no pair: no clearance column (the reader gives NaN, as for an old file).
   clearance_ = layout.drone_names.size() >= 2;
   if (clearance_) {
@@ -130,6 +135,12 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
       AppendNumber(line_, p.fx);
       line_ += ",";
       AppendNumber(line_, p.fy);
+    }
+  }
+  if (statuses_) {
+    for (std::uint8_t status : sample.status) {
+      line_ += ",";
+      line_ += std::to_string(status);
     }
   }
   if (clearance_) {
@@ -171,7 +182,12 @@ void TelemetryCsvWriter::Commit() {
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   TelemetryCsvWriter writer(path, "--telemetry");
-  writer.Begin({telemetry.drone_names, telemetry.packets, telemetry.pushes});
+  TelemetryLayout layout;
+  layout.drone_names = telemetry.drone_names;
+  layout.packets = telemetry.packets;
+  layout.statuses = telemetry.statuses;
+  layout.pushes = telemetry.pushes;
+  writer.Begin(layout);
   for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
   writer.Commit();
 }
@@ -197,10 +213,10 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
   // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost;
   // then, with pushes, N_push_x,N_push_y (whose first column, FIRST_push_x, also ends in _x).
   size_t at = 2;
-  while (at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
-         header[at].ends_with("_x") &&
-         (drone_names_.empty() ||
-          header[at] != drone_names_.front() + "_" + kDronePushColumns[0])) {
+  while (
+      at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
+      header[at].ends_with("_x") &&
+      (drone_names_.empty() || header[at] != drone_names_.front() + "_" + kDronePushColumns[0])) {
     const std::string name = header[at].substr(0, header[at].size() - 2);
     for (int c = 0; c < kColumnsPerDrone; ++c) {
       if (header[at + c] != name + "_" + kColumns[c]) {
@@ -213,15 +229,25 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
   }
   // The last column, min_clearance (files written before it was added have none).
   clearance_ = header.back() == kClearanceColumn;
-  const size_t rest = header.size() - at - (clearance_ ? 1 : 0), n = drone_names_.size();
+  const size_t n = drone_names_.size();
+  size_t rest = header.size() - at - (clearance_ ? 1 : 0);
+  // Then N_status per drone, just before min_clearance.
+  if (n > 0 && rest >= n) {
+    statuses_ = true;
+    for (size_t d = 0; d < n && statuses_; ++d) {
+      statuses_ = header[at + rest - n + d] == drone_names_[d] + "_" + kStatusColumn;
+    }
+    if (statuses_) rest -= n;
+  }
   if (n == 0) {
     throw InputError(where +
                      "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
                      "N_thrust_rate,... for each drone N");
   }
-  // The optional groups, in order: N_aoi,N_lost (packets), then N_push_x,N_push_y (pushes), each
-  // told by its first column's name.
-  const size_t groups_end = header.size() - (clearance_ ? 1 : 0);
+  // Between the drones' and the statuses, the optional groups, in order: N_aoi,N_lost (packets),
+  // then N_push_x,N_push_y (pushes), each told by its first column's name.
+  const size_t groups_end = at + rest;
+  status_column_ = groups_end;
   auto group = [&](const auto& columns, const std::string& what) {
     if (at >= groups_end || header[at] != drone_names_[0] + "_" + columns[0]) return false;
     if (groups_end - at < columns.size() * n) {
@@ -296,6 +322,16 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
       const double* f = &values[push_column_ + 2 * d];  // finite: ParseNumberList says so
       sample->push[d] = {f[0], f[1]};
     }
+    sample->status.resize(statuses_ ? drone_names_.size() : 0);
+    for (size_t d = 0; d < sample->status.size(); ++d) {
+      const double status = values[status_column_ + d];
+      if (!(status == 0 || status == 1 || status == 2)) {
+        throw InputError(where + ": column " + drone_names_[d] + "_" + kStatusColumn +
+                         ": expected 0 (active), 1 (failed) or 2 (reserve), got " +
+                         FormatValue(status));
+      }
+      sample->status[d] = static_cast<std::uint8_t>(status);
+    }
     return true;
   }
   return false;
@@ -306,6 +342,7 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
   Telemetry telemetry;
   telemetry.drone_names = reader.drone_names();
   telemetry.packets = reader.packets();
+  telemetry.statuses = reader.statuses();
   telemetry.pushes = reader.pushes();
   for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;

@@ -11,6 +11,8 @@
 // 0 when nothing pushes]. The last column,
 // min_clearance, is the smallest |xi_i - xi_j| - r_i - r_j over the pairs of drones at t [m]
 // (negative: two drones overlap; flight/separation_monitor.h); a fleet of one drone has none.
+// A fleet with a schedule or reserves (fleet/events.h) has, just before it, N_status per drone: 0
+// active, 1 failed, 2 reserve.
 #ifndef FORMATION_SRC_FLIGHT_TELEMETRY_H_
 #define FORMATION_SRC_FLIGHT_TELEMETRY_H_
 
@@ -50,6 +52,9 @@ struct DronePushSample {
 };
 
 inline constexpr const char* kClearanceColumn = "min_clearance";
+// A fleet with events or reserves (fleet/events.h) adds, after the network's and the pushes'
+// columns, N_status per drone: 0 active, 1 failed, 2 reserve (DroneStatus).
+inline constexpr const char* kStatusColumn = "status";
 
 struct TelemetrySample {
   double t = 0;
@@ -58,7 +63,8 @@ struct TelemetrySample {
   std::vector<DroneNetworkSample> network;  // one per drone under packets, else empty
   // One per drone when pushes are recorded, else empty.
   std::vector<DronePushSample> push;
-  double min_clearance = 0;  // [m]; NaN when read from a file without the column
+  double min_clearance = 0;          // [m]; NaN when read from a file without the column
+  std::vector<std::uint8_t> status;  // per drone when the layout has statuses, else empty
 };
 
 // What the columns are: the drones, and whether the N_aoi,N_lost and N_push_x,N_push_y columns
@@ -66,13 +72,15 @@ struct TelemetrySample {
 struct TelemetryLayout {
   std::vector<std::string> drone_names;
   bool packets = false;
-  bool pushes = false;
+  bool statuses = false;  // the N_status columns
+  bool pushes = false;    // the N_push_x,N_push_y columns
 };
 
 struct Telemetry {
   std::vector<std::string> drone_names;
-  bool packets = false;  // every sample has `network`
-  bool pushes = false;   // every sample has `push`
+  bool packets = false;   // every sample has `network`
+  bool statuses = false;  // every sample has `status`
+  bool pushes = false;    // every sample has `push`
   std::vector<TelemetrySample> samples;
 };
 
@@ -132,6 +140,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   std::FILE* file_ = nullptr;
   std::string line_;
   bool packets_ = false;
+  bool statuses_ = false;
   bool pushes_ = false;
   bool clearance_ = true;  // the min_clearance column: two drones or more
 };
@@ -148,6 +157,8 @@ class TelemetryCsvReader {
   const std::vector<std::string>& drone_names() const { return drone_names_; }
   // Whether the header has the N_aoi,N_lost columns (and every sample their `network`).
   bool packets() const { return packets_; }
+  // Whether the header has the N_status columns (and every sample its `status`).
+  bool statuses() const { return statuses_; }
   // Whether it has the N_push_x,N_push_y columns (and every sample its `push`).
   bool pushes() const { return pushes_; }
   // The next row into *sample; false at the end of the file.
@@ -159,9 +170,10 @@ class TelemetryCsvReader {
   size_t columns_ = 0;
   std::vector<std::string> drone_names_;
   bool packets_ = false;
+  bool statuses_ = false;
   bool pushes_ = false;
-  // The first N_aoi and the first N_push_x.
-  size_t network_column_ = 0, push_column_ = 0;
+  // The first N_aoi, N_push_x and N_status.
+  size_t network_column_ = 0, push_column_ = 0, status_column_ = 0;
   bool clearance_ = false;  // the header ends with min_clearance
   int line_number_ = 1;
 };

@@ -27,7 +27,9 @@ Telemetry Sample() {
   Telemetry t;
   t.drone_names = {"d1", "d2"};
   for (int k = 0; k < 3; ++k) {
-    TelemetrySample s{k * 0.01, 0.1 * k, {}, {}, {}};
+    TelemetrySample s;
+    s.t = k * 0.01;
+    s.tau = 0.1 * k;
     s.drones.push_back({1.0 * k, 2, 0.5, 50, 0.01, -3, 0.25, 100.5});
     s.drones.push_back({-1.0 * k, 4, 0.7, 49, -0.02, 3, -0.25, -1e-7});
     t.samples.push_back(s);
@@ -180,6 +182,17 @@ TEST_F(TelemetryTest, PushesAddTheForceColumnsAfterTheAgesAndRoundTrip) {
   const Telemetry five_back = ReadTelemetryCsv(Path("five.csv"));
   EXPECT_EQ(five_back.drone_names.size(), 5u);
   EXPECT_EQ(five_back.samples[1].push[4].fy, -8);
+  // With the events' statuses too: the forces come first, the statuses just before the clearance.
+  t.statuses = true;
+  for (TelemetrySample& s : t.samples) s.status = {0, 1};
+  WriteTelemetryCsv(t, Path("statuses.csv"));
+  EXPECT_EQ(
+      FirstLine(Path("statuses.csv")).substr(FirstLine(Path("statuses.csv")).find("d1_push_x")),
+      "d1_push_x,d1_push_y,d2_push_x,d2_push_y,d1_status,d2_status,min_clearance");
+  const Telemetry both = ReadTelemetryCsv(Path("statuses.csv"));
+  EXPECT_TRUE(both.pushes && both.statuses);
+  EXPECT_EQ(both.samples[2].push[1].fx, -25);
+  EXPECT_EQ(both.samples[2].status[1], 1);
   // The twin: a flight that does not record pushes has no such columns.
   WriteTelemetryCsv(Sample(), Path("plain.csv"));
   EXPECT_EQ(FirstLine(Path("plain.csv")).find("push"), std::string::npos);

@@ -79,7 +79,7 @@ TEST_F(SweepTest, BadSweepsNameTheCaseAndKey) {
   };
   EXPECT_EQ(message({{"cases", {{{"gain", "1,2,3,4"}}}}}),
             "s.json: case 0: unknown key 'gain' (expected model, gains, gain_scale, delay, seed, "
-            "network, duration, bounds)");
+            "network, duration, bounds, events)");
   // The network: its own keys, laws and the fleet's graph, named with the case.
   EXPECT_EQ(message({{"cases", {{{"network", {{"rate", 20}}}}}}}),
             "s.json: case 0: network: unknown key 'rate' (expected broadcast_rate, loss, jitter, "
@@ -154,6 +154,23 @@ TEST_F(SweepTest, NetworkCaseIsTheFlightOverThosePackets) {
                 {{"model", "models/pentagon5.xml"}, {"gain_scale", 0.6}, {"delay", "const:0.528"}},
                 "map")["id"],
             "349730937a6ca541");  // docs/stability_map.csv, line 35
+}
+
+// A case's events (issue 24) are the flight with that schedule; its twin without them differs, and
+// keeps the id it had before the key existed.
+TEST_F(SweepTest, EventsCaseIsTheFlightWithThatSchedule) {
+  const json c = ResolveCase({{"model", kPentagon}, {"duration", 25}, {"events", "20 fail d3"}},
+                             "case");
+  const json row = RunSweepCase(c);
+  SimulationOptions options;
+  options.duration_s = 25;
+  options.events = "20 fail d3";
+  const RunResult alone = Simulate(LoadFleet(kPentagon), options);
+  EXPECT_EQ(row["formation_error_m"].get<double>(), alone.summary.final.formation_error_m);
+  const json plain = ResolveCase({{"model", kPentagon}, {"duration", 25}}, "plain");
+  EXPECT_NE(plain["id"], c["id"]);
+  EXPECT_NE(RunSweepCase(plain)["formation_error_m"], row["formation_error_m"]);
+  EXPECT_THROW(ResolveCase({{"model", kPentagon}, {"events", 3}}, "case"), InputError);
 }
 
 TEST_F(SweepTest, ThreadsGiveTheRowsOfASerialLoop) {
