@@ -252,6 +252,10 @@ if(FORMATION_XVFB AND FORMATION_XDOTOOL AND FORMATION_XWD)
       TIMEOUT 180 COST 20
       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;FORMATION_SOURCE_DIR=${PROJECT_SOURCE_DIR};FORMATION_BINARY_DIR=${PROJECT_BINARY_DIR}")
   endforeach()
+  # The pushes fly 80 s twice (the viewer's and run's) around a second of real-time dragging:
+  # about ten seconds each, with the long checks (scripts/long_tests.regex).
+  set_tests_properties(view_a_ctrl_drag_pushes_the_drone_away_and_the_formation_recovers
+                       view_a_ctrl_drag_without_a_selection_pushes_nothing PROPERTIES LABELS long)
 else()
   message(STATUS "Xvfb, xdotool or xwd not found (scripts/setup.sh installs them): no view_ tests")
 endif()

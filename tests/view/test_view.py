@@ -48,16 +48,16 @@ def shows_the_drones(image, colours, min_pixels=20):
 
 
 def test_the_window_shows_the_drones(tmp_path):
-    for fleet in ("models/pentagon5.xml", "models/pentagon5_lossy.xml"):
-        colours = run(["run", "--model", fleet, "--duration", "0.1"], tmp_path)["colours"]
-        with xsession.XDisplay() as x:
+    with xsession.XDisplay() as x:
+        for fleet in ("models/pentagon5.xml", "models/pentagon5_lossy.xml"):
+            colours = run(["run", "--model", fleet, "--duration", "0.1"], tmp_path)["colours"]
             viewer = x.start_viewer(["--model", fleet, *SMALL])
             viewer.wait_for("^view: window ")
-            time.sleep(2)
+            time.sleep(1)
             shot = window_pixels(x, viewer, str(tmp_path / (os.path.basename(fleet) + ".png")))
             assert viewer.close() == 0, viewer.stderr
-        assert shot.shape == (360, 640, 3)
-        assert shows_the_drones(shot, colours), f"{fleet}: the drones' colours are not on screen"
+            assert shot.shape == (360, 640, 3)
+            assert shows_the_drones(shot, colours), f"{fleet}: the drones' colours are not on screen"
 
 
 def test_a_screen_without_the_viewer_fails_the_drone_check(tmp_path):
@@ -74,24 +74,25 @@ def test_pause_stops_simulated_time_and_a_second_press_resumes_it(tmp_path):
     with xsession.XDisplay() as x:
         viewer = x.start_viewer([*SMALL, "--telemetry", f"{tmp_path}/view.csv"])
         viewer.wait_for("^view: window ")
-        time.sleep(1.5)
+        time.sleep(1.0)
         running = [window_pixels(x, viewer)]
-        time.sleep(0.5)
+        time.sleep(0.4)
         running.append(window_pixels(x, viewer))
         x.key("space")
         paused_at = float(re.search(r"paused at t = ([0-9.]+)",
                                     viewer.wait_for("^view: paused at")).group(1))
-        time.sleep(0.3)
+        time.sleep(0.2)
         paused = [window_pixels(x, viewer)]
-        time.sleep(1.2)
+        time.sleep(1.0)
         paused.append(window_pixels(x, viewer))
         x.key("space")
         resumed_at = float(re.search(r"resumed at t = ([0-9.]+)",
                                      viewer.wait_for("^view: resumed at")).group(1))
-        time.sleep(1.0)
+        time.sleep(0.8)
         after = window_pixels(x, viewer)
         assert viewer.close() == 0, viewer.stderr
     # Paused, nothing moves on the screen (the HUD's time included) and simulated time stood still.
+    # (1 s apart: at real time the HUD's clock and the fleet move between any two frames.)
     assert np.array_equal(paused[0], paused[1]), "the picture changed while paused"
     assert resumed_at == paused_at
     # The twin of the check: running, two pictures half a second apart differ; resumed, it runs.
@@ -99,7 +100,7 @@ def test_pause_stops_simulated_time_and_a_second_press_resumes_it(tmp_path):
     assert not np.array_equal(paused[1], after), "the picture did not change once resumed"
     # The flight went on after the pause, without a jump: rows every 10 ms throughout.
     t = np.loadtxt(f"{tmp_path}/view.csv", delimiter=",", skiprows=1, usecols=0)
-    assert t[-1] > resumed_at + 0.5
+    assert t[-1] > resumed_at + 0.4
     assert np.allclose(np.diff(t), 0.01)
 
 
@@ -141,7 +142,7 @@ def push_session(tmp_path, select, name):
         x.screenshot(str(tmp_path / f"{name}_pushing.png"))
         x.xdotool("mouseup", "1")
         x.xdotool("keyup", "ctrl")
-        time.sleep(1)
+        time.sleep(0.5)
         x.screenshot(str(tmp_path / f"{name}_returning.png"))
         x.key("f")
         viewer.wait_for("^view: flight ended")
