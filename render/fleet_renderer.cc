@@ -131,6 +131,8 @@ FleetRenderer::FleetRenderer(const Fleet& fleet, int width, int height,
   // Four geoms a link (its glow, its shaft and its head's two strokes) under packets; 33 for each
   // of up to kMarkedCollisions colliding pairs (two rings of 16 and a bar).
   const int collisions = 33 * std::min(fleet.size(), kMarkedCollisions);
+  // A flight with events draws its repaired graph, which can have more links than the file's.
+  links = 2 * links + 4 * fleet.size();
   mjv_makeScene(m, &scene_,
                 m->ngeom + kExtraGeomsPerDrone * fleet.size() + 4 * links + collisions + 16);
   mjr_defaultContext(&context_);
@@ -264,6 +266,17 @@ void FleetRenderer::ScaleDrones(double distance) {
   scene_.ngeom = kept;
 }
 
+namespace {
+
+// The colour of a drone whose controller is off (failed, or a reserve not yet joined).
+constexpr Rgba kInactiveGrey = {0.45f, 0.45f, 0.45f, 1.0f};
+
+bool Inactive(const FrameState& state, int i) {
+  return i < static_cast<int>(state.sample.status.size()) && state.sample.status[i] != 0;
+}
+
+}  // namespace
+
 void FleetRenderer::AddMarkers(const FrameState& state) {
   const double distance = state.camera.distance;
   // Marker sizes grow with the zoom so that they keep a minimum size on screen.
@@ -279,7 +292,7 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
     const double marker_radius = 1.1 * scale * extents_[i];
     // The markers lie flat just below the (scaled) drone: z is their top layer.
     const double z = data_->xpos[3 * fleet_.drones[i].body + 2] - scale * depths_[i] - 0.3;
-    const Rgba& c = colours_[i];
+    const Rgba& c = Inactive(state, i) ? kInactiveGrey : colours_[i];
     const DroneSample& s = state.sample.drones[i];
     const Eigen::Vector2d p(s.x, s.y);
     // Trail: a ribbon below the drone, lighter than the drone and fading with age.
@@ -299,7 +312,7 @@ void FleetRenderer::AddMarkers(const FrameState& state) {
     }
     // Ghost: a translucent disc with a dot in its centre on the target slot, and a line from
     // the drone to it.
-    if (i < static_cast<int>(state.slots.size())) {
+    if (i < static_cast<int>(state.slots.size()) && state.slots[i].allFinite()) {
       const Eigen::Vector2d slot = state.slots[i];
       mjvGeom* disc = NewGeom();
       if (disc == nullptr) return;
@@ -406,7 +419,13 @@ void FleetRenderer::AddLinks(const FrameState& state) {
   const int n = fleet_.size();
   // Every link under packets; a selected drone's in-links alone, with or without packets.
   const bool packets = static_cast<int>(sample.network.size()) == n;
-  if (static_cast<int>(sample.drones.size()) != n || (!packets && state.selected < 0)) return;
+  // A flight with events shows its repaired graph whatever its network.
+  if (static_cast<int>(sample.drones.size()) != n ||
+      (!packets && state.selected < 0 && state.links == nullptr)) {
+    return;
+  }
+  const std::vector<std::vector<int>>& graph =
+      state.links ? *state.links : fleet_.topology.neighbours;
   const double distance = state.camera.distance;
   // Half as wide as a trail, so that a link reads at any zoom; a glow six times as wide.
   const double half_width = 0.5 * std::min(std::max(0.35, 0.0045 * distance), 0.15 * slot_spacing_);
@@ -424,7 +443,7 @@ void FleetRenderer::AddLinks(const FrameState& state) {
     // Reading continuously, every link's age of information is the delay tau(t).
     const Rgba colour = AgeColour((packets ? sample.network[i].aoi : sample.tau) / red);
     const double flash = i < static_cast<int>(state.loss_flash.size()) ? state.loss_flash[i] : 0;
-    for (int j : fleet_.topology.neighbours[i]) {
+    for (int j : graph[i]) {
       const Eigen::Vector2d d = positions[i] - positions[j];
       const double length = d.norm();
       if (length <= radii[i] + radii[j]) continue;  // overlapping drones: nothing to show
@@ -521,6 +540,16 @@ void FleetRenderer::Render(const FrameState& state) {
   camera_.elevation = state.camera.elevation_deg;
   mjv_updateScene(m, d, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   ScaleDrones(state.camera.distance);
+  // A failed or parked drone is drawn grey.
+  for (int g = 0; g < scene_.ngeom && !state.sample.status.empty(); ++g) {
+    mjvGeom& geom = scene_.geoms[g];
+    if (geom.objtype != mjOBJ_GEOM || geom.objid < 0) continue;
+    const int drone = drone_of_body_[m->geom_bodyid[geom.objid]];
+    if (drone < 0 || !Inactive(state, drone)) continue;
+    const float alpha = geom.rgba[3];
+    std::copy(kInactiveGrey.begin(), kInactiveGrey.end(), geom.rgba);
+    geom.rgba[3] = alpha;
+  }
   drawn_positions_.resize(n);
   drawn_radii_.resize(n);
   for (int i = 0; i < n; ++i) {

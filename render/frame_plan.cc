@@ -146,6 +146,7 @@ TelemetrySample InterpolateTelemetry(const Telemetry& telemetry, double t) {
     r.torque = Lerp(p.torque, q.torque, alpha);
     r.thrust_rate = Lerp(p.thrust_rate, q.thrust_rate, alpha);
   }
+  out.status = alpha < 1.0 ? a.status : b.status;  // a status does not interpolate
   if (a.network.size() == a.drones.size() && b.network.size() == a.drones.size()) {
     out.network.resize(a.network.size());
     for (size_t i = 0; i < a.network.size(); ++i) {
@@ -374,9 +375,23 @@ FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::V
     state.trails[i] = TrailPoints(telemetry, i, t, length, step);
   }
   if (static_cast<int>(offsets.size()) == n && n > 0) {
-    const Eigen::Vector2d centroid = SlotCentroid(state.sample, offsets);
-    for (int i = 0; i < n; ++i) state.slots.push_back(centroid + offsets[i]);
-    state.metrics = ComputeMetrics(state.sample, offsets, target_velocity);
+    // Over the active drones (every drone without statuses): a failed or parked drone has no
+    // slot, and its slot is NaN.
+    TelemetrySample active;
+    std::vector<Eigen::Vector2d> active_offsets;
+    for (int i = 0; i < n; ++i) {
+      if (!state.sample.status.empty() && state.sample.status[i] != 0) continue;
+      active.drones.push_back(state.sample.drones[i]);
+      active_offsets.push_back(offsets[i]);
+    }
+    if (active_offsets.empty()) return state;
+    const Eigen::Vector2d centroid = SlotCentroid(active, active_offsets);
+    for (int i = 0; i < n; ++i) {
+      const bool on = state.sample.status.empty() || state.sample.status[i] == 0;
+      state.slots.push_back(on ? Eigen::Vector2d(centroid + offsets[i])
+                               : Eigen::Vector2d(NAN, NAN));
+    }
+    state.metrics = ComputeMetrics(active, active_offsets, target_velocity);
   }
   return state;
 }

@@ -131,6 +131,9 @@ struct FrameState {
   // -1: none. And the point a push pulls it towards (render/viewer_push.h), drawn as a line.
   int selected = -1;
   std::optional<Eigen::Vector2d> push_anchor;
+  // A flight with events (fleet/events.h): the graph in force at t, whose links are drawn; null:
+  // the fleet's graph, its links drawn under packets only.
+  const std::vector<std::vector<int>>* links = nullptr;
 };
 
 struct TrailSettings {
@@ -182,6 +185,8 @@ class TelemetryWindow {
   double first_t_ = NAN, last_t_ = NAN;
 };
 
+// `offsets`: the slots in force at t. With the telemetry's statuses, the slots and the metrics are
+// the active drones' (an inactive drone's slot NaN).
 FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::Vector2d>& offsets,
                           const Eigen::Vector2d& target_velocity, double t,
                           const CameraPose& camera, const TrailSettings& trails);

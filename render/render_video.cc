@@ -389,11 +389,21 @@ RenderStats RenderReplay(const Fleet& fleet, const OpenTelemetry& open,
   const TelemetryPass pass = open();
   TelemetryWindow window(pass.next);
   const double t0 = plan.t0;
+  // With events, the graph in force before the first change: the file's, without its reserves.
+  const std::vector<std::vector<int>> initial_links =
+      InitialMode(fleet.topology, fleet.offsets, fleet.policy).topology.neighbours;
   auto make_state = [&](int k) {
     const double t = t0 + k / options.fps;
     window.ReadPast(t);
-    FrameState state = MakeFrameState(window.telemetry(), fleet.offsets, fleet.target_velocity, t,
-                                      plan.camera[k], options.trails);
+    // The mode in force at t: the last change at or before it.
+    const EventSummary* mode = nullptr;
+    for (const EventSummary& e : options.events) {
+      if (e.t <= t + 1e-9) mode = &e;
+    }
+    FrameState state = MakeFrameState(window.telemetry(), mode ? mode->offsets : fleet.offsets,
+                                      fleet.target_velocity, t, plan.camera[k], options.trails);
+    if (mode) state.links = &mode->neighbours;
+    if (!mode && !options.events.empty()) state.links = &initial_links;
     state.aoi_red_s = options.aoi_red_s > 0 ? options.aoi_red_s : plan.max_aoi_s;
     state.loss_flash = LossFlash(window.telemetry(), t, options.loss_flash_s);
     window.DropBefore(t - std::max(options.trails.length_s, options.loss_flash_s));

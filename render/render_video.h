@@ -17,6 +17,7 @@
 
 #include "fleet/model.h"
 #include "fleet_renderer.h"
+#include "flight/run_summary.h"
 #include "flight/telemetry.h"
 #include "frame_plan.h"
 #include "progress.h"
@@ -54,6 +55,9 @@ struct RenderOptions {
   int max_frames_in_flight = 0;  // rendered but not yet encoded; 0 = 2 per render thread + 2
   ProgressMode progress = ProgressMode::kAuto;
   std::string progress_label = "render";
+  // The flight's changes of mode (its summary's events): from each on, the video draws its slots
+  // and its repaired graph's links, and greys the drones whose telemetry status is not active.
+  std::vector<EventSummary> events;
 };
 
 struct RenderStats {

@@ -73,6 +73,7 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
     ValidateRenderCsv(fleet, csv.Flush(), render);
     WriteRunOutputs(fleet, options, result, csv, summary);
     // The progress line on stderr reports the frames, the time and the fps.
+    render.events = result.events;
     RenderVideoFromCsv(fleet, telemetry, render);
     if (result.diverged) return kExitDiverged;
     return result.safety.stopped ? kExitCollision : kExitOk;

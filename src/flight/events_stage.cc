@@ -65,6 +65,7 @@ void EventStage::Step(FlightFrame& frame, RunSummary& summary) {
     entry.cut_off = !mode_.cut_off.empty();
     entry.target_lost = mode_.target_lost;
     entry.offsets = mode_.offsets;
+    entry.neighbours = mode_.topology.neighbours;
     summary.events.push_back(std::move(entry));
   }
   ++frame.mode_version;

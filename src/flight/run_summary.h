@@ -64,8 +64,9 @@ struct EventSummary {
   std::string change;    // what it did: the drone, the repaired links, the hand-off, the new slots
   int active = 0;        // active drones after it
   bool cut_off = false;  // some active drone is cut off from every informed one
-  bool target_lost = false;  // no active drone knows xi*
-  std::vector<Eigen::Vector2d> offsets;  // every drone's slot Delta_i after it [m]
+  bool target_lost = false;                  // no active drone knows xi*
+  std::vector<Eigen::Vector2d> offsets;      // every drone's slot Delta_i after it [m]
+  std::vector<std::vector<int>> neighbours;  // the repaired graph after it: N_i per drone
   // The time from the change until the formation error is below kSettleErrorM and stays there
   // until the next change (or the end); nullopt if it never is.
   std::optional<double> reform_time_s;

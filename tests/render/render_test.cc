@@ -304,6 +304,38 @@ TEST_F(RenderTest, ASelectedDroneIsRingedAndItsInLinksAreDrawnWithoutPackets) {
       << "white pixels " << WhitePixels(selected) << " against " << WhitePixels(plain);
 }
 
+// A flight with events: a drone whose status is failed is drawn grey (its colour gone, the others
+// kept), and the mode's graph is drawn without packets. The twin: with every drone active, its
+// colour is there and no link is drawn.
+TEST_F(RenderTest, AFailedDroneIsGreyAndTheRepairedLinksAreDrawn) {
+  OsMesaContext context(320, 240);
+  FleetRenderer renderer(*fleet_, 320, 240);
+  RenderOptions options = SmallOptions("");
+  Telemetry telemetry = *telemetry_;
+  for (TelemetrySample& s : telemetry.samples) s.tau = 0.1;  // yellow links at a red age of 0.2 s
+  const double t = telemetry.samples.front().t + 1.0;
+  const auto camera =
+      PlanCamera(telemetry, fleet_->offsets, t, 30, 1, CameraSettingsFor(*fleet_, options));
+  FrameState state = MakeFrameState(telemetry, fleet_->offsets, fleet_->target_velocity, t,
+                                    camera[0], options.trails);
+  state.aoi_red_s = 0.2;
+  const RgbImage active = RenderOne(renderer, state);
+  const std::vector<int> before = DronePixels(active, DroneColours(*fleet_));
+  state.sample.status.assign(5, 0);
+  state.sample.status[2] = 1;  // d3 failed
+  const RgbImage failed = RenderOne(renderer, state);
+  const std::vector<int> after = DronePixels(failed, DroneColours(*fleet_));
+  EXPECT_GT(before[2], 30) << Counts(before);
+  EXPECT_LT(after[2], 0.1 * before[2]) << Counts(after);
+  EXPECT_GT(after[0], 0.5 * before[0]) << Counts(after);
+  // The pentagon's graph after d3 fails: d2 and d5 hear d4.
+  const std::vector<std::vector<int>> repaired = {{1}, {4, 3}, {}, {0}, {3}};
+  state.links = &repaired;
+  const RgbImage linked = RenderOne(renderer, state);
+  EXPECT_GT(LinkPixels(linked), LinkPixels(failed) + 50)
+      << "link pixels " << LinkPixels(linked) << " against " << LinkPixels(failed);
+}
+
 // Picking: the ray through the picture's centre meets the drones' plane at the camera's look-at
 // point, and a drone there is the one DroneAt finds; the twin, the camera on empty ground, finds
 // none.
