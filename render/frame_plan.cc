@@ -146,6 +146,7 @@ TelemetrySample InterpolateTelemetry(const Telemetry& telemetry, double t) {
     r.torque = Lerp(p.torque, q.torque, alpha);
     r.thrust_rate = Lerp(p.thrust_rate, q.thrust_rate, alpha);
   }
+  out.status = alpha < 1.0 ? a.status : b.status;  // a status does not interpolate
   if (a.network.size() == a.drones.size() && b.network.size() == a.drones.size()) {
     out.network.resize(a.network.size());
     for (size_t i = 0; i < a.network.size(); ++i) {
@@ -216,7 +217,6 @@ std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& tar
   std::vector<CameraPose> poses;
   const int count = static_cast<int>(targets.size());
   if (count == 0) return poses;
-  const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
   // Zoom out ahead of time: the target distance is the maximum over the look-ahead window.
   const int lookahead = static_cast<int>(std::ceil(settings.zoom_lookahead_s * fps));
   std::vector<double> zoom(count);
@@ -227,38 +227,41 @@ std::vector<CameraPose> FollowCameraTargets(const std::vector<CameraTarget>& tar
     zoom[k] = z;
   }
 
-  // Critically damped followers, integrated semi-implicitly with small substeps; the targets
-  // are interpolated linearly between frames.
   poses.resize(count);
-  Eigen::Vector2d p = targets[0].centre, v = targets[0].velocity;
-  double d = zoom[0], dv = 0;
-  const Eigen::Vector2d ahead = AxesOf(settings).ahead;
-  const double ahead_per_metre = LookAheadPerMetre(settings, tan_half);
-  auto pose = [&] {
-    return CameraPose{p + ahead_per_metre * d * ahead, d, settings.azimuth_deg,
-                      settings.elevation_deg};
-  };
-  poses[0] = pose();
-  const double dt_frame = 1.0 / fps;
+  CameraFollower follower(targets[0], zoom[0]);
+  poses[0] = follower.Pose(settings);
+  for (int k = 1; k < count; ++k) {
+    follower.Advance(targets[k - 1], targets[k], zoom[k - 1], zoom[k], 1.0 / fps, settings);
+    poses[k] = follower.Pose(settings);
+  }
+  return poses;
+}
+
+CameraFollower::CameraFollower(const CameraTarget& first, double distance)
+    : p_(first.centre), v_(first.velocity), d_(distance) {}
+
+void CameraFollower::Advance(const CameraTarget& from, const CameraTarget& to, double distance_from,
+                             double distance_to, double dt_frame, const CameraSettings& settings) {
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_frame / 0.002)));
   const double dt = dt_frame / substeps;
   const double wc = settings.follow_omega, wz = settings.zoom_omega;
-  for (int k = 1; k < count; ++k) {
-    const CameraTarget& from = targets[k - 1];
-    const CameraTarget& to = targets[k];
-    for (int s = 1; s <= substeps; ++s) {
-      const double a = static_cast<double>(s) / substeps;
-      const Eigen::Vector2d c = from.centre + (to.centre - from.centre) * a;
-      const Eigen::Vector2d cv = from.velocity + (to.velocity - from.velocity) * a;
-      const double z = zoom[k - 1] + (zoom[k] - zoom[k - 1]) * a;
-      v += (wc * wc * (c - p) + 2 * wc * (cv - v)) * dt;
-      p += v * dt;
-      dv += (wz * wz * (z - d) - 2 * wz * dv) * dt;
-      d += dv * dt;
-    }
-    poses[k] = pose();
+  for (int s = 1; s <= substeps; ++s) {
+    const double a = static_cast<double>(s) / substeps;
+    const Eigen::Vector2d c = from.centre + (to.centre - from.centre) * a;
+    const Eigen::Vector2d cv = from.velocity + (to.velocity - from.velocity) * a;
+    const double z = distance_from + (distance_to - distance_from) * a;
+    v_ += (wc * wc * (c - p_) + 2 * wc * (cv - v_)) * dt;
+    p_ += v_ * dt;
+    dv_ += (wz * wz * (z - d_) - 2 * wz * dv_) * dt;
+    d_ += dv_ * dt;
   }
-  return poses;
+}
+
+CameraPose CameraFollower::Pose(const CameraSettings& settings, double zoom) const {
+  const double tan_half = std::tan(0.5 * settings.fovy_deg * std::numbers::pi / 180.0);
+  const double d = d_ * zoom;
+  return CameraPose{p_ + LookAheadPerMetre(settings, tan_half) * d * AxesOf(settings).ahead, d,
+                    settings.azimuth_deg, settings.elevation_deg};
 }
 
 std::vector<CameraPose> PlanCamera(const Telemetry& telemetry,
@@ -372,9 +375,23 @@ FrameState MakeFrameState(const Telemetry& telemetry, const std::vector<Eigen::V
     state.trails[i] = TrailPoints(telemetry, i, t, length, step);
   }
   if (static_cast<int>(offsets.size()) == n && n > 0) {
-    const Eigen::Vector2d centroid = SlotCentroid(state.sample, offsets);
-    for (int i = 0; i < n; ++i) state.slots.push_back(centroid + offsets[i]);
-    state.metrics = ComputeMetrics(state.sample, offsets, target_velocity);
+    // Over the active drones (every drone without statuses): a failed or parked drone has no
+    // slot, and its slot is NaN.
+    TelemetrySample active;
+    std::vector<Eigen::Vector2d> active_offsets;
+    for (int i = 0; i < n; ++i) {
+      if (!state.sample.status.empty() && state.sample.status[i] != 0) continue;
+      active.drones.push_back(state.sample.drones[i]);
+      active_offsets.push_back(offsets[i]);
+    }
+    if (active_offsets.empty()) return state;
+    const Eigen::Vector2d centroid = SlotCentroid(active, active_offsets);
+    for (int i = 0; i < n; ++i) {
+      const bool on = state.sample.status.empty() || state.sample.status[i] == 0;
+      state.slots.push_back(on ? Eigen::Vector2d(centroid + offsets[i])
+                               : Eigen::Vector2d(NAN, NAN));
+    }
+    state.metrics = ComputeMetrics(active, active_offsets, target_velocity);
   }
   return state;
 }

@@ -48,6 +48,9 @@ void AddPlotCommand(CLI::App& app, Commands& commands);
 void AddAnalyzeCommand(CLI::App& app, Commands& commands);
 void AddDesignCommand(CLI::App& app, Commands& commands);
 void AddSweepCommand(CLI::App& app, Commands& commands);
+// `view` opens a window (GLFW): registered by main.cc, not AddCommands, so that the Python module,
+// which parses the other commands' flags, does not link the windowing libraries.
+void AddViewCommand(CLI::App& app, Commands& commands);
 
 }  // namespace formation::cli
 

@@ -15,6 +15,7 @@
 #include "flight/metric_monitors.h"
 #include "flight/physics.h"
 #include "flight/protocol_stage.h"
+#include "flight/pushes.h"
 #include "flight/record.h"
 #include "flight/safety.h"
 #include "flight/sense.h"
@@ -65,7 +66,8 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   const bool statuses = !s.events->schedule().empty() ||
                         std::find(fleet.policy.initial.begin(), fleet.policy.initial.end(),
                                   DroneStatus::kReserve) != fleet.policy.initial.end();
-  s.record.emplace(fleet, stride, s.communicate->packets(), statuses, sink);
+  s.record.emplace(fleet, stride, s.communicate->packets(), statuses, options.record_pushes, sink);
+  if (options.record_pushes) frame_.push.resize(fleet.size());
   s.physics->Reset();
 }
 
@@ -82,6 +84,7 @@ bool Flight::Step() {
   frame.last = k_ == steps_;
   Sense(slots, frame);
   s.events->Step(frame, summary_);
+  if (!frame.push.empty()) ReadPushes(slots, frame);
   s.communicate->Step(frame);
   RunProtocol(fleet_, summary_.gains, frame);
   s.safety->Step(frame, summary_);

@@ -3,6 +3,8 @@
 //   1. sense        flight/sense.h           measure every drone's state at t_k from MuJoCo;
 //      events       flight/events_stage.h    the schedule's changes due at t_k: the mode (who is
 //                                            active, the repaired graph, informed set, offsets);
+//      (pushes      flight/pushes.h          the viewer's flights: the external force on each
+//                                            drone, for the record);
 //   2. communicate  flight/communicate.h     what each drone knows of itself and its neighbours
 //                                            (continuous reading at t_k - tau, or packets);
 //   3. protocol     flight/protocol_stage.h  u_i, the paper's jerk command;

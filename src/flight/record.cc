@@ -21,16 +21,20 @@ void FillSample(const FlightFrame& frame, TelemetrySample& sample) {
                         frame.commands[i].thrust_rate};
   }
   sample.network = frame.network;
+  sample.push = frame.push;
   sample.min_clearance = frame.min_clearance;
 }
 
-Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool statuses,
+Recorder::Recorder(const Fleet& fleet, long stride, bool packets, bool statuses, bool pushes,
                    TelemetrySink& sink)
     : stride_(stride), statuses_(statuses), sink_(sink) {
-  std::vector<std::string> names;
-  names.reserve(fleet.size());
-  for (const Drone& drone : fleet.drones) names.push_back(drone.name);
-  sink_.Begin({names, packets, statuses});
+  TelemetryLayout layout;
+  layout.drone_names.reserve(fleet.size());
+  for (const Drone& drone : fleet.drones) layout.drone_names.push_back(drone.name);
+  layout.packets = packets;
+  layout.statuses = statuses;
+  layout.pushes = pushes;
+  sink_.Begin(layout);
 }
 
 void Recorder::Step(const FlightFrame& frame) {

@@ -36,6 +36,7 @@ void TelemetryRecorder::Begin(const TelemetryLayout& layout) {
   telemetry.drone_names = layout.drone_names;
   telemetry.packets = layout.packets;
   telemetry.statuses = layout.statuses;
+  telemetry.pushes = layout.pushes;
   telemetry.samples.clear();
 }
 
@@ -89,6 +90,12 @@ void TelemetryCsvWriter::Begin(const TelemetryLayout& layout) {
       for (const char* column : kDroneNetworkColumns) line_ += "," + name + "_" + column;
     }
   }
+  pushes_ = layout.pushes;
+  if (pushes_) {
+    for (const std::string& name : layout.drone_names) {
+      for (const char* column : kDronePushColumns) line_ += "," + name + "_" + column;
+    }
+  }
   statuses_ = layout.statuses;
   if (statuses_) {
     for (const std::string& name : layout.drone_names) line_ += "," + name + "_" + kStatusColumn;
@@ -120,6 +127,14 @@ void TelemetryCsvWriter::Add(const TelemetrySample& sample) {
       AppendNumber(line_, n.aoi);
       line_ += ",";
       line_ += std::to_string(n.lost);
+    }
+  }
+  if (pushes_) {
+    for (const DronePushSample& p : sample.push) {
+      line_ += ",";
+      AppendNumber(line_, p.fx);
+      line_ += ",";
+      AppendNumber(line_, p.fy);
     }
   }
   if (statuses_) {
@@ -167,7 +182,12 @@ void TelemetryCsvWriter::Commit() {
 
 void WriteTelemetryCsv(const Telemetry& telemetry, const std::string& path) {
   TelemetryCsvWriter writer(path, "--telemetry");
-  writer.Begin({telemetry.drone_names, telemetry.packets, telemetry.statuses});
+  TelemetryLayout layout;
+  layout.drone_names = telemetry.drone_names;
+  layout.packets = telemetry.packets;
+  layout.statuses = telemetry.statuses;
+  layout.pushes = telemetry.pushes;
+  writer.Begin(layout);
   for (const TelemetrySample& sample : telemetry.samples) writer.Add(sample);
   writer.Commit();
 }
@@ -190,10 +210,13 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
                      "N_thrust_rate,... for each drone N (then N_aoi,N_lost for each drone N "
                      "under packets)");
   }
-  // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost.
+  // The drones' groups of columns, each starting with N_x; then, under packets, N_aoi,N_lost;
+  // then, with pushes, N_push_x,N_push_y (whose first column, FIRST_push_x, also ends in _x).
   size_t at = 2;
-  while (at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
-         header[at].ends_with("_x")) {
+  while (
+      at + kColumnsPerDrone <= header.size() && header[at].size() > 2 &&
+      header[at].ends_with("_x") &&
+      (drone_names_.empty() || header[at] != drone_names_.front() + "_" + kDronePushColumns[0])) {
     const std::string name = header[at].substr(0, header[at].size() - 2);
     for (int c = 0; c < kColumnsPerDrone; ++c) {
       if (header[at + c] != name + "_" + kColumns[c]) {
@@ -221,21 +244,38 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& path)
                      "expected the header t,tau,N_x,N_y,N_theta,N_v,N_omega,N_F,N_torque,"
                      "N_thrust_rate,... for each drone N");
   }
-  if (rest != 0 && rest != kDroneNetworkColumns.size() * n) {
-    throw InputError(where + "after the " + std::to_string(n) +
-                     " drones' columns expected nothing or N_aoi,N_lost for each drone N (a "
-                     "fleet over packets), got " +
-                     std::to_string(rest) + " more columns from '" + header[at] + "'");
-  }
-  packets_ = rest != 0;
-  for (size_t d = 0; packets_ && d < n; ++d) {
-    for (size_t c = 0; c < kDroneNetworkColumns.size(); ++c) {
-      const std::string expected = drone_names_[d] + "_" + kDroneNetworkColumns[c];
-      const std::string& got = header[at + d * kDroneNetworkColumns.size() + c];
-      if (got != expected) {
-        throw InputError(where + "expected column '" + expected + "', got '" + got + "'");
+  // Between the drones' and the statuses, the optional groups, in order: N_aoi,N_lost (packets),
+  // then N_push_x,N_push_y (pushes), each told by its first column's name.
+  const size_t groups_end = at + rest;
+  status_column_ = groups_end;
+  auto group = [&](const auto& columns, const std::string& what) {
+    if (at >= groups_end || header[at] != drone_names_[0] + "_" + columns[0]) return false;
+    if (groups_end - at < columns.size() * n) {
+      throw InputError(where + "expected " + what + " for each drone N (" + std::to_string(n) +
+                       " drones), got " + std::to_string(groups_end - at) + " columns from '" +
+                       header[at] + "'");
+    }
+    for (size_t d = 0; d < n; ++d) {
+      for (size_t c = 0; c < columns.size(); ++c) {
+        const std::string expected = drone_names_[d] + "_" + columns[c];
+        const std::string& got = header[at + d * columns.size() + c];
+        if (got != expected) {
+          throw InputError(where + "expected column '" + expected + "', got '" + got + "'");
+        }
       }
     }
+    at += columns.size() * n;
+    return true;
+  };
+  packets_ = rest != 0 && group(kDroneNetworkColumns, "N_aoi,N_lost");
+  network_column_ = at - (packets_ ? kDroneNetworkColumns.size() * n : 0);
+  pushes_ = rest != 0 && group(kDronePushColumns, "N_push_x,N_push_y");
+  push_column_ = at - (pushes_ ? kDronePushColumns.size() * n : 0);
+  if (at != groups_end) {
+    throw InputError(where + "after the " + std::to_string(n) +
+                     " drones' columns expected nothing, N_aoi,N_lost for each drone N (a "
+                     "fleet over packets) or N_push_x,N_push_y (pushes), got " +
+                     std::to_string(groups_end - at) + " more columns from '" + header[at] + "'");
   }
   columns_ = header.size();
 }
@@ -264,7 +304,7 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
     }
     sample->network.resize(packets_ ? drone_names_.size() : 0);
     for (size_t d = 0; d < sample->network.size(); ++d) {
-      const size_t column = 2 + drone_names_.size() * kColumnsPerDrone + 2 * d;
+      const size_t column = network_column_ + 2 * d;
       const double aoi = values[column], lost = values[column + 1];
       if (!(aoi >= 0) || !std::isfinite(aoi)) {
         throw InputError(where + ": column " + drone_names_[d] +
@@ -277,10 +317,14 @@ bool TelemetryCsvReader::Next(TelemetrySample* sample) {
       }
       sample->network[d] = {aoi, static_cast<std::int64_t>(lost)};
     }
+    sample->push.resize(pushes_ ? drone_names_.size() : 0);
+    for (size_t d = 0; d < sample->push.size(); ++d) {
+      const double* f = &values[push_column_ + 2 * d];  // finite: ParseNumberList says so
+      sample->push[d] = {f[0], f[1]};
+    }
     sample->status.resize(statuses_ ? drone_names_.size() : 0);
     for (size_t d = 0; d < sample->status.size(); ++d) {
-      const size_t column = 2 + drone_names_.size() * (kColumnsPerDrone + (packets_ ? 2 : 0)) + d;
-      const double status = values[column];
+      const double status = values[status_column_ + d];
       if (!(status == 0 || status == 1 || status == 2)) {
         throw InputError(where + ": column " + drone_names_[d] + "_" + kStatusColumn +
                          ": expected 0 (active), 1 (failed) or 2 (reserve), got " +
@@ -299,6 +343,7 @@ Telemetry ReadTelemetryCsv(const std::string& path) {
   telemetry.drone_names = reader.drone_names();
   telemetry.packets = reader.packets();
   telemetry.statuses = reader.statuses();
+  telemetry.pushes = reader.pushes();
   for (TelemetrySample sample; reader.Next(&sample);) telemetry.samples.push_back(sample);
   return telemetry;
 }

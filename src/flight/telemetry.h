@@ -5,10 +5,13 @@
 // over packets (link.h) adds, after every drone's columns, per drone N: N_aoi,N_lost: the largest
 // age of information over N's in-links [s] and the packets lost on them since t = 0 (a running
 // count, so a decimated telemetry still shows every loss as a step; the video flashes N's
-// in-links at each step). Continuous-reading runs have no such columns. The last column,
+// in-links at each step). Continuous-reading runs have no such columns. A flight that records
+// pushes (the viewer's, SimulationOptions::record_pushes) then adds per drone N: N_push_x,N_push_y:
+// the external force on N's body, mjData::xfrc_applied, from t to the next step [N, world frame;
+// 0 when nothing pushes]. The last column,
 // min_clearance, is the smallest |xi_i - xi_j| - r_i - r_j over the pairs of drones at t [m]
 // (negative: two drones overlap; flight/separation_monitor.h); a fleet of one drone has none.
-// A fleet with a schedule or reserves (fleet/events.h) has, before it, N_status per drone: 0
+// A fleet with a schedule or reserves (fleet/events.h) has, just before it, N_status per drone: 0
 // active, 1 failed, 2 reserve.
 #ifndef FORMATION_SRC_FLIGHT_TELEMETRY_H_
 #define FORMATION_SRC_FLIGHT_TELEMETRY_H_
@@ -40,9 +43,17 @@ struct DroneNetworkSample {
   std::int64_t lost = 0;  // packets lost on its in-links so far
 };
 
+// The per-drone columns of a flight that records pushes, N_<column>.
+inline constexpr std::array<const char*, 2> kDronePushColumns = {"push_x", "push_y"};
+
+// The external force on a drone at a sample (flights that record pushes only).
+struct DronePushSample {
+  double fx = 0, fy = 0;  // [N], world frame
+};
+
 inline constexpr const char* kClearanceColumn = "min_clearance";
-// A fleet with events or reserves (fleet/events.h) adds, after the network's columns, N_status per
-// drone: 0 active, 1 failed, 2 reserve (DroneStatus).
+// A fleet with events or reserves (fleet/events.h) adds, after the network's and the pushes'
+// columns, N_status per drone: 0 active, 1 failed, 2 reserve (DroneStatus).
 inline constexpr const char* kStatusColumn = "status";
 
 struct TelemetrySample {
@@ -50,26 +61,31 @@ struct TelemetrySample {
   double tau = 0;  // the delay in force at t (under packets: the largest age of information)
   std::vector<DroneSample> drones;
   std::vector<DroneNetworkSample> network;  // one per drone under packets, else empty
-  double min_clearance = 0;                 // [m]; NaN when read from a file without the column
-  std::vector<std::uint8_t> status;         // per drone when the layout has statuses, else empty
+  // One per drone when pushes are recorded, else empty.
+  std::vector<DronePushSample> push;
+  double min_clearance = 0;          // [m]; NaN when read from a file without the column
+  std::vector<std::uint8_t> status;  // per drone when the layout has statuses, else empty
 };
 
-// What the columns are: the drones, and whether the N_aoi,N_lost columns follow.
+// What the columns are: the drones, and whether the N_aoi,N_lost and N_push_x,N_push_y columns
+// follow.
 struct TelemetryLayout {
   std::vector<std::string> drone_names;
   bool packets = false;
   bool statuses = false;  // the N_status columns
+  bool pushes = false;    // the N_push_x,N_push_y columns
 };
 
 struct Telemetry {
   std::vector<std::string> drone_names;
   bool packets = false;   // every sample has `network`
   bool statuses = false;  // every sample has `status`
+  bool pushes = false;    // every sample has `push`
   std::vector<TelemetrySample> samples;
 };
 
 // Receives a run's telemetry as it is made: Begin once, then every sample in time order (with
-// `network` filled exactly when the layout says packets).
+// `network` filled exactly when the layout says packets, `push` when it says pushes).
 class TelemetrySink {
  public:
   virtual ~TelemetrySink() = default;
@@ -125,6 +141,7 @@ class TelemetryCsvWriter final : public TelemetrySink {
   std::string line_;
   bool packets_ = false;
   bool statuses_ = false;
+  bool pushes_ = false;
   bool clearance_ = true;  // the min_clearance column: two drones or more
 };
 
@@ -142,6 +159,8 @@ class TelemetryCsvReader {
   bool packets() const { return packets_; }
   // Whether the header has the N_status columns (and every sample its `status`).
   bool statuses() const { return statuses_; }
+  // Whether it has the N_push_x,N_push_y columns (and every sample its `push`).
+  bool pushes() const { return pushes_; }
   // The next row into *sample; false at the end of the file.
   bool Next(TelemetrySample* sample);
 
@@ -152,6 +171,9 @@ class TelemetryCsvReader {
   std::vector<std::string> drone_names_;
   bool packets_ = false;
   bool statuses_ = false;
+  bool pushes_ = false;
+  // The first N_aoi, N_push_x and N_status.
+  size_t network_column_ = 0, push_column_ = 0, status_column_ = 0;
   bool clearance_ = false;  // the header ends with min_clearance
   int line_number_ = 1;
 };

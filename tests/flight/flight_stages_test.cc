@@ -139,7 +139,7 @@ TEST(FlightStagesTest, FiniteCheckCatchesANonFiniteCommand) {
 TEST(FlightStagesTest, RecorderWritesEveryStrideAndTheLastStep) {
   const Fleet fleet = Pair();
   TelemetryRecorder sink;
-  Recorder record(fleet, 4, false, false, sink);
+  Recorder record(fleet, 4, false, false, false, sink);
   FlightFrame frame(fleet.size());
   const FleetMode mode = InitialMode(fleet.topology, fleet.offsets, fleet.policy);
   frame.mode = &mode;
