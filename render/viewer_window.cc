@@ -27,6 +27,27 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// glfwTerminate unloads the libraries GLFW opened (libGL and Mesa's GLX driver, the X extension
+// libraries). Under AddressSanitizer they are left loaded until the process ends: once unloaded,
+// the blocks their static data still pointed to look leaked to LeakSanitizer, which cannot name
+// an unloaded module, so no suppression of those libraries could match; left loaded, they need
+// none (the view_* tests pass scripts/sanitize.sh's leak check).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnloadGlfw = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnloadGlfw = false;
+#else
+constexpr bool kUnloadGlfw = true;
+#endif
+#else
+constexpr bool kUnloadGlfw = true;
+#endif
+
+void TerminateGlfw() {
+  if (kUnloadGlfw) glfwTerminate();
+}
+
 // The stepping budget of one frame, and the shortest frame (60 a second).
 constexpr auto kStepBudget = std::chrono::milliseconds(25);
 constexpr auto kShortestFrame = std::chrono::microseconds(16667);
@@ -282,7 +303,7 @@ ViewerWindow::ViewerWindow(const Fleet& fleet, const ViewerOptions& options)
   state_->window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
   if (state_->window == nullptr) {
     const std::string error = LastGlfwError();
-    glfwTerminate();
+    TerminateGlfw();
     throw InputError("view: cannot open a window with OpenGL: " + error + NoDisplayHelp());
   }
   glfwMakeContextCurrent(state_->window);
@@ -306,7 +327,7 @@ ViewerWindow::ViewerWindow(const Fleet& fleet, const ViewerOptions& options)
   } catch (...) {
     state_->renderer.reset();
     glfwDestroyWindow(state_->window);
-    glfwTerminate();
+    TerminateGlfw();
     throw;
   }
   glfwSetWindowUserPointer(state_->window, state_.get());
@@ -328,7 +349,7 @@ ViewerWindow::~ViewerWindow() {
   state_->recording.reset();  // unfinished: its temporary file goes
   state_->renderer.reset();   // its MuJoCo context, while the window's GL context is current
   if (state_->window != nullptr) glfwDestroyWindow(state_->window);
-  glfwTerminate();
+  TerminateGlfw();
 }
 
 RunSummary ViewerWindow::Run(ViewerSession& session) {

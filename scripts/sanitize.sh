@@ -21,8 +21,6 @@ cat > build-asan/lsan.supp <<'SUPP'
 # Third-party, uninstrumented libraries only (one line per library, with the reason).
 # Mesa's OSMesa keeps per-process driver state (llvmpipe, shader cache) after the context goes.
 leak:libOSMesa.so
-# The same llvmpipe state through Mesa's GLX driver, behind the viewer's window (view_* tests).
-leak:swrast_dri.so
 # fontconfig's font cache, loaded by cairo for PLplot's text and kept for the process.
 leak:libfontconfig.so
 # libltdl's handles of PLplot's dynamically loaded drivers, never unloaded.
