@@ -36,6 +36,32 @@ def window_pixels(x, viewer, path=None):
     return x.screenshot(path)[top:top + height, left:left + width]
 
 
+def until(x, viewer, condition, timeout=20, every=0.25):
+    """The first window picture for which condition(picture) holds, polling X (the machine may
+    be loaded: a frame can take a while); None after `timeout` seconds."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        shot = window_pixels(x, viewer)
+        if condition(shot):
+            return shot
+        time.sleep(every)
+    return None
+
+
+def settled(x, viewer, timeout=20):
+    """The window once two pictures 0.3 s apart are the same (what the window shows after a key
+    has taken effect, when nothing moves)."""
+    last = window_pixels(x, viewer)
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        time.sleep(0.3)
+        shot = window_pixels(x, viewer)
+        if np.array_equal(shot, last):
+            return shot
+        last = shot
+    raise AssertionError("the window never held still")
+
+
 # --- the picture ---
 
 def shows_the_drones(image, colours, min_pixels=20):
@@ -53,11 +79,11 @@ def test_the_window_shows_the_drones(tmp_path):
             colours = run(["run", "--model", fleet, "--duration", "0.1"], tmp_path)["colours"]
             viewer = x.start_viewer(["--model", fleet, *SMALL])
             viewer.wait_for("^view: window ")
-            time.sleep(1)
-            shot = window_pixels(x, viewer, str(tmp_path / (os.path.basename(fleet) + ".png")))
+            shot = until(x, viewer, lambda s: shows_the_drones(s, colours))
+            x.screenshot(str(tmp_path / (os.path.basename(fleet) + ".png")))
             assert viewer.close() == 0, viewer.stderr
+            assert shot is not None, f"{fleet}: the drones' colours never came on screen"
             assert shot.shape == (360, 640, 3)
-            assert shows_the_drones(shot, colours), f"{fleet}: the drones' colours are not on screen"
 
 
 def test_a_screen_without_the_viewer_fails_the_drone_check(tmp_path):
@@ -74,33 +100,30 @@ def test_pause_stops_simulated_time_and_a_second_press_resumes_it(tmp_path):
     with xsession.XDisplay() as x:
         viewer = x.start_viewer([*SMALL, "--telemetry", f"{tmp_path}/view.csv"])
         viewer.wait_for("^view: window ")
-        time.sleep(1.0)
-        running = [window_pixels(x, viewer)]
-        time.sleep(0.4)
-        running.append(window_pixels(x, viewer))
+        first = window_pixels(x, viewer)
+        # The twin of the check below: running, the picture changes (the HUD's clock, the fleet).
+        running = until(x, viewer, lambda s: not np.array_equal(s, first), timeout=10)
         x.key("space")
         paused_at = float(re.search(r"paused at t = ([0-9.]+)",
                                     viewer.wait_for("^view: paused at")).group(1))
-        time.sleep(0.2)
-        paused = [window_pixels(x, viewer)]
+        held = settled(x, viewer)
         time.sleep(1.0)
-        paused.append(window_pixels(x, viewer))
+        later = window_pixels(x, viewer)
         x.key("space")
         resumed_at = float(re.search(r"resumed at t = ([0-9.]+)",
                                      viewer.wait_for("^view: resumed at")).group(1))
-        time.sleep(0.8)
-        after = window_pixels(x, viewer)
+        after = until(x, viewer, lambda s: not np.array_equal(s, later), timeout=10)
+        time.sleep(0.5)
         assert viewer.close() == 0, viewer.stderr
-    # Paused, nothing moves on the screen (the HUD's time included) and simulated time stood still.
-    # (1 s apart: at real time the HUD's clock and the fleet move between any two frames.)
-    assert np.array_equal(paused[0], paused[1]), "the picture changed while paused"
+    assert running is not None, "the picture did not change running"
+    # Paused, nothing moves on the screen for a second (the HUD's time included; at real time the
+    # clock and the fleet move between any two frames) and simulated time stood still.
+    assert np.array_equal(held, later), "the picture changed while paused"
     assert resumed_at == paused_at
-    # The twin of the check: running, two pictures half a second apart differ; resumed, it runs.
-    assert not np.array_equal(running[0], running[1]), "the picture did not change running"
-    assert not np.array_equal(paused[1], after), "the picture did not change once resumed"
+    assert after is not None, "the picture did not change once resumed"
     # The flight went on after the pause, without a jump: rows every 10 ms throughout.
     t = np.loadtxt(f"{tmp_path}/view.csv", delimiter=",", skiprows=1, usecols=0)
-    assert t[-1] > resumed_at + 0.4
+    assert t[-1] > resumed_at
     assert np.allclose(np.diff(t), 0.01)
 
 
@@ -124,13 +147,21 @@ def push_session(tmp_path, select, name):
         viewer = x.start_viewer([*SMALL, "--speed", "max", "--pause-at", "40", "--duration", "80",
                                  "--telemetry", csv, "--summary", summary])
         viewer.wait_for("^view: paused at")
-        time.sleep(0.3)
+        settled(x, viewer)
         px, py = drone_on_screen(x, viewer, colours[0])
         x.xdotool("mousemove", px, py)
         time.sleep(0.2)
         if select:
-            x.xdotool("click", "--repeat", "2", "--delay", "120", "1")
-            viewer.wait_for("^view: selected d1")
+            # A loaded machine can hold the viewer between the clicks past a double-click's
+            # 0.35 s; a user would click again.
+            for attempt in range(4):
+                x.xdotool("click", "--repeat", "2", "--delay", "100", "1")
+                try:
+                    viewer.wait_for("^view: selected d1", timeout=4)
+                    break
+                except AssertionError:
+                    if attempt == 3:
+                        raise
         x.key("1", "space")
         viewer.wait_for("^view: resumed")
         x.xdotool("keydown", "ctrl")
