@@ -7,7 +7,7 @@
 namespace formation {
 namespace {
 
-constexpr std::array<ViewerControl, 14> kControls = {{
+constexpr std::array<ViewerControl, 16> kControls = {{
     {"h", "show or hide these keys"},
     {"space", "pause, resume"},
     {"right arrow", "paused: one telemetry row on"},
@@ -22,7 +22,8 @@ constexpr std::array<ViewerControl, 14> kControls = {{
     {"scroll, middle drag", "zoom"},
     {"double-click", "select a drone (the ground: none)"},
     {"ctrl + drag", "push the selected drone"},
-    // Fail / revive the selected drone: two keys here once the event schedule is merged.
+    {"k", "fail the selected drone: its controller off, it coasts (grey)"},
+    {"v", "revive the selected failed drone"},
 }};
 
 }  // namespace

@@ -144,4 +144,8 @@ const RunSummary& ViewerSession::Close() {
   return s;
 }
 
+std::string ViewerSession::FailDrone(int drone) { return flight_->FailDrone(drone); }
+
+std::string ViewerSession::ReviveDrone(int drone) { return flight_->ReviveDrone(drone); }
+
 }  // namespace formation

@@ -60,6 +60,12 @@ class ViewerSession {
   // The force on the pushed drone at the last step flown [N]; 0 without a push.
   Eigen::Vector2d push_force() const;
 
+  // Drone `drone` fails (its controller off: it coasts, greyed) or a failed drone comes back, from
+  // the next step on, as the schedule's fail and revive do (fleet/events.h). Returns the
+  // summary's entry; InputError when it cannot (not active, resp. not failed).
+  std::string FailDrone(int drone);
+  std::string ReviveDrone(int drone);
+
   void Reset();
   // Ends the flight where it is (its summary's end time: t()), writes the outputs if any were
   // asked and prints its one-line result (WriteRunOutputs). Once.

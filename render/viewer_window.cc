@@ -198,7 +198,18 @@ struct ViewerWindow::State {
       case GLFW_KEY_Q:
         glfwSetWindowShouldClose(window, GLFW_TRUE);
         break;
-        // Fail / revive the selected drone: two keys here once the event schedule is merged.
+      case GLFW_KEY_K:
+      case GLFW_KEY_V:
+        if (selected < 0) {
+          Log("select a drone first (double-click)");
+          break;
+        }
+        try {
+          Log(key == GLFW_KEY_K ? session->FailDrone(selected) : session->ReviveDrone(selected));
+        } catch (const InputError& error) {
+          Log(error.what());
+        }
+        break;
       default:
         break;
     }

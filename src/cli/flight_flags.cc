@@ -78,7 +78,7 @@ void AddScenarioFlags(CLI::App& app, Scenario& scenario) {
                  "formation/safety_filter)");
   app.add_option("--events", scenario.events,
                  "The event schedule replacing the model's formation/events: \"TIME fail NAME; "
-                 "TIME join NAME; TIME link_down FROM->TO [S [every P]]; TIME link_up FROM->TO; "
+                 "TIME join NAME; TIME revive NAME; TIME link_down FROM->TO [S [every P]]; TIME link_up FROM->TO; "
                  "TIME shape polygon|line|v|grid SIZE\" (docs/events.md); none: no events");
 }
 

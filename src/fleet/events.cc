@@ -122,9 +122,11 @@ std::vector<FleetEvent> ParseEventSchedule(const std::string& text,
     const auto expect_words = [&](size_t count, const std::string& form) {
       if (words.size() != count) parser.Fail("expected '" + form + "'");
     };
-    if (action == "fail" || action == "join") {
+    if (action == "fail" || action == "join" || action == "revive") {
       expect_words(3, "TIME " + action + " NAME");
-      event.kind = action == "fail" ? FleetEvent::Kind::kFail : FleetEvent::Kind::kJoin;
+      event.kind = action == "fail"   ? FleetEvent::Kind::kFail
+                   : action == "join" ? FleetEvent::Kind::kJoin
+                                      : FleetEvent::Kind::kRevive;
       event.drone = parser.Drone(words[2]);
       if (event.kind == FleetEvent::Kind::kJoin &&
           policy.initial[event.drone] != DroneStatus::kReserve) {
@@ -159,7 +161,7 @@ std::vector<FleetEvent> ParseEventSchedule(const std::string& text,
       event.shape = ParseShape(words, 2, parser);
     } else {
       parser.Fail("unknown action '" + action +
-                  "'; expected fail, join, link_down, link_up or shape");
+                  "'; expected fail, join, revive, link_down, link_up or shape");
     }
     events.push_back(std::move(event));
   }
@@ -297,15 +299,19 @@ std::string ApplyChange(const Topology& file, const EventPolicy& policy,
   bool reshape = false;
   switch (event.kind) {
     case FleetEvent::Kind::kFail:
-    case FleetEvent::Kind::kJoin: {
-      const bool join = event.kind == FleetEvent::Kind::kJoin;
-      const DroneStatus expected = join ? DroneStatus::kReserve : DroneStatus::kActive;
+    case FleetEvent::Kind::kJoin:
+    case FleetEvent::Kind::kRevive: {
+      const bool fails = event.kind == FleetEvent::Kind::kFail;
+      const bool joins = event.kind == FleetEvent::Kind::kJoin;
+      const DroneStatus expected = fails   ? DroneStatus::kActive
+                                   : joins ? DroneStatus::kReserve
+                                           : DroneStatus::kFailed;
       if (mode.status[event.drone] != expected) {
         fail("drone '" + names[event.drone] + "' is " + ToString(mode.status[event.drone]) +
              ", not " + ToString(expected));
       }
-      mode.status[event.drone] = join ? DroneStatus::kActive : DroneStatus::kFailed;
-      text = names[event.drone] + (join ? " joined" : " failed");
+      mode.status[event.drone] = fails ? DroneStatus::kFailed : DroneStatus::kActive;
+      text = names[event.drone] + (fails ? " failed" : joins ? " joined" : " revived");
       reshape = mode.reform.has_value();
       break;
     }
@@ -349,8 +355,10 @@ std::string ApplyChange(const Topology& file, const EventPolicy& policy,
   for (int i = 0; i < file.size(); ++i) {
     for (int j : mode.topology.neighbours[i]) {
       const std::vector<int>& old = before.neighbours[i];
+      const bool returns =
+          event.kind == FleetEvent::Kind::kJoin || event.kind == FleetEvent::Kind::kRevive;
       if (std::find(old.begin(), old.end(), j) == old.end() &&
-          !(event.kind == FleetEvent::Kind::kJoin && (i == event.drone || j == event.drone))) {
+          !(returns && (i == event.drone || j == event.drone))) {
         gained.push_back(names[i] + " hears " + names[j]);
       }
     }

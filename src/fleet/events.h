@@ -6,6 +6,7 @@
 //   fail NAME                       the drone's controller stops (zero torque and thrust rate: it
 //                                   coasts), it stops broadcasting, nobody hears it any more;
 //   join NAME                       a reserve drone (formation/reserve) enters graph and formation;
+//   revive NAME                     a failed drone's controller is back: it rejoins as it joined;
 //   link_down FROM->TO [S [every P]] the link FROM -> TO (TO hears FROM) is lost, for S seconds
 //                                   if given (else until a link_up), and again every P seconds;
 //   link_up FROM->TO                the link is back;
@@ -63,7 +64,7 @@ struct ShapeSpec {
 };
 
 struct FleetEvent {
-  enum class Kind { kFail, kJoin, kLinkDown, kLinkUp, kShape };
+  enum class Kind { kFail, kJoin, kRevive, kLinkDown, kLinkUp, kShape };
   Kind kind = Kind::kFail;
   double t = 0;            // [s]
   std::string entry;       // the entry as typed, for messages and the summary

@@ -49,6 +49,30 @@ EventStage::EventStage(const Fleet& fleet, std::vector<FleetEvent> events, const
   }
 }
 
+void EventStage::Inject(FleetEvent event, double t) {
+  event.t = t;
+  // Checked against the mode after every change still pending at this step.
+  FleetMode dry = mode_;
+  events_.push_back(std::move(event));
+  const ModeChange change{t, static_cast<int>(events_.size()) - 1, false};
+  try {
+    for (size_t c = next_; c < changes_.size() && steps_[c] < 0; ++c) {
+      ApplyChange(fleet_.topology, fleet_.policy, events_, changes_[c], names_, nullptr,
+                  heading_deg_, dry);
+    }
+    ApplyChange(fleet_.topology, fleet_.policy, events_, change, names_, nullptr, heading_deg_,
+                dry);
+  } catch (const InputError&) {
+    events_.pop_back();
+    throw;
+  }
+  // Due at once: the next Step applies it, after the injections before it.
+  size_t at = next_;
+  while (at < changes_.size() && steps_[at] < 0) ++at;
+  changes_.insert(changes_.begin() + at, change);
+  steps_.insert(steps_.begin() + at, -1);
+}
+
 void EventStage::Step(FlightFrame& frame, RunSummary& summary) {
   frame.mode = &mode_;
   if (next_ >= changes_.size() || steps_[next_] > frame.step) return;

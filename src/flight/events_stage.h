@@ -36,6 +36,9 @@ class EventStage {
   EventStage(const Fleet& fleet, std::vector<FleetEvent> events, const std::string& what,
              double flight_s);
   void Step(FlightFrame& frame, RunSummary& summary);
+  // Applies `event` (at time `t`) at the next Step: an interactive change (the viewer's fail and
+  // revive keys). InputError, with nothing changed, when it cannot apply to the mode now.
+  void Inject(FleetEvent event, double t);
   const FleetMode& mode() const { return mode_; }
   const std::vector<FleetEvent>& schedule() const { return events_; }
 

@@ -63,7 +63,8 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   s.monitors.push_back(std::make_unique<SettleMonitor>(dt));
   s.monitors.push_back(std::make_unique<ReformMonitor>(dt));
   s.monitors.push_back(std::make_unique<SeparationMonitor>(fleet, dt, options.stop_on_collision));
-  const bool statuses = !s.events->schedule().empty() ||
+  // An interactive flight (the viewer's, recording pushes) can fail and revive drones any time.
+  const bool statuses = !s.events->schedule().empty() || options.record_pushes ||
                         std::find(fleet.policy.initial.begin(), fleet.policy.initial.end(),
                                   DroneStatus::kReserve) != fleet.policy.initial.end();
   s.record.emplace(fleet, stride, s.communicate->packets(), statuses, options.record_pushes, sink);
@@ -74,6 +75,24 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
 Flight::~Flight() = default;
 
 std::span<const DroneSlot> Flight::slots() const { return stages_->physics->slots(); }
+
+std::string Flight::FailDrone(int drone) {
+  FleetEvent event;
+  event.kind = FleetEvent::Kind::kFail;
+  event.drone = drone;
+  event.entry = "fail " + fleet_.drones.at(drone).name + " (viewer)";
+  stages_->events->Inject(event, k_ * fleet_.model->opt.timestep);
+  return event.entry;
+}
+
+std::string Flight::ReviveDrone(int drone) {
+  FleetEvent event;
+  event.kind = FleetEvent::Kind::kRevive;
+  event.drone = drone;
+  event.entry = "revive " + fleet_.drones.at(drone).name + " (viewer)";
+  stages_->events->Inject(event, k_ * fleet_.model->opt.timestep);
+  return event.entry;
+}
 
 bool Flight::Step() {
   Stages& s = *stages_;

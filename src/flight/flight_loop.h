@@ -53,6 +53,11 @@ class Flight {
   void Finish();
 
   const FlightFrame& frame() const { return frame_; }
+  // An interactive change from the next step on (the viewer's keys): `drone` fails (FailDrone) or
+  // a failed drone comes back (ReviveDrone). Returns the entry as the summary will list it;
+  // InputError if it cannot apply (the drone is not active, resp. not failed), nothing changed.
+  std::string FailDrone(int drone);
+  std::string ReviveDrone(int drone);
   // The drones' slots (their mjData), for a caller that reads or perturbs the state between steps.
   std::span<const DroneSlot> slots() const;
 

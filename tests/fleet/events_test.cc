@@ -157,6 +157,21 @@ TEST(EventsTest, AShapesSlotsGoToTheDronesByLeastSquaredDistance) {
                InputError);
 }
 
+// A revived drone rejoins the graph it left; reviving an active drone is refused.
+TEST(EventsTest, ARevivedDroneRejoinsItsGraph) {
+  const auto events =
+      ParseEventSchedule("20 fail d3; 30 revive d3; 40 revive d1", kNames, AllActive(), "e");
+  FleetMode mode = InitialMode(Pentagon(), std::vector<Eigen::Vector2d>(5), AllActive());
+  ApplyChange(Pentagon(), AllActive(), events, {20, 0, false}, kNames, nullptr, 45, mode);
+  const std::string text =
+      ApplyChange(Pentagon(), AllActive(), events, {30, 1, false}, kNames, nullptr, 45, mode);
+  EXPECT_EQ(text, "d3 revived");
+  EXPECT_EQ(mode.topology.neighbours, Pentagon().neighbours);
+  EXPECT_THROW(
+      ApplyChange(Pentagon(), AllActive(), events, {40, 2, false}, kNames, nullptr, 45, mode),
+      InputError);
+}
+
 TEST(EventsTest, ActiveTopologyReindexesTheActiveDrones) {
   FleetMode mode = InitialMode(Pentagon(), std::vector<Eigen::Vector2d>(5), AllActive());
   const auto events = ParseEventSchedule("20 fail d3", kNames, AllActive(), "--events");

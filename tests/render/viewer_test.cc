@@ -265,6 +265,31 @@ TEST(ViewerSessionTest, APushActsThroughThePhysicsOfTheDronesOwnDataAndIsRecorde
   }
 }
 
+// The fail and revive keys: the selected drone's controller goes off (its status failed in the
+// frames, which the renderer greys, and in the summary's events) and comes back; a second fail
+// of a failed drone, or a revive of an active one, is refused with nothing changed.
+TEST(ViewerSessionTest, FailAndReviveChangeTheFleetFromTheNextStep) {
+  auto session = Session();
+  session->Advance(1000, INFINITY, kNoDeadline);
+  EXPECT_EQ(session->Frame(session->t(), {}).sample.status.at(2), 0);
+  EXPECT_EQ(session->FailDrone(2), "fail d3 (viewer)");
+  EXPECT_THROW(session->FailDrone(2), InputError);
+  session->Advance(1000, INFINITY, kNoDeadline);
+  const FrameState failed = session->Frame(session->t(), {});
+  EXPECT_EQ(failed.sample.status.at(2), 1);
+  EXPECT_EQ(failed.sample.drones[2].torque, 0);
+  EXPECT_EQ(failed.sample.drones[2].thrust_rate, 0);
+  EXPECT_THROW(session->ReviveDrone(0), InputError);
+  EXPECT_EQ(session->ReviveDrone(2), "revive d3 (viewer)");
+  session->Advance(1000, INFINITY, kNoDeadline);
+  EXPECT_EQ(session->Frame(session->t(), {}).sample.status.at(2), 0);
+  const RunSummary& summary = session->Close();
+  ASSERT_EQ(summary.events.size(), 2u);
+  EXPECT_NEAR(summary.events[0].t, 1.0, 1.5e-3);  // the next step after the first second
+  EXPECT_NE(summary.events[0].change.find("d3 failed"), std::string::npos);
+  EXPECT_NE(summary.events[1].change.find("d3 revived"), std::string::npos);
+}
+
 TEST(ViewerSessionTest, AdvanceStopsAtTheRowOfTheGivenTimeAndAtTheDeadline) {
   auto session = Session();
   EXPECT_EQ(session->t(), 0);  // the row at t = 0 is there before any step
