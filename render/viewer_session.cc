@@ -95,7 +95,15 @@ long ViewerSession::Advance(long steps, double until, Clock::time_point deadline
 
 FrameState ViewerSession::Frame(double t, const CameraPose& camera) const {
   const Telemetry& rows = recent_->telemetry;
-  FrameState state = MakeFrameState(rows, fleet_.offsets, fleet_.target_velocity, t, camera, {});
+  // The mode in force at t, as the video finds it (render_video.cc): its slots and, once the
+  // fleet has changed, its repaired graph's links (valid until the next step).
+  const EventSummary* mode = nullptr;
+  for (const EventSummary& e : summary_->events) {
+    if (e.t <= t + 1e-9) mode = &e;
+  }
+  FrameState state = MakeFrameState(rows, mode ? mode->offsets : fleet_.offsets,
+                                    fleet_.target_velocity, t, camera, {});
+  if (mode) state.links = &mode->neighbours;
   state.aoi_red_s = aoi_red_s_ > 0 ? aoi_red_s_ : recent_->max_aoi_s;
   state.loss_flash = LossFlash(rows, t, loss_flash_s_);
   return state;
