@@ -20,7 +20,7 @@ std::vector<FleetEvent> FlightEvents(const Fleet& fleet, const std::optional<std
 }
 
 EventStage::EventStage(const Fleet& fleet, std::vector<FleetEvent> events, const std::string& what,
-                       double flight_s)
+                       double flight_s, bool refuse_late)
     : fleet_(fleet),
       events_(std::move(events)),
       mode_(InitialMode(fleet.topology, fleet.offsets, fleet.policy)),
@@ -31,6 +31,10 @@ EventStage::EventStage(const Fleet& fleet, std::vector<FleetEvent> events, const
   const double dt = fleet.model->opt.timestep;
   for (const FleetEvent& event : events_) {
     if (event.t > flight_s + 0.5 * dt) {
+      if (!refuse_late) {
+        late_.push_back(event.entry);
+        continue;
+      }
       throw InputError(what + ": entry '" + event.entry + "': at " + FormatNumber(event.t) +
                        " s, after the flight's end (" + FormatNumber(flight_s) + " s)");
     }

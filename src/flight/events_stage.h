@@ -30,11 +30,14 @@ std::vector<FleetEvent> FlightEvents(const Fleet& fleet, const std::optional<std
 class EventStage {
  public:
   // `events`: the flight's schedule (the fleet's, or --events); `what` names its source. Throws
-  // InputError naming the entry of an event after the flight's end (`flight_s`) or one that
-  // cannot apply in sequence (a drone that fails twice, a link that is not in the graph, an
-  // explicit shape of the wrong size).
+  // InputError naming the entry of an event after the flight's end (`flight_s`) when
+  // `refuse_late` (a schedule given for this flight, --events), or of one that cannot apply in
+  // sequence (a drone that fails twice, a link that is not in the graph, an explicit shape of the
+  // wrong size). Without `refuse_late` (the file's own schedule, written for the scenario's
+  // length, flown shorter) the late events are not flown: late() lists them.
   EventStage(const Fleet& fleet, std::vector<FleetEvent> events, const std::string& what,
-             double flight_s);
+             double flight_s, bool refuse_late = true);
+  const std::vector<std::string>& late() const { return late_; }
   void Step(FlightFrame& frame, RunSummary& summary);
   // Applies `event` (at time `t`) at the next Step: an interactive change (the viewer's fail and
   // revive keys). InputError, with nothing changed, when it cannot apply to the mode now.
@@ -51,6 +54,7 @@ class EventStage {
   FleetMode mode_;
   std::vector<std::string> names_;
   std::vector<Eigen::Vector2d> positions_;
+  std::vector<std::string> late_;  // entries after the flight's end, not flown
   double heading_deg_ = 0;
 };
 

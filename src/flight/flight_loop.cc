@@ -44,7 +44,8 @@ Flight::Flight(const Fleet& fleet, const SimulationOptions& options, TelemetrySi
   Stages& s = *stages_;
   std::string what;
   std::vector<FleetEvent> events = FlightEvents(fleet, options.events, &what);
-  s.events.emplace(fleet, std::move(events), what, steps_ * dt);
+  s.events.emplace(fleet, std::move(events), what, steps_ * dt, options.events.has_value());
+  summary.events_not_flown = s.events->late();
   frame_.mode = &s.events->mode();
   s.communicate = MakeCommunication(fleet, EffectiveNetwork(fleet, options),
                                     options.delay.value_or(fleet.delay), steps_ * dt,

@@ -86,6 +86,8 @@ struct RunSummary {
   std::vector<LinkSummary> links;  // sampled networks only, in the order of formation/neighbours
   SafetySummary safety;
   std::vector<EventSummary> events;  // in time order; empty without a schedule
+  // The fleet file's own events after the end of a shorter flight: not flown.
+  std::vector<std::string> events_not_flown;
 };
 
 }  // namespace formation

@@ -46,7 +46,8 @@ void ValidateOptions(const Fleet& fleet, const SimulationOptions& options) {
     // The schedule parses and applies in order within the flight (the stage's own checks).
     std::string what;
     std::vector<FleetEvent> events = FlightEvents(fleet, options.events, &what);
-    EventStage check(fleet, std::move(events), what, std::lround(options.duration_s / dt) * dt);
+    EventStage check(fleet, std::move(events), what, std::lround(options.duration_s / dt) * dt,
+                     options.events.has_value());
   }
   const NetworkSpec network = EffectiveNetwork(fleet, options);
   if (network.sampled()) {

@@ -112,6 +112,7 @@ nlohmann::json SummaryJson(const Fleet& fleet, const SimulationOptions& options,
     summary["target_lost"] = s.events.back().target_lost;
     summary["cut_off"] = s.events.back().cut_off;
   }
+  if (!s.events_not_flown.empty()) summary["events_not_flown"] = s.events_not_flown;
   summary["safety"] = SafetyJson(fleet, s.safety);
   if (const NetworkSpec network = EffectiveNetwork(fleet, options); network.sampled()) {
     nlohmann::json links = nlohmann::json::array();

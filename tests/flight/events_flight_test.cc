@@ -148,6 +148,16 @@ TEST(EventsFlightTest, ACutOffIsReportedByTheFlight) {
       << s.events[0].change;
 }
 
+// The file's own schedule is the scenario's: a shorter flight flies what it reaches and lists the
+// rest as not flown. Its twin: the same entry given for this flight (--events) is refused.
+TEST(EventsFlightTest, AShorterFlightOfTheFilesScheduleListsWhatItDidNotReach) {
+  const Fleet fleet = LoadFleet(kModels + "pentagon5_failure.xml");
+  const RunSummary s = Fly(fleet, 10);
+  EXPECT_TRUE(s.events.empty());
+  EXPECT_EQ(s.events_not_flown, std::vector<std::string>{"20 fail d3"});
+  EXPECT_THROW(Fly(fleet, 10, "20 fail d3"), InputError);
+}
+
 TEST(EventsFlightTest, BadSchedulesAreInputErrorsNamingTheEntry) {
   const Fleet fleet = LoadFleet(kModels + "pentagon5.xml");
   const auto message = [&](const std::string& events) -> std::string {
