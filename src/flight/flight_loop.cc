@@ -77,20 +77,17 @@ Flight::~Flight() = default;
 
 std::span<const DroneSlot> Flight::slots() const { return stages_->physics->slots(); }
 
-std::string Flight::FailDrone(int drone) {
-  FleetEvent event;
-  event.kind = FleetEvent::Kind::kFail;
-  event.drone = drone;
-  event.entry = "fail " + fleet_.drones.at(drone).name + " (viewer)";
-  stages_->events->Inject(event, k_ * fleet_.model->opt.timestep);
-  return event.entry;
-}
+std::string Flight::FailDrone(int drone) { return Inject(FleetEvent::Kind::kFail, drone, "fail"); }
 
 std::string Flight::ReviveDrone(int drone) {
+  return Inject(FleetEvent::Kind::kRevive, drone, "revive");
+}
+
+std::string Flight::Inject(FleetEvent::Kind kind, int drone, const std::string& action) {
   FleetEvent event;
-  event.kind = FleetEvent::Kind::kRevive;
+  event.kind = kind;
   event.drone = drone;
-  event.entry = "revive " + fleet_.drones.at(drone).name + " (viewer)";
+  event.entry = action + " " + fleet_.drones.at(drone).name + " (viewer)";
   stages_->events->Inject(event, k_ * fleet_.model->opt.timestep);
   return event.entry;
 }

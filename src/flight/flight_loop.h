@@ -63,6 +63,8 @@ class Flight {
 
  private:
   struct Stages;
+  // The change `action NAME (viewer)` of `kind` for `drone`, at the next step.
+  std::string Inject(FleetEvent::Kind kind, int drone, const std::string& action);
   const Fleet& fleet_;
   RunSummary& summary_;
   long steps_;
