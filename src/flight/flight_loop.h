@@ -23,6 +23,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 
 #include "fleet/model.h"
 #include "flight/frame.h"
