@@ -310,6 +310,9 @@ std::string ApplyChange(const Topology& file, const EventPolicy& policy,
         fail("drone '" + names[event.drone] + "' is " + ToString(mode.status[event.drone]) +
              ", not " + ToString(expected));
       }
+      if (fails && mode.active_count() == 1) {
+        fail("drone '" + names[event.drone] + "' is the last active drone: a fleet keeps one");
+      }
       mode.status[event.drone] = fails ? DroneStatus::kFailed : DroneStatus::kActive;
       text = names[event.drone] + (fails ? " failed" : joins ? " joined" : " revived");
       reshape = mode.reform.has_value();

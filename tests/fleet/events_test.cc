@@ -172,6 +172,21 @@ TEST(EventsTest, ARevivedDroneRejoinsItsGraph) {
       InputError);
 }
 
+// The last active drone cannot fail: the formation's metrics need one drone.
+TEST(EventsTest, TheLastActiveDroneCannotFail) {
+  const auto events = ParseEventSchedule("1 fail d1; 2 fail d2; 3 fail d3; 4 fail d4; 5 fail d5",
+                                         kNames, AllActive(), "e");
+  FleetMode mode = InitialMode(Pentagon(), std::vector<Eigen::Vector2d>(5), AllActive());
+  for (int c = 0; c < 4; ++c) {
+    ApplyChange(Pentagon(), AllActive(), events, {events[c].t, c, false}, kNames, nullptr, 45,
+                mode);
+  }
+  EXPECT_THROW(
+      ApplyChange(Pentagon(), AllActive(), events, {5, 4, false}, kNames, nullptr, 45, mode),
+      InputError);
+  EXPECT_EQ(mode.active_count(), 1);
+}
+
 TEST(EventsTest, ActiveTopologyReindexesTheActiveDrones) {
   FleetMode mode = InitialMode(Pentagon(), std::vector<Eigen::Vector2d>(5), AllActive());
   const auto events = ParseEventSchedule("20 fail d3", kNames, AllActive(), "--events");
